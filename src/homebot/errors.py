@@ -1,0 +1,69 @@
+"""The one exception hierarchy of homebot.
+
+Exceptions are only for misuse and bad input (a malformed file, an unknown
+name). Ordinary failures of the robot are :class:`homebot.outcome.Outcome`
+values, never exceptions.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+__all__ = [
+    "HomebotError",
+    "InputError",
+    "UnknownNameError",
+    "did_you_mean",
+]
+
+
+class HomebotError(Exception):
+    """Base of every error homebot raises on purpose.
+
+    The message is meant for a person: it names the place (file, line, key,
+    word) and, where it can, suggests a fix. The CLI prints it as one line.
+    """
+
+
+class InputError(HomebotError):
+    """Bad input in a file or on the command line.
+
+    Attributes:
+        where: the place, e.g. ``"world.yaml: rooms[2].name"`` or ``"kejia.hbd:12:5"``.
+        problem: what is wrong.
+        hint: a suggestion, or an empty string.
+    """
+
+    def __init__(self, where: str, problem: str, hint: str = "") -> None:
+        self.where = where
+        self.problem = problem
+        self.hint = hint
+        text = f"{where}: {problem}" if where else problem
+        if hint:
+            text += f" ({hint})"
+        super().__init__(text)
+
+
+class UnknownNameError(InputError):
+    """A name that is not in the vocabulary it should come from."""
+
+    def __init__(self, where: str, kind: str, name: str, known: Iterable[str]) -> None:
+        self.name = name
+        self.kind = kind
+        super().__init__(where, f"unknown {kind} {name!r}", did_you_mean(name, known))
+
+
+def did_you_mean(word: str, known: Iterable[str]) -> str:
+    """Return a "did you mean ...?" hint for ``word`` among ``known``, or ``""``.
+
+    >>> did_you_mean("kitchn", ["kitchen", "study"])
+    "did you mean 'kitchen'?"
+    >>> did_you_mean("zzz", ["kitchen"])
+    ''
+    """
+    choices = sorted(set(known))
+    close = difflib.get_close_matches(word, choices, n=3, cutoff=0.6)
+    if not close:
+        return ""
+    return "did you mean " + " or ".join(repr(c) for c in close) + "?"
