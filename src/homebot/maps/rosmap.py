@@ -1,0 +1,253 @@
+"""Low-level ROS map_server IO: PGM images, the map YAML, atomic writes.
+
+These helpers know nothing of :class:`~homebot.maps.grid.OccupancyGrid`; they
+read and write raw image arrays and metadata so that
+:func:`homebot.maps.grid.load_map` / :func:`~homebot.maps.grid.save_map` stay
+short. Every problem with a file raises :class:`~homebot.errors.InputError`
+naming the file and the field or header part that is wrong.
+
+PGM images are returned top row first, as stored; the caller flips them.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from homebot.errors import InputError
+
+__all__ = ["MapMeta", "read_map_yaml", "read_pgm", "read_image", "pgm_bytes", "write_atomic"]
+
+_MODES = ("trinary", "scale", "raw")
+
+
+@dataclass(frozen=True)
+class MapMeta:
+    """The fields of a map_server YAML file.
+
+    Attributes:
+        image: the image path, resolved against the YAML's folder.
+        resolution: metres per pixel.
+        origin: ``(x, y, yaw)`` of the lower-left pixel.
+        negate: whether white means occupied.
+        occupied_thresh: occupancy probability above which a pixel is occupied.
+        free_thresh: occupancy probability below which a pixel is free.
+        mode: ``trinary``, ``scale`` or ``raw``.
+    """
+
+    image: Path
+    resolution: float
+    origin: tuple[float, float, float]
+    negate: bool = False
+    occupied_thresh: float = 0.65
+    free_thresh: float = 0.196
+    mode: str = "trinary"
+
+
+def _number(where: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise InputError(where, f"expected a number, got {value!r}")
+    out = float(value)
+    if not math.isfinite(out):
+        raise InputError(where, f"expected a finite number, got {value!r}")
+    return out
+
+
+def read_map_yaml(path: str | Path) -> MapMeta:
+    """Read and check a map_server YAML file.
+
+    Args:
+        path: the YAML file.
+
+    Returns:
+        The metadata, with ``image`` resolved relative to the YAML's folder.
+
+    Raises:
+        InputError: the file is missing, not YAML, not a mapping, or a field is
+            missing or has a bad value; the message names ``file: field`` or
+            ``file:line``.
+    """
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(str(p), "map file not found", "check the path") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(str(p), f"cannot read map file: {exc}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"{p}:{mark.line + 1}:{mark.column + 1}" if mark is not None else str(p)
+        problem = getattr(exc, "problem", None) or "malformed YAML"
+        raise InputError(where, f"malformed YAML: {problem}") from None
+    if not isinstance(data, dict):
+        raise InputError(str(p), "expected a mapping with image, resolution and origin")
+    for key in ("image", "resolution", "origin"):
+        if key not in data:
+            raise InputError(
+                f"{p}: {key}", "missing field", "map_server maps need image, resolution, origin"
+            )
+    image = data["image"]
+    if not isinstance(image, str) or not image:
+        raise InputError(f"{p}: image", f"expected a file name, got {image!r}")
+    res = _number(f"{p}: resolution", data["resolution"])
+    if res <= 0:
+        raise InputError(f"{p}: resolution", f"must be positive, got {res}")
+    origin = data["origin"]
+    if not isinstance(origin, list | tuple) or len(origin) not in (2, 3):
+        raise InputError(f"{p}: origin", f"expected [x, y, yaw], got {origin!r}")
+    ox = [_number(f"{p}: origin[{i}]", v) for i, v in enumerate(origin)]
+    if len(ox) == 2:
+        ox.append(0.0)
+    negate = data.get("negate", 0)
+    if negate not in (0, 1, True, False):
+        raise InputError(f"{p}: negate", f"expected 0 or 1, got {negate!r}")
+    occ = _number(f"{p}: occupied_thresh", data.get("occupied_thresh", 0.65))
+    free = _number(f"{p}: free_thresh", data.get("free_thresh", 0.196))
+    if not 0.0 <= free <= occ <= 1.0:
+        raise InputError(
+            f"{p}: free_thresh",
+            f"need 0 <= free_thresh ({free}) <= occupied_thresh ({occ}) <= 1",
+        )
+    mode = data.get("mode", "trinary")
+    if mode not in _MODES:
+        raise InputError(f"{p}: mode", f"unknown mode {mode!r}", f"use one of {', '.join(_MODES)}")
+    img = Path(image)
+    if not img.is_absolute():
+        img = p.parent / img
+    return MapMeta(img, res, (ox[0], ox[1], ox[2]), bool(negate), occ, free, str(mode))
+
+
+def _tokens(data: bytes, where: str, count: int) -> tuple[list[int], int]:
+    """Read ``count`` whitespace-separated integers of a PGM header (comments skipped).
+
+    Returns the integers and the offset just past the single whitespace after the last one.
+    """
+    out: list[int] = []
+    i, n = 2, len(data)
+    while len(out) < count:
+        while i < n and data[i : i + 1].isspace():
+            i += 1
+        if i < n and data[i : i + 1] == b"#":
+            while i < n and data[i : i + 1] not in (b"\n", b"\r"):
+                i += 1
+            continue
+        j = i
+        while j < n and data[j : j + 1].isdigit():
+            j += 1
+        if j == i:
+            names = ("width", "height", "maxval")
+            raise InputError(where, f"bad or truncated header: expected {names[len(out)]}")
+        out.append(int(data[i:j]))
+        i = j
+    if i >= n or not data[i : i + 1].isspace():
+        raise InputError(where, "bad header: no whitespace after maxval")
+    return out, i + 1
+
+
+def read_pgm(path: str | Path) -> np.ndarray:
+    """Read a PGM image (binary P5 or ASCII P2, 8 or 16 bit) as a 2D array, top row first.
+
+    Values are scaled to 0..255 (``uint8`` semantics, returned as float64) so
+    that thresholds do not depend on maxval.
+
+    Raises:
+        InputError: missing file, bad magic, malformed or lying header, truncated data.
+    """
+    p = Path(path)
+    where = str(p)
+    try:
+        data = p.read_bytes()
+    except FileNotFoundError:
+        raise InputError(where, "map image not found", "the YAML 'image' field names it") from None
+    except OSError as exc:
+        raise InputError(where, f"cannot read image: {exc}") from None
+    magic = data[:2]
+    if magic not in (b"P5", b"P2"):
+        raise InputError(f"{where}: header", f"bad magic {magic!r}", "expected a P5 or P2 PGM")
+    (width, height, maxval), start = _tokens(data, f"{where}: header", 3)
+    if width <= 0 or height <= 0:
+        raise InputError(f"{where}: header", f"bad size {width} x {height}")
+    if not 0 < maxval < 65536:
+        raise InputError(f"{where}: header", f"bad maxval {maxval}", "must be 1..65535")
+    count = width * height
+    if magic == b"P5":
+        dtype = np.dtype(">u2") if maxval > 255 else np.dtype("u1")
+        need = count * dtype.itemsize
+        body = data[start:]
+        if len(body) < need:
+            raise InputError(
+                f"{where}: data",
+                f"truncated: header says {width} x {height} ({need} bytes), file has {len(body)}",
+            )
+        if len(body) > need:
+            raise InputError(
+                f"{where}: data",
+                f"size mismatch: header says {width} x {height} ({need} bytes), "
+                f"file has {len(body)}",
+            )
+        arr = np.frombuffer(body, dtype=dtype).astype(np.float64)
+    else:
+        parts = data[start:].split()
+        if len(parts) != count:
+            raise InputError(
+                f"{where}: data",
+                f"header says {width} x {height} = {count} values, found {len(parts)}",
+            )
+        try:
+            arr = np.array([int(v) for v in parts], dtype=np.float64)
+        except ValueError:
+            raise InputError(f"{where}: data", "non-integer pixel value") from None
+    if arr.size and arr.max() > maxval:
+        raise InputError(f"{where}: data", f"pixel value {int(arr.max())} above maxval {maxval}")
+    return (arr * (255.0 / maxval)).reshape(height, width)
+
+
+def read_image(path: Path) -> np.ndarray:
+    """Read a map image: PGM with :func:`read_pgm`, other formats (PNG, BMP) with Pillow.
+
+    Colour images are averaged to grey, as map_server does. Top row first, values 0..255.
+    """
+    if path.suffix.lower() in (".pgm", ".pnm", ""):
+        return read_pgm(path)
+    if not path.exists():
+        raise InputError(str(path), "map image not found", "the YAML 'image' field names it")
+    from PIL import Image, UnidentifiedImageError
+
+    try:
+        with Image.open(path) as im:
+            arr: np.ndarray = np.asarray(im.convert("RGB"), dtype=np.float64).mean(axis=2)
+    except (UnidentifiedImageError, OSError) as exc:
+        raise InputError(str(path), f"cannot decode image: {exc}") from None
+    return arr
+
+
+def pgm_bytes(pixels: np.ndarray) -> bytes:
+    """Encode a 2D ``uint8`` array (top row first) as a binary P5 PGM."""
+    img = np.ascontiguousarray(pixels, dtype=np.uint8)
+    height, width = img.shape
+    return f"P5\n# homebot\n{width} {height}\n255\n".encode("ascii") + img.tobytes()
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically: a temporary file in the same folder, then replace."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
