@@ -1,0 +1,223 @@
+"""The text format written by the paper's map editor: one entity a line.
+
+Each line is ``type.name[:roomA,roomB,side]``, a tab, then the rectangle's
+min and max corner ``x1 y1 x2 y2`` in metres (three decimals) and, for
+furniture only, an optional surface height::
+
+    room.kitchen	   -8.500   -1.300   -5.500    4.350
+    furniture.cupboard	   -8.450    2.950   -7.750    4.100
+    door.living_room_kitchen:kitchen,living_room,left	   -5.550    0.800   -5.300    2.050
+
+Blank lines and lines starting with ``#`` are ignored. Reading is strict:
+every problem is an :class:`~homebot.errors.InputError` naming ``file:line``
+(an unknown type, a door naming a room that does not exist, ``x2 < x1``, a
+furniture outside every room, ...). Writing is atomic.
+
+>>> m = parse_map_text("room.a\\t0 0 2 2\\nroom.b\\t2 0 4 2\\ndoor.d:a,b\\t1.9 0.5 2.1 1.5\\n")
+>>> m.doors[0].side
+'left'
+>>> format_map_text(m).splitlines()[2].split("\\t")
+['door.d:a,b,left', '    1.900    0.500    2.100    1.500']
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import replace
+from pathlib import Path
+
+from homebot.errors import InputError
+from homebot.maps.semantic import (
+    ENTITY_TYPES,
+    SIDES,
+    MapDoor,
+    MapFurniture,
+    MapRoom,
+    MapWay,
+    SemanticMap,
+    door_side,
+    validate,
+)
+from homebot.world.model import Rect
+
+__all__ = [
+    "parse_map_text",
+    "format_map_text",
+    "read_map_text",
+    "write_map_text",
+    "atomic_write_text",
+]
+
+_SIDE_ALIASES = {"up": "top", "down": "bottom"}
+
+
+def parse_map_text(text: str, source: str = "<map>") -> SemanticMap:
+    """Parse the map-editor text format into a checked :class:`SemanticMap`.
+
+    Args:
+        text: the file's contents.
+        source: the file name used in error messages.
+
+    Raises:
+        InputError: naming ``source:line`` for the first problem found.
+    """
+    rooms: list[MapRoom] = []
+    doors: list[MapDoor] = []
+    furniture: list[MapFurniture] = []
+    ways: list[MapWay] = []
+    for lineno, raw in enumerate(text.splitlines(), start=1):
+        line = raw.strip()
+        if not line or line.startswith("#"):
+            continue
+        where = f"{source}:{lineno}"
+        head, numbers = _split(line, where)
+        kind, _, rest = head.partition(".")
+        if kind not in ENTITY_TYPES:
+            raise InputError(
+                where, f"unknown entity type {kind!r}", "use one of " + ", ".join(ENTITY_TYPES)
+            )
+        name, colon, extra = rest.partition(":")
+        if not name:
+            raise InputError(where, f"{kind} without a name", f"write {kind}.NAME")
+        if colon and kind != "door":
+            raise InputError(where, f"only doors take ':rooms' (got {head!r})")
+        values = [_number(v, where, i) for i, v in enumerate(numbers)]
+        max_values = 5 if kind == "furniture" else 4
+        if not 4 <= len(values) <= max_values:
+            raise InputError(
+                where,
+                f"{kind} needs {'4 or 5' if kind == 'furniture' else '4'} numbers, "
+                f"got {len(values)}",
+                "x1 y1 x2 y2" + (" [height]" if kind == "furniture" else ""),
+            )
+        x1, y1, x2, y2 = values[:4]
+        if x2 < x1 or y2 < y1:
+            axis = "x2 < x1" if x2 < x1 else "y2 < y1"
+            raise InputError(where, f"inverted rectangle ({axis})", "write the min corner first")
+        rect = Rect(x1, y1, x2, y2)
+        if kind == "room":
+            rooms.append(MapRoom(name, rect, lineno))
+        elif kind == "way":
+            ways.append(MapWay(name, rect, lineno))
+        elif kind == "furniture":
+            height = values[4] if len(values) == 5 else None
+            furniture.append(MapFurniture(name, rect, height, lineno))
+        else:
+            if not colon:
+                raise InputError(where, f"door {name!r} needs ':roomA,roomB[,side]'")
+            doors.append(_door(name, extra, rect, lineno, where))
+    smap = SemanticMap(tuple(rooms), tuple(doors), tuple(furniture), tuple(ways))
+    smap = _fill_sides(smap)
+    problems = validate(smap)
+    if problems:
+        p = problems[0]
+        raise InputError(f"{source}:{p.line}" if p.line else source, p.message, p.hint)
+    return smap
+
+
+def _split(line: str, where: str) -> tuple[str, list[str]]:
+    if "\t" in line:
+        head, _, tail = line.partition("\t")
+        return head.strip(), tail.split()
+    parts = line.split()
+    if len(parts) < 2:
+        raise InputError(where, "expected 'type.name' then x1 y1 x2 y2", "separate with a tab")
+    return parts[0], parts[1:]
+
+
+def _number(text: str, where: str, index: int) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise InputError(where, f"number {index + 1} is not a number: {text!r}") from None
+    if not math.isfinite(v):
+        raise InputError(where, f"number {index + 1} is not finite: {text!r}")
+    return v
+
+
+def _door(name: str, extra: str, rect: Rect, lineno: int, where: str) -> MapDoor:
+    parts = [p.strip() for p in extra.split(",")]
+    if len(parts) not in (2, 3) or not all(parts[:2]):
+        raise InputError(where, f"door {name!r}: expected ':roomA,roomB[,side]', got {extra!r}")
+    side = _SIDE_ALIASES.get(parts[2], parts[2]) if len(parts) == 3 else ""
+    if side and side not in SIDES:
+        raise InputError(where, f"unknown door side {side!r}", "use one of " + ", ".join(SIDES))
+    return MapDoor(name, rect, (parts[0], parts[1]), side, lineno)
+
+
+def _fill_sides(smap: SemanticMap) -> SemanticMap:
+    """Give every door without a side the side computed from the geometry."""
+    rooms = {r.name: r.rect for r in smap.rooms}
+    doors = tuple(
+        replace(d, side=door_side(d.rect, rooms[d.rooms[0]]))
+        if not d.side and d.rooms[0] in rooms
+        else d
+        for d in smap.doors
+    )
+    return replace(smap, doors=doors)
+
+
+def _fmt(rect: Rect) -> str:
+    return "".join(f"{v:9.3f}" for v in rect.as_tuple())
+
+
+def format_map_text(smap: SemanticMap) -> str:
+    """The text format of ``smap``: rooms, furniture, ways, then doors, one a line."""
+    lines: list[str] = []
+    for kind, _, e in smap.entities():
+        head = f"{kind}.{e.name}"
+        tail = _fmt(e.rect)
+        if isinstance(e, MapDoor):
+            head += f":{e.rooms[0]},{e.rooms[1]}" + (f",{e.side}" if e.side else "")
+        elif isinstance(e, MapFurniture) and e.height is not None:
+            tail += f"{e.height:9.3f}"
+        lines.append(f"{head}\t{tail}")
+    return "\n".join(lines) + ("\n" if lines else "")
+
+
+def read_map_text(path: str | Path) -> SemanticMap:
+    """Read and check a map-editor text file; errors name ``path:line``."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(str(p), f"cannot read: {exc.strerror or exc}") from None
+    except UnicodeDecodeError:
+        raise InputError(str(p), "not a UTF-8 text file") from None
+    return parse_map_text(text, str(p))
+
+
+def write_map_text(smap: SemanticMap, path: str | Path) -> None:
+    """Check ``smap`` and write it atomically in the text format.
+
+    Raises:
+        InputError: when the map has a problem (nothing is written then).
+    """
+    problems = validate(smap)
+    if problems:
+        p = problems[0]
+        raise InputError(f"{path}: {p.where}", p.message, p.hint)
+    atomic_write_text(path, format_map_text(smap))
+
+
+def atomic_write_text(path: str | Path, text: str) -> None:
+    """Write ``text`` to ``path`` atomically: a temporary file in the same folder, then rename.
+
+    A reader sees either the old file or the new one, never half of one.
+    """
+    p = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent or ".")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, p)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
