@@ -204,7 +204,9 @@ class ArmSpec:
     l2: float = 0.21
     l3: float = 0.255
     yaw_limits: tuple[float, float] = (-math.radians(120.0), math.radians(120.0))
-    shoulder_limits: tuple[float, float] = (-math.radians(30.0), math.radians(150.0))
+    # The paper gives the shoulder range as -30°..150° of its α = ∠HAB, measured from
+    # straight down (H below A); from the horizontal that is -120°..60° (docs/arm_ik.md).
+    shoulder_limits: tuple[float, float] = (-math.radians(120.0), math.radians(60.0))
     elbow_limits: tuple[float, float] = (-math.radians(150.0), math.radians(150.0))
     wrist_pitch_limits: tuple[float, float] = (-math.radians(150.0), math.radians(90.0))
     wrist_roll_limits: tuple[float, float] = (-math.pi, math.pi)
