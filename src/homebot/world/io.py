@@ -1,0 +1,197 @@
+"""Reading and writing world files (YAML).
+
+``load_world`` takes a bundled world's name (``kejia_home``) or a path. The
+YAML is read with :func:`yaml.compose` so every key keeps its line number;
+:mod:`homebot.world.schema` then validates it and builds the frozen
+:class:`~homebot.world.model.World`. ``write_world`` writes atomically
+(temporary file in the same folder, then :func:`os.replace`), and
+load → write → load gives an equal world.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path as FilePath
+from typing import Any
+
+import yaml
+
+from homebot.errors import InputError
+from homebot.world.bundled import UnknownWorldError, bundled_world_file, bundled_worlds
+from homebot.world.model import World
+from homebot.world.schema import Path, SourceMap, world_from_data, world_to_data
+
+__all__ = [
+    "parse_yaml",
+    "loads_world",
+    "load_world",
+    "dumps_world",
+    "write_world",
+    "atomic_write_text",
+]
+
+_MAX_DEPTH = 64
+
+
+def _build(loader: yaml.SafeLoader, node: yaml.Node, path: Path, lines: dict[Path, int]) -> Any:
+    """Turn a composed node into plain data, recording the line of every key and item."""
+    if len(path) > _MAX_DEPTH:
+        raise yaml.constructor.ConstructorError(
+            None, None, "nesting too deep (a recursive alias?)", node.start_mark
+        )
+    if isinstance(node, yaml.ScalarNode):
+        return loader.construct_object(node, deep=True)
+    if isinstance(node, yaml.SequenceNode):
+        out: list[Any] = []
+        for i, item in enumerate(node.value):
+            lines[path + (i,)] = item.start_mark.line + 1
+            out.append(_build(loader, item, path + (i,), lines))
+        return out
+    if isinstance(node, yaml.MappingNode):
+        result: dict[Any, Any] = {}
+        for key_node, value_node in node.value:
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise yaml.constructor.ConstructorError(
+                    None, None, "a key must be plain text", key_node.start_mark
+                )
+            key = loader.construct_object(key_node, deep=True)
+            if key in result:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"duplicate key {key!r}", key_node.start_mark
+                )
+            step = key if isinstance(key, str) else str(key)
+            lines[path + (step,)] = key_node.start_mark.line + 1
+            result[key] = _build(loader, value_node, path + (step,), lines)
+        return result
+    raise yaml.constructor.ConstructorError(None, None, "unexpected YAML node", node.start_mark)
+
+
+def parse_yaml(text: str, source: str = "<string>") -> tuple[Any, SourceMap]:
+    """Parse one YAML document safely, keeping the line of every key path.
+
+    Returns:
+        The plain data (as :func:`yaml.safe_load` would give) and its :class:`SourceMap`.
+
+    Raises:
+        InputError: malformed YAML, naming ``source:LINE``.
+    """
+    loader = yaml.SafeLoader(text)
+    lines: dict[Path, int] = {}
+    try:
+        node = loader.get_single_node()
+        data = None
+        if node is not None:
+            lines[()] = node.start_mark.line + 1
+            data = _build(loader, node, (), lines)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"{source}:{mark.line + 1}" if mark is not None else source
+        problem = exc.problem or exc.context or "unreadable"
+        raise InputError(
+            where, f"malformed YAML: {problem}", "check indentation and quoting"
+        ) from None
+    except yaml.YAMLError as exc:
+        raise InputError(source, f"malformed YAML: {exc}") from None
+    finally:
+        loader.dispose()
+    return data, SourceMap(source, lines)
+
+
+def loads_world(text: str, source: str = "<string>") -> World:
+    """Build a world from YAML text; errors name ``source``, the line and the key path."""
+    data, smap = parse_yaml(text, source)
+    return world_from_data(data, smap)
+
+
+def _read(path: FilePath) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(str(path), "no such world file", "give a bundled name or a path") from None
+    except UnicodeDecodeError as exc:
+        raise InputError(str(path), f"not UTF-8 text ({exc.reason})") from None
+    except OSError as exc:
+        raise InputError(str(path), f"cannot read the file ({exc.strerror})") from None
+
+
+def _looks_like_path(text: str) -> bool:
+    return text.endswith((".yaml", ".yml")) or "/" in text or os.sep in text
+
+
+def load_world(name_or_path: str | os.PathLike[str]) -> World:
+    """Load a bundled world by name (``"kejia_home"``) or a world file by path.
+
+    Raises:
+        UnknownWorldError: a bare name that is no bundled world (the hint lists them).
+        InputError: an unreadable, malformed or invalid file.
+    """
+    if isinstance(name_or_path, str) and not _looks_like_path(name_or_path):
+        if name_or_path in bundled_worlds():
+            text = bundled_world_file(name_or_path).read_text(encoding="utf-8")
+            return loads_world(text, f"{name_or_path}.yaml")
+        if not os.path.isfile(name_or_path):
+            raise UnknownWorldError(name_or_path, bundled_worlds())
+    path = FilePath(name_or_path)
+    return loads_world(_read(path), str(path))
+
+
+class _Dumper(yaml.SafeDumper):
+    """Block style for structure, flow style for short lists of numbers and names."""
+
+    def ignore_aliases(self, data: Any) -> bool:
+        return True
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list[Any]) -> yaml.Node:
+    flat = all(not isinstance(v, dict | list) for v in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flat)
+
+
+def _represent_dict(dumper: yaml.SafeDumper, data: dict[str, Any]) -> yaml.Node:
+    def flat(v: object) -> bool:
+        return not isinstance(v, dict | list) or all(not isinstance(x, dict | list) for x in v)
+
+    one_line = all(flat(v) for v in data.values())
+    return dumper.represent_mapping("tag:yaml.org,2002:map", data, flow_style=one_line)
+
+
+_Dumper.add_representer(list, _represent_list)
+_Dumper.add_representer(dict, _represent_dict)
+
+
+def dumps_world(world: World) -> str:
+    """The YAML text of a world file for ``world``."""
+    body = yaml.dump(
+        world_to_data(world),
+        Dumper=_Dumper,
+        sort_keys=False,
+        allow_unicode=True,
+        default_flow_style=False,
+        width=200,
+    )
+    return f"# homebot world file (written by homebot.world.io.write_world)\n{body}"
+
+
+def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
+    """Write ``text`` to ``path`` atomically: a temporary file in the same folder, then replace."""
+    target = FilePath(path)
+    folder = target.parent if str(target.parent) else FilePath(".")
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp, target)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+
+
+def write_world(world: World, path: str | os.PathLike[str]) -> None:
+    """Write ``world`` as a YAML world file, atomically; ``load_world(path) == world``."""
+    atomic_write_text(path, dumps_world(world))
