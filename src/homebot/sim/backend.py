@@ -14,30 +14,10 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 from homebot.outcome import Outcome
+from homebot.planning.plan import GroundAction
 from homebot.world.model import World
 
 __all__ = ["GroundAction", "ActionContext", "Backend"]
-
-
-@dataclass(frozen=True)
-class GroundAction:
-    """A planning action with its arguments, e.g. ``moveIn(corridor1,study,study_corridor1)``."""
-
-    name: str
-    args: tuple[str, ...]
-
-    def __str__(self) -> str:
-        return f"{self.name}({','.join(self.args)})"
-
-    @classmethod
-    def parse(cls, text: str) -> GroundAction:
-        """Parse ``name(a,b,c)``; raises ValueError on a malformed string."""
-        text = text.strip()
-        if not text.endswith(")") or "(" not in text:
-            raise ValueError(f"not an action string: {text!r}")
-        name, rest = text[:-1].split("(", 1)
-        args = tuple(a.strip() for a in rest.split(",")) if rest.strip() else ()
-        return cls(name.strip(), args)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,153 @@
+"""Translate a checked domain and a problem into ASP for clingo's multi-shot solving.
+
+The program has three parts, in the form of clingo's incremental examples:
+
+* ``#program base.``  type hierarchy, constants, ``holds(F,0) :- init(F).``
+* ``#program step(t).``  for every action a ``possible/2`` rule (its typed
+  parameters and preconditions at ``t-1``), exactly one ``occ/2`` per step,
+  ``add/2``/``del/2`` effects (conditional ones test ``t-1``), inertia.
+* ``#program check(t).``  ``#external query(t).`` and the goal test.
+
+A route action (``@route(from: R1, to: R2)``) may be *compressed*: the solver
+then sees one ``NAME_route(R2,R1)`` step over ``reach/4`` facts computed
+outside it, at the cost (#minimize) of the number of real steps.
+"""
+
+from __future__ import annotations
+
+from homebot.planning.atoms import Atom, is_variable
+from homebot.planning.lang.ast import ActionDecl, Domain, Effect, Literal
+from homebot.planning.lang.check import ASSUME
+from homebot.planning.problem import Problem
+
+__all__ = ["AspProgram", "translate_domain", "facts_to_asp", "route_term"]
+
+
+class AspProgram:
+    """The three program parts of a translated domain."""
+
+    def __init__(self, base: str, step: str, check: str) -> None:
+        self.base = base
+        self.step = step
+        self.check = check
+
+    def text(self) -> str:
+        """The whole program as one readable file."""
+        return (
+            "#program base.\n" + self.base + "\n#program step(t).\n" + self.step
+            + "\n#program check(t).\n" + self.check
+        )
+
+
+def route_term(action: str) -> str:
+    """The name of the compressed route step of ``action``."""
+    return f"{action}_route"
+
+
+def translate_domain(domain: Domain, *, compress_routes: bool = False) -> AspProgram:
+    """Translate ``domain`` (checked) into an :class:`AspProgram`."""
+    fluents = {p.name for p in domain.predicates if p.fluent}
+    base: list[str] = [f"% domain {domain.name}, compiled by homebot from {domain.source}"]
+    base.append("% type hierarchy")
+    for t in domain.types:
+        for parent in t.parents:
+            base.append(f"{parent}(X) :- {t.name}(X).")
+    base.append("% constants")
+    for c in domain.constants:
+        base.append(f"{c.type}({c.name}).")
+    base.append("% the initial state")
+    base.append("holds(F,0) :- init(F).")
+
+    step: list[str] = []
+    for a in domain.actions:
+        if compress_routes and a.route is not None:
+            step.extend(_route_rules(domain, a, fluents))
+        else:
+            step.extend(_action_rules(domain, a, fluents))
+    step.append("% one action per step")
+    step.append("1 { occ(A,t) : possible(A,t) } 1.")
+    step.append("% effects and inertia")
+    step.append("holds(F,t) :- add(F,t).")
+    step.append("holds(F,t) :- holds(F,t-1), not del(F,t).")
+
+    check = [
+        "#external query(t).",
+        ":- query(t), goal(F), not holds(F,t).",
+        ":- query(t), goal_not(F), holds(F,t).",
+    ]
+    return AspProgram("\n".join(base) + "\n", "\n".join(step) + "\n", "\n".join(check) + "\n")
+
+
+def facts_to_asp(problem: Problem, reach: dict[str, dict[tuple[str, str], int]] | None = None) -> str:
+    """The problem as ASP facts: statics, ``init/1``, ``goal/1``, ``goal_not/1``, ``reach/4``."""
+    lines = [f"{a}." for a in sorted(problem.statics)]
+    lines += [f"init({a})." for a in sorted(problem.init)]
+    lines += [f"goal({a})." for a in sorted(problem.goal)]
+    lines += [f"goal_not({a})." for a in sorted(problem.goal_not)]
+    for action, table in sorted((reach or {}).items()):
+        for (src, dst), cost in sorted(table.items()):
+            lines.append(f"reach({action},{src},{dst},{cost}).")
+    return "\n".join(lines) + "\n"
+
+
+# ---- rules --------------------------------------------------------------------
+def _term(action: str, args: tuple[str, ...]) -> str:
+    return f"{action}({','.join(args)})" if args else action
+
+
+def _body_literal(lit: Literal, fluents: set[str]) -> str:
+    return ("" if lit.positive else "not ") + _atom(lit.atom, fluents)
+
+
+def _atom(atom: Atom, fluents: set[str]) -> str:
+    if atom.pred in fluents or atom.pred == ASSUME:
+        return f"holds({atom},t-1)"
+    return str(atom)
+
+
+def _typed_params(a: ActionDecl) -> list[str]:
+    return [f"{p.type}({p.name})" for p in a.params]
+
+
+def _action_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]:
+    term = _term(a.name, a.param_names)
+    out = [f"% {a.name}  ({a.pos})"]
+    pos_pre = [lit for lit in a.pre if lit.positive]
+    neg_pre = [lit for lit in a.pre if not lit.positive]
+    body = _typed_params(a) + [_body_literal(x, fluents) for x in pos_pre + neg_pre]
+    out.append(f"possible({term},t) :- {', '.join(body)}.")
+    out.extend(_effect_rules(a.effects, f"occ({term},t)", fluents))
+    return out
+
+
+def _effect_rules(effects: tuple[Effect, ...], occ: str, fluents: set[str]) -> list[str]:
+    out: list[str] = []
+    for e in effects:
+        head = "add" if e.add else "del"
+        cond = [_body_literal(c, fluents) for c in e.condition]
+        body = ", ".join([occ, *cond])
+        out.append(f"{head}({e.atom},t) :- {body}.")
+    return out
+
+
+def _route_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]:
+    r = a.route
+    assert r is not None
+    src, dst = r.source, r.target
+    term = f"{route_term(a.name)}({dst},{src})"
+    at = next(
+        lit for lit in a.pre
+        if lit.positive and src in lit.atom.names and lit.atom.pred in fluents
+    )
+    out = [f"% {a.name}, compressed into routes from {src} to {dst}  ({a.pos})"]
+    out.append(
+        f"possible({term},t) :- {_atom(at.atom, fluents)}, reach({a.name},{src},{dst},_)."
+    )
+    out.extend(_effect_rules(a.effects, f"occ({term},t)", fluents))
+    out.append(f"#minimize {{ C,t : occ({term},t), reach({a.name},{src},{dst},C) }}.")
+    return out
+
+
+def variables(atom: Atom) -> set[str]:
+    """The variables of ``atom``."""
+    return {n for n in atom.names if is_variable(n)}

@@ -1,0 +1,178 @@
+"""The ASP planner: the domain translated to ASP, solved with clingo's multi-shot API.
+
+The horizon grows one step at a time (``#program step(t)``, ``#external
+query(t)``), so the first plan found is a shortest one. With route
+compression (the default) a chain of ``moveIn`` steps is one solver step
+whose real length is minimised by ``#minimize``; if that finds nothing the
+planner falls back to the plain encoding, which may also open doors.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Sequence
+from functools import lru_cache
+
+import clingo
+
+from homebot.planning.asp import AspProgram, facts_to_asp, route_term, translate_domain
+from homebot.planning.atoms import Atom, parse_atom
+from homebot.planning.lang.ast import Domain
+from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason
+from homebot.planning.planner import Limits, Planner, register_planner
+from homebot.planning.problem import Problem
+from homebot.planning.routes import RouteTable, route_tables
+from homebot.planning.semantics import Model
+
+__all__ = ["ClingoPlanner", "decode_answer", "relevant_problem"]
+
+
+@lru_cache(maxsize=32)
+def _program(domain: Domain, compress: bool) -> AspProgram:
+    return translate_domain(domain, compress_routes=compress)
+
+
+def decode_answer(
+    symbols: Iterable[str], routes: dict[str, RouteTable] | None = None
+) -> tuple[GroundAction, ...]:
+    """Answer set (the shown ``occ(A,T)`` atoms, as text) → the plan's steps.
+
+    Route steps ``moveIn_route(R2,R1)`` are expanded through ``routes``.
+
+    >>> decode_answer(["occ(moveTo(cupboard,kitchen),1)", "occ(findObj(o1,cupboard),2)"])
+    (GroundAction(name='moveTo', args=('cupboard', 'kitchen')), GroundAction(name='findObj', args=('o1', 'cupboard')))
+    """
+    timed: list[tuple[int, Atom]] = []
+    for s in symbols:
+        atom = parse_atom(s)
+        if atom.pred != "occ" or len(atom.args) != 2:
+            continue
+        act, t = atom.args
+        assert isinstance(t, str)
+        timed.append((int(t), act if isinstance(act, Atom) else Atom(act)))
+    timed.sort(key=lambda x: x[0])
+    by_route = {route_term(name): table for name, table in (routes or {}).items()}
+    steps: list[GroundAction] = []
+    for _, act in timed:
+        args = tuple(str(a) for a in act.args)
+        table = by_route.get(act.pred)
+        if table is not None:
+            dst, src = args
+            steps.extend(table.expand(src, dst))
+        else:
+            steps.append(GroundAction(act.pred, args))
+    return tuple(steps)
+
+
+def relevant_problem(domain: Domain, problem: Problem) -> Problem:
+    """Drop objects the goal cannot need: not in the goal, not held, not assumed for the goal.
+
+    In the Kejia domain objects interact only through the gripper, so an
+    object that is neither in the goal nor in the robot's hand can never be
+    part of a shortest plan. Grounding 1000 objects a step is what this saves.
+    """
+    objects = {a.args[0] for a in problem.statics if a.pred == "object" and len(a.args) == 1}
+    if not objects:
+        return problem
+    keep = {n for g in problem.goal | problem.goal_not for n in g.names}
+    grippers = {a.args[0] for a in problem.statics if a.pred == "gripper" and len(a.args) == 1}
+    holders = grippers | {"robot"}
+    for f in problem.init:
+        names = set(f.names)
+        if names & holders and f.pred in ("inHand", "isHeld"):
+            keep |= names & objects
+    drop = objects - keep
+    if not drop:
+        return problem
+
+    def uses(a: Atom) -> bool:
+        return bool(drop & set(a.names))
+
+    return Problem(
+        frozenset(a for a in problem.statics if not uses(a)),
+        frozenset(a for a in problem.init if not uses(a)),
+        problem.goal,
+        problem.goal_not,
+        problem.hypotheses,
+    )
+
+
+@register_planner
+class ClingoPlanner(Planner):
+    """Shortest plans by incremental ASP solving with clingo (the paper's planner)."""
+
+    name = "asp"
+
+    def __init__(self, *, compress_routes: bool = True, prune: bool = True) -> None:
+        self.compress_routes = compress_routes
+        self.prune = prune
+
+    def _plan(
+        self, domain: Domain, problem: Problem, limits: Limits
+    ) -> tuple[GroundAction, ...] | NoPlan:
+        deadline = time.perf_counter() + limits.timeout
+        if self.prune:
+            problem = relevant_problem(domain, problem)
+        has_routes = any(a.route is not None for a in domain.actions)
+        if self.compress_routes and has_routes:
+            model = Model(domain, problem.statics)
+            routes = route_tables(domain, model, problem.init)
+            res = _solve(domain, problem, limits.max_horizon, deadline, routes)
+            if not isinstance(res, NoPlan) or res.reason is NoPlanReason.TIMEOUT:
+                return res
+        return _solve(domain, problem, limits.max_horizon, deadline, None)
+
+
+def _solve(
+    domain: Domain,
+    problem: Problem,
+    max_horizon: int,
+    deadline: float,
+    routes: dict[str, RouteTable] | None,
+) -> tuple[GroundAction, ...] | NoPlan:
+    prog = _program(domain, routes is not None)
+    reach = {name: t.costs() for name, t in (routes or {}).items()}
+    args = ["--warn=none", "--opt-mode=opt" if routes else "--opt-mode=ignore"]
+    ctl = clingo.Control(args)
+    ctl.add("base", [], prog.base + facts_to_asp(problem, reach) + "#show occ/2.\n")
+    ctl.add("step", ["t"], prog.step)
+    ctl.add("check", ["t"], prog.check)
+    ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+    for t in range(0, max_horizon + 1):
+        if t > 0:
+            ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
+            ctl.ground([("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])])
+        ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
+        found = _solve_once(ctl, deadline)
+        if found is None:
+            return NoPlan(NoPlanReason.TIMEOUT,
+                          f"planning timed out at horizon {t}", "asp", 0.0)
+        sat, atoms = found
+        if sat:
+            return decode_answer(atoms, routes)
+    return NoPlan(
+        NoPlanReason.HORIZON,
+        f"no plan of at most {max_horizon} steps"
+        + (" (route steps count once)" if routes else ""),
+        "asp",
+        0.0,
+    )
+
+
+def _solve_once(ctl: clingo.Control, deadline: float) -> tuple[bool, Sequence[str]] | None:
+    """(satisfiable, the best model's shown atoms), or ``None`` on timeout."""
+    best: list[str] = []
+    sat = False
+    with ctl.solve(yield_=True, async_=True) as handle:
+        while True:
+            handle.resume()
+            remaining = deadline - time.perf_counter()
+            if remaining <= 0 or not handle.wait(remaining):
+                handle.cancel()
+                return None
+            m = handle.model()
+            if m is None:
+                break
+            sat = True
+            best = [str(s) for s in m.symbols(shown=True)]
+    return sat, best

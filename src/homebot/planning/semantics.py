@@ -1,0 +1,155 @@
+"""The meaning of a domain in plain Python: applicable(state) and apply(state).
+
+The solver finds plans; this module is what checks them. It validates a
+plan step by step (the first failing step and why), predicts the state
+after every step, and lets the executive test the remaining plan against
+the current beliefs. States are frozensets of ground fluent atoms.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+
+from homebot.planning.atoms import Atom, is_variable
+from homebot.planning.lang.ast import Domain, Literal
+from homebot.planning.lang.check import ASSUME
+
+__all__ = ["Model", "StepCheck", "State"]
+
+State = frozenset[Atom]
+
+
+@dataclass(frozen=True)
+class StepCheck:
+    """Whether one ground action is applicable, and if not, which preconditions fail."""
+
+    action: str
+    failed: tuple[str, ...]
+
+    @property
+    def ok(self) -> bool:
+        """True when every precondition holds."""
+        return not self.failed
+
+
+class Model:
+    """A checked domain together with the static facts of one problem."""
+
+    def __init__(self, domain: Domain, statics: Iterable[Atom]) -> None:
+        self.domain = domain
+        closed: set[Atom] = set()
+        for a in statics:
+            closed.add(a)
+            if len(a.args) == 1 and a.pred in domain.type_names:
+                for sup in domain.supertypes(a.pred):
+                    closed.add(Atom(sup, a.args))
+        for c in domain.constants:
+            for sup in domain.supertypes(c.type):
+                closed.add(Atom(sup, (c.name,)))
+        self.statics = frozenset(closed)
+        self._fluent = {p.name for p in domain.predicates if p.fluent} | {ASSUME}
+
+    # ---- public API -----------------------------------------------------
+    def check(self, action: str, args: tuple[str, ...], state: State) -> StepCheck:
+        """Test the preconditions of ``action(args)`` in ``state``."""
+        decl = self.domain.action(action)
+        label = f"{action}({','.join(args)})"
+        if decl is None:
+            return StepCheck(label, (f"unknown action {action!r}",))
+        if len(args) != len(decl.params):
+            return StepCheck(label, (f"{action} takes {len(decl.params)} arguments",))
+        binding = dict(zip(decl.param_names, args, strict=True))
+        failed: list[str] = []
+        for p in decl.params:
+            if Atom(p.type, (binding[p.name],)) not in self.statics:
+                failed.append(f"{binding[p.name]} is not a {p.type}")
+        if failed:
+            return StepCheck(label, tuple(failed))
+        if not any(True for _ in self.solutions(decl.pre, binding, state)):
+            failed = self._explain(decl.pre, binding, state)
+        return StepCheck(label, tuple(failed))
+
+    def apply(self, action: str, args: tuple[str, ...], state: State) -> State:
+        """The state after ``action(args)`` (preconditions are not checked here)."""
+        decl = self.domain.action(action)
+        if decl is None:
+            raise ValueError(f"unknown action {action!r}")
+        binding = dict(zip(decl.param_names, args, strict=True))
+        pre_b = next(self.solutions(decl.pre, binding, state), binding)
+        adds: set[Atom] = set()
+        dels: set[Atom] = set()
+        for eff in decl.effects:
+            for b in self.solutions(eff.condition, pre_b, state):
+                (adds if eff.add else dels).add(eff.atom.substitute(b))
+        return frozenset((state - dels) | adds)
+
+    def holds(self, atom: Atom, state: State) -> bool:
+        """True when the ground ``atom`` holds (fluent in ``state``, static in the facts)."""
+        return atom in state or atom in self.statics
+
+    # ---- matching ---------------------------------------------------------
+    def _candidates(self, atom: Atom, state: State) -> Iterable[Atom]:
+        return state if atom.pred in self._fluent else self.statics
+
+    def solutions(
+        self, lits: tuple[Literal, ...], binding: dict[str, str], state: State
+    ) -> Iterator[dict[str, str]]:
+        """Every extension of ``binding`` under which all literals hold."""
+        pos = [lit for lit in lits if lit.positive]
+        neg = [lit for lit in lits if not lit.positive]
+
+        def rec(i: int, b: dict[str, str]) -> Iterator[dict[str, str]]:
+            if i == len(pos):
+                if all(not self._ground_holds(lit.atom.substitute(b), state) for lit in neg):
+                    yield b
+                return
+            atom = pos[i].atom.substitute(b)
+            if atom.is_ground():
+                if self._ground_holds(atom, state):
+                    yield from rec(i + 1, b)
+                return
+            for cand in self._candidates(atom, state):
+                nb = _unify(atom, cand, b)
+                if nb is not None:
+                    yield from rec(i + 1, nb)
+
+        yield from rec(0, dict(binding))
+
+    def _ground_holds(self, atom: Atom, state: State) -> bool:
+        if atom.pred in self._fluent:
+            return atom in state
+        return atom in self.statics
+
+    def _explain(self, lits: tuple[Literal, ...], binding: dict[str, str], state: State) -> list[str]:
+        out: list[str] = []
+        for lit in lits:
+            if not any(True for _ in self.solutions((lit,), binding, state)):
+                out.append(str(Literal(lit.atom.substitute(binding), lit.positive, lit.pos)))
+        return out or ["the preconditions cannot hold together"]
+
+
+def _unify(pattern: Atom, ground: Atom, b: dict[str, str]) -> dict[str, str] | None:
+    if pattern.pred != ground.pred or len(pattern.args) != len(ground.args):
+        return None
+    out = b
+    for p, g in zip(pattern.args, ground.args, strict=True):
+        if isinstance(p, Atom):
+            if not isinstance(g, Atom):
+                return None
+            sub = _unify(p, g, out)
+            if sub is None:
+                return None
+            out = sub
+        elif isinstance(g, Atom):
+            return None
+        elif is_variable(p):
+            if p in out:
+                if out[p] != g:
+                    return None
+            else:
+                out = {**out, p: g}
+        elif p != g:
+            return None
+    return out
+
