@@ -1,0 +1,22 @@
+"""Shared fixtures: the bundled world and domain, loaded once per session."""
+
+from __future__ import annotations
+
+import pytest
+
+from homebot.planning.domain import load_domain
+from homebot.planning.lang.ast import Domain
+from homebot.world.io import load_world
+from homebot.world.model import World
+
+
+@pytest.fixture(scope="session")
+def kejia_home() -> World:
+    """The bundled default world."""
+    return load_world("kejia_home")
+
+
+@pytest.fixture(scope="session")
+def kejia_domain() -> Domain:
+    """The bundled Kejia domain, parsed and checked."""
+    return load_domain("kejia")
