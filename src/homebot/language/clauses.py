@@ -1,0 +1,442 @@
+"""Syntax: tokens → clauses, each a command verb with its grounded mentions.
+
+This is the first half of semantic analysis (the paper's step 2). It reads
+the dependency parse where it is reliable and falls back on word order and
+the lexicon where the small model is not:
+
+* **mentions** come from the lexicon's phrase matcher (longest match over
+  words and lemmas), plus pronouns (``it``, ``them``, ``him``) and the
+  speaker (``me``);
+* **counts** come from ``nummod`` children, else from a number word in front
+  of the phrase;
+* **verbs** are lexicon verbs that the tagger calls a verb *or* that stand
+  where a clause may begin (start, after ``and``/``then``/a comma), so a
+  mis-tagged imperative ("Bring" as a proper noun) still counts;
+* **prepositions** come from the ``pobj`` → ``prep`` arc, else from the word
+  in front of the phrase; a ``prep`` arc that lands inside a person's
+  mention ("to alex *in the bedroom*") marks a modifier of that person.
+
+Unknown content words in an argument slot raise
+:class:`~homebot.errors.UnknownNameError` with a "did you mean".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from enum import StrEnum
+
+from homebot.errors import InputError, UnknownNameError
+from homebot.language.lexicon import Entry, EntryKind, Lexicon
+from homebot.language.nlp import Token
+from homebot.language.vocab import (
+    BOUNDARY,
+    CLAUSE_LEAD,
+    GOAL_PREPS,
+    IGNORABLE,
+    NUMBER_WORDS,
+    OBJECT_PRONOUNS,
+    PARTICLE_VERBS,
+    PERSON_PRONOUNS,
+    PLACE_PREPS,
+    PREPOSITIONS,
+    SOURCE_PREPS,
+    SPEAKER_WORDS,
+    VERBS,
+    VerbClass,
+)
+
+__all__ = ["MentionKind", "Mention", "Clause", "Where", "UnknownWordError", "split_clauses"]
+
+_NP_FILLER_POS = frozenset({"DET", "NUM", "ADJ", "PRON"})
+_CONTENT_POS = frozenset({"NOUN", "PROPN", "X"})
+
+
+class MentionKind(StrEnum):
+    """What a mention refers to."""
+
+    ENTITY = "entity"  # a name from the lexicon
+    THING_PRONOUN = "it"  # the last object
+    PERSON_PRONOUN = "him"  # the last person
+    SPEAKER = "me"  # the speaker
+
+
+@dataclass(frozen=True)
+class Mention:
+    """A phrase that names a role filler.
+
+    Attributes:
+        start: first token.
+        end: one past the last token.
+        kind: entity, pronoun or speaker.
+        entry: the lexicon entry (entities only).
+        number: an explicit count ("two cokes"), or ``None``.
+        plural: whether the phrase is plural ("cokes", "them").
+        prep: the preposition that governs it (``from``, ``to``, ...), or ``None``.
+        modifies: index (in the clause's mentions) of the mention this
+            prepositional phrase modifies, or ``None`` when it hangs off the verb.
+        text: the words, as written.
+        col: character offset in the command.
+    """
+
+    start: int
+    end: int
+    kind: MentionKind
+    entry: Entry | None
+    number: int | None
+    plural: bool
+    prep: str | None
+    modifies: int | None
+    text: str
+    col: int
+
+    @property
+    def entity_kind(self) -> EntryKind | None:
+        """The lexicon kind, with the speaker and person pronouns counting as persons."""
+        if self.entry is not None:
+            return self.entry.kind
+        if self.kind in (MentionKind.SPEAKER, MentionKind.PERSON_PRONOUN):
+            return EntryKind.PERSON
+        return None
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One command verb and the mentions in its stretch of the sentence.
+
+    Attributes:
+        verb: the verb token.
+        verb_class: what kind of command it is.
+        lemma: the verb's lemma (``bring``).
+        mentions: the mentions between this verb and the next, in order.
+    """
+
+    verb: Token
+    verb_class: VerbClass
+    lemma: str
+    mentions: tuple[Mention, ...] = field(default=())
+
+
+@dataclass(frozen=True)
+class Where:
+    """Formats the place of a problem in the command for error messages."""
+
+    text: str
+
+    def at(self, col: int) -> str:
+        """``command "..." at column N`` (1-based)."""
+        return f"command {self.text!r} at column {col + 1}"
+
+
+def split_clauses(tokens: Sequence[Token], lexicon: Lexicon, where: Where) -> list[Clause]:
+    """Split a parsed command into clauses with grounded mentions.
+
+    Raises:
+        InputError: no command verb, or an ambiguous name.
+        UnknownNameError: an unknown word in an argument slot.
+    """
+    mentions = _find_mentions(tokens, lexicon)
+    covered = {i for m in mentions for i in range(m.start, m.end)}
+    verbs = _find_verbs(tokens, covered)
+    if not verbs:
+        raise _no_verb(tokens, where)
+    particles = _particles(tokens, verbs)
+    _check_unknown(tokens, covered | set(verbs) | particles, verbs, mentions, lexicon, where)
+    clauses: list[Clause] = []
+    for k, vi in enumerate(verbs):
+        end = verbs[k + 1] if k + 1 < len(verbs) else len(tokens)
+        inside = [m for m in mentions if vi < m.start < end]
+        inside = _attach(tokens, inside, vi)
+        verb = tokens[vi]
+        lemma = _verb_lemma(verb)
+        clauses.append(Clause(verb, VERBS[lemma], lemma, tuple(inside)))
+    return clauses
+
+
+# ---- mentions ---------------------------------------------------------------
+def _find_mentions(tokens: Sequence[Token], lexicon: Lexicon) -> list[Mention]:
+    words = [t.text for t in tokens]
+    lemmas = [t.lemma for t in tokens]
+    found: dict[int, Mention] = {}
+    for m in lexicon.match(words, lemmas):
+        if _is_verb_use(tokens, m.start, m.end):
+            continue
+        found[m.start] = _mention(tokens, m.start, m.end, MentionKind.ENTITY, m.entry)
+    for t in tokens:
+        if t.i in found or any(f.start <= t.i < f.end for f in found.values()):
+            continue
+        if t.lower in SPEAKER_WORDS:
+            found[t.i] = _mention(tokens, t.i, t.i + 1, MentionKind.SPEAKER, None)
+        elif t.lower in PERSON_PRONOUNS:
+            found[t.i] = _mention(tokens, t.i, t.i + 1, MentionKind.PERSON_PRONOUN, None)
+        elif t.lower in OBJECT_PRONOUNS and t.dep != "det" and not _starts_np(tokens, t.i + 1):
+            found[t.i] = _mention(tokens, t.i, t.i + 1, MentionKind.THING_PRONOUN, None)
+    return [found[k] for k in sorted(found)]
+
+
+def _is_verb_use(tokens: Sequence[Token], start: int, end: int) -> bool:
+    """A one-word name that is a command verb where a clause begins ("place ...")."""
+    return (
+        end - start == 1 and _verb_lemma(tokens[start]) in VERBS and _at_clause_start(tokens, start)
+    )
+
+
+def _starts_np(tokens: Sequence[Token], i: int) -> bool:
+    return i < len(tokens) and tokens[i].pos in ("NOUN", "PROPN", "NUM", "ADJ")
+
+
+def _mention(
+    tokens: Sequence[Token], start: int, end: int, kind: MentionKind, entry: Entry | None
+) -> Mention:
+    number = _count(tokens, start, end)
+    plural = bool(entry and entry.plural) or tokens[start].lower == "them"
+    if number is None and plural and _determiner(tokens, start) == "some":
+        number = 2
+    text = " ".join(t.text for t in tokens[start:end])
+    return Mention(start, end, kind, entry, number, plural, None, None, text, tokens[start].idx)
+
+
+def _count(tokens: Sequence[Token], start: int, end: int) -> int | None:
+    """The count of a noun phrase: a ``nummod`` child, else a number word before it."""
+    for t in tokens:
+        if t.dep == "nummod" and start <= t.head < end and t.i < start:
+            n = _number(t)
+            if n is not None:
+                return n
+    i = start - 1
+    while i >= 0 and (tokens[i].pos in _NP_FILLER_POS or tokens[i].lower in NUMBER_WORDS):
+        if tokens[i].lower in ("of",):
+            break
+        n = _number(tokens[i])
+        if n is not None:
+            return n
+        i -= 1
+    if i >= 1 and tokens[i].lower == "of" and tokens[i - 1].lower in ("couple", "pair"):
+        return 2
+    return None
+
+
+def _number(t: Token) -> int | None:
+    if t.text.isdigit():
+        return int(t.text)
+    return NUMBER_WORDS.get(t.lower)
+
+
+def _determiner(tokens: Sequence[Token], start: int) -> str | None:
+    i = start - 1
+    while i >= 0 and tokens[i].pos in ("ADJ", "NUM"):
+        i -= 1
+    return tokens[i].lower if i >= 0 and tokens[i].pos == "DET" else None
+
+
+# ---- verbs ------------------------------------------------------------------
+def _verb_lemma(t: Token) -> str:
+    """The lexicon lemma of a token: its lemma, or its text when the tagger missed."""
+    if t.lemma in VERBS:
+        return t.lemma
+    return t.lower
+
+
+def _at_clause_start(tokens: Sequence[Token], i: int) -> bool:
+    j = i - 1
+    while j >= 0 and tokens[j].lower in CLAUSE_LEAD:
+        j -= 1
+    return j < 0 or tokens[j].lower in BOUNDARY
+
+
+def _find_verbs(tokens: Sequence[Token], covered: set[int]) -> list[int]:
+    out: list[int] = []
+    for t in tokens:
+        if t.i in covered or _verb_lemma(t) not in VERBS:
+            continue
+        tagged = t.pos in ("VERB", "AUX") and t.dep in (
+            "ROOT", "conj", "dep", "xcomp", "ccomp", "advcl", "parataxis"
+        )  # fmt: skip
+        if tagged or _at_clause_start(tokens, t.i):
+            if t.lower == "look" and not _followed_by(tokens, t.i, "for"):
+                continue  # "look at ..." is no command
+            out.append(t.i)
+    return out
+
+
+def _followed_by(tokens: Sequence[Token], i: int, word: str) -> bool:
+    return any(t.lower == word for t in tokens[i + 1 : i + 4])
+
+
+def _particles(tokens: Sequence[Token], verbs: Sequence[int]) -> set[int]:
+    """Verb particles ("pick *up*") that are neither prepositions nor unknown words."""
+    out: set[int] = set()
+    for vi in verbs:
+        for t in tokens[vi + 1 : vi + 4]:
+            if t.lower in PARTICLE_VERBS and (t.dep == "prt" or t.head == vi):
+                out.add(t.i)
+    return out
+
+
+def _no_verb(tokens: Sequence[Token], where: Where) -> InputError:
+    known = sorted(VERBS)
+    if not tokens:
+        return InputError(where.at(0), "empty command", "say e.g. 'bring me a coke'")
+    first = next((t for t in tokens if t.lower not in IGNORABLE), tokens[0])
+    hint = UnknownNameError("", "verb", first.lower, known).hint
+    return InputError(
+        where.at(first.idx),
+        "no command verb I know (" + ", ".join(known[:12]) + ", ...)",
+        hint or "start with a verb such as 'bring', 'put', 'find' or 'go'",
+    )
+
+
+# ---- prepositions and attachment -------------------------------------------
+def _attach(tokens: Sequence[Token], mentions: list[Mention], verb: int) -> list[Mention]:
+    """Set each mention's governing preposition and the mention it modifies."""
+    out: list[Mention] = []
+    for m in mentions:
+        p = _governing_prep(tokens, m, verb)
+        if p is None:
+            out.append(m)
+            continue
+        word = tokens[p].lower
+        if word == "of" and p > 0 and tokens[p - 1].lower == "out":
+            word = "from"
+        modifies = None
+        head = tokens[p].head
+        for k, other in enumerate(out):
+            if other.start <= head < other.end or (
+                other.end == p and word in PLACE_PREPS and _modifiable(other, m)
+            ):
+                modifies = k
+        out.append(replace(m, prep=word, modifies=modifies))
+    return out
+
+
+def _modifiable(head: Mention, m: Mention) -> bool:
+    """Whether "HEAD in M" reads as M modifying HEAD when the parse says nothing."""
+    if head.entity_kind is EntryKind.PERSON:
+        return True  # "alex in the bedroom"
+    return (
+        head.entry is not None
+        and head.entry.ambiguous
+        and m.entry is not None
+        and m.entry.kind is EntryKind.ROOM
+    )  # "the table in the kitchen"
+
+
+def _governing_prep(tokens: Sequence[Token], m: Mention, verb: int) -> int | None:
+    root = next((t for t in tokens[m.start : m.end] if not m.start <= t.head < m.end), None)
+    if root is not None and root.dep == "pobj":
+        h = tokens[root.head]
+        if h.lower in PREPOSITIONS and verb < h.i < m.start:
+            return h.i
+    i = m.start - 1
+    while i > verb and (tokens[i].pos in ("DET", "NUM", "ADJ") or tokens[i].lower in IGNORABLE):
+        if tokens[i].lower in PREPOSITIONS and tokens[i].lower != "of":
+            break
+        i -= 1
+    if i > verb and tokens[i].lower in PREPOSITIONS:
+        if tokens[i].lower == "of" and i > 0 and tokens[i - 1].lower in ("couple", "pair"):
+            return None
+        return i
+    return None
+
+
+# ---- unknown words ----------------------------------------------------------
+def _check_unknown(
+    tokens: Sequence[Token],
+    known: set[int],
+    verbs: Sequence[int],
+    mentions: Sequence[Mention],
+    lexicon: Lexicon,
+    where: Where,
+) -> None:
+    starts = {m.start: m for m in mentions}
+    for t in tokens:
+        if t.i in known or not _wordlike(t) or t.lower in _FUNCTION_WORDS:
+            continue
+        if t.i < verbs[0] and not _at_clause_start(tokens, t.i):
+            continue  # words before the first verb ("hey there, ...")
+        if t.pos in ("VERB", "AUX") and _at_clause_start(tokens, t.i) and t.i not in verbs:
+            raise UnknownNameError(where.at(t.idx), "command verb", t.lower, VERBS)
+        if not _in_slot(tokens, t, known, starts):
+            continue
+        prep = _prep_before(tokens, t.i, known)
+        kinds, what = _slot_kinds(prep, tokens, verbs, t.i)
+        context = [
+            f"{tokens[j].lower}_{tokens[j + 1].lower}"
+            for j in (t.i - 1, t.i)
+            if 0 <= j and j + 1 < len(tokens)
+        ]
+        hint = lexicon.suggest(t.lemma, kinds, context) or lexicon.suggest(t.lower, kinds)
+        raise UnknownWordError(where.at(t.idx), what, t.lower, hint)
+
+
+class UnknownWordError(UnknownNameError):
+    """An unknown word in an argument slot, with a hint from the world's vocabulary."""
+
+    def __init__(self, where: str, kind: str, name: str, hint: str) -> None:
+        InputError.__init__(self, where, f"unknown {kind} {name!r}", hint)
+        self.name = name
+        self.kind = kind
+
+
+_FUNCTION_WORDS = (
+    IGNORABLE | PREPOSITIONS | BOUNDARY | CLAUSE_LEAD | frozenset(NUMBER_WORDS) | PARTICLE_VERBS
+)
+
+
+def _wordlike(t: Token) -> bool:
+    return any(c.isalpha() for c in t.text) and t.pos not in ("PUNCT", "SYM")
+
+
+def _in_slot(
+    tokens: Sequence[Token], t: Token, known: set[int], starts: Mapping[int, Mention]
+) -> bool:
+    """Whether an uncovered word stands where a name should be."""
+    nxt = tokens[t.i + 1] if t.i + 1 < len(tokens) else None
+    head = starts.get(t.i + 1)
+    if head is not None and head.entry is not None and head.entry.ambiguous:
+        return True  # "the dinning table": a misspelt part of a name
+    if nxt is not None and (head is not None or nxt.pos in _CONTENT_POS) and t.dep in (
+        "compound", "amod", "nmod", "poss"
+    ):  # fmt: skip
+        return False  # a modifier of a known (or other) noun: "the plastic cup"
+    if t.pos in _CONTENT_POS or t.dep in ("dobj", "pobj", "dative", "attr", "oprd", "appos"):
+        return True
+    prev = tokens[t.i - 1] if t.i > 0 else None
+    if prev is None or prev.i in known:
+        return False
+    ends_np = nxt is None or nxt.lower in BOUNDARY or nxt.lower in PREPOSITIONS
+    return ends_np and (prev.pos in ("DET", "NUM") or prev.lower in PREPOSITIONS)
+
+
+def _prep_before(tokens: Sequence[Token], i: int, known: set[int]) -> str | None:
+    """The preposition in front of word ``i``'s noun phrase ("from the kitchen *tabel*")."""
+    j = i - 1
+    while j >= 0 and (tokens[j].pos in ("DET", "NUM", "ADJ", "NOUN") or j in known):
+        if tokens[j].lower in PREPOSITIONS or _verb_lemma(tokens[j]) in VERBS:
+            break
+        j -= 1
+    return tokens[j].lower if j >= 0 and tokens[j].lower in PREPOSITIONS else None
+
+
+def _slot_kinds(
+    prep: str | None, tokens: Sequence[Token], verbs: Sequence[int], i: int
+) -> tuple[tuple[EntryKind, ...], str]:
+    place = (EntryKind.ROOM, EntryKind.LOCATION)
+    thing = (EntryKind.CATEGORY, EntryKind.INSTANCE)
+    person = (EntryKind.PERSON,)
+    vclass = VERBS[_verb_lemma(tokens[max(v for v in verbs if v < i)])] if verbs[0] < i else None
+    if prep in SOURCE_PREPS or prep in PLACE_PREPS:
+        return place, "place"
+    if prep in GOAL_PREPS:
+        if vclass is VerbClass.PUT:
+            return place, "place"
+        return (*person, *place), "person or place"
+    if prep == "for":
+        if vclass is VerbClass.FIND:
+            return (*thing, *person), "object or person"
+        return person, "person"
+    if vclass is VerbClass.GO:
+        return (*place, *person), "place"
+    if vclass is VerbClass.FIND:
+        return (*thing, *person, *place), "object or person"
+    return thing, "object"

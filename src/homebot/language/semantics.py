@@ -1,0 +1,353 @@
+"""Semantics: clauses → action frames (the second half of the paper's step 2).
+
+Each clause's mentions are sorted into roles by their preposition and the
+verb class (:func:`_roles`), then turned into frames with a little discourse
+state: the last object (for ``it``/``them``, which also lends its source and
+count), the last person (for ``him``/``her``), the last room (to tell three
+tables apart) and a *pending take* — "take the cup from the kitchen table"
+waits for the next clause to say where it goes ("and give it to alex"), so
+the two clauses make one ``get`` frame.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from homebot.errors import InputError
+from homebot.language.clauses import Clause, Mention, MentionKind, Where
+from homebot.language.frames import Frame, FrameAction
+from homebot.language.lexicon import EntryKind, Lexicon
+from homebot.language.vocab import GOAL_PREPS, PLACE_PREPS, SOURCE_PREPS, VerbClass
+
+__all__ = ["build_frames"]
+
+
+@dataclass(frozen=True)
+class _Thing:
+    """A resolved object: name, count, where it is said to be."""
+
+    name: str
+    number: int
+    source: str | None
+    is_person: bool = False
+
+
+@dataclass
+class _Roles:
+    """The mentions of one clause, by role (before resolution)."""
+
+    objects: list[Mention] = field(default_factory=list)
+    recipients: list[Mention] = field(default_factory=list)
+    sources: list[Mention] = field(default_factory=list)
+    goals: list[Mention] = field(default_factory=list)
+    person_places: dict[int, Mention] = field(default_factory=dict)
+
+
+@dataclass
+class _State:
+    """Discourse state carried from clause to clause."""
+
+    speaker: str | None
+    last_thing: _Thing | None = None
+    last_person: str | None = None
+    last_room: str | None = None
+    pending: list[_Thing] = field(default_factory=list)
+    frames: list[Frame] = field(default_factory=list)
+
+
+def build_frames(
+    clauses: Sequence[Clause], lexicon: Lexicon, speaker: str | None, where: Where
+) -> list[Frame]:
+    """Turn clauses into frames, resolving pronouns, the speaker and ambiguous names.
+
+    Raises:
+        InputError: a role that cannot be filled (put without a place, go
+            without a goal, ``it`` with nothing before it, an ambiguous name).
+    """
+    st = _State(speaker)
+    for clause in clauses:
+        _Clause(clause, lexicon, st, where).run()
+    _flush(st)
+    return st.frames
+
+
+def _flush(st: _State) -> None:
+    """A take that no clause delivered: the robot holds the object (goal ``None``)."""
+    for t in st.pending:
+        st.frames.append(Frame(FrameAction.GET, t.name, t.source, None, t.number))
+    st.pending.clear()
+
+
+class _Clause:
+    """Frames of one clause; a short-lived helper around the shared state."""
+
+    def __init__(self, clause: Clause, lexicon: Lexicon, st: _State, where: Where) -> None:
+        self.c = clause
+        self.lex = lexicon
+        self.st = st
+        self.where = where
+        self.roles = _roles(clause)
+        rooms = [
+            m for m in clause.mentions if m.entry is not None and m.entry.kind is EntryKind.ROOM
+        ]
+        self.rooms = [m.entry.name for m in rooms if m.entry is not None]
+
+    def error(self, problem: str, hint: str = "", col: int | None = None) -> InputError:
+        return InputError(self.where.at(self.c.verb.idx if col is None else col), problem, hint)
+
+    # ---- dispatch ---------------------------------------------------------
+    def run(self) -> None:
+        vc = self.c.verb_class
+        if vc in (VerbClass.FIND, VerbClass.GO):
+            _flush(self.st)
+            self.find() if vc is VerbClass.FIND else self.go()
+            return
+        things = self.things()
+        goal = self.goal()
+        if vc is VerbClass.TAKE and goal is None:
+            _flush(self.st)
+            self.st.pending.extend(things)
+            return
+        self.st.pending.clear()
+        if goal is None and vc is VerbClass.PUT:
+            raise self.error(
+                f"{self.c.lemma!r} needs a place to put things",
+                f"say e.g. '{self.c.lemma} it on the {self._example_location()}'",
+            )
+        if goal is None:
+            goal = (self.speaker(self.c.verb.idx), EntryKind.PERSON)
+        name, kind = goal
+        action = FrameAction.GET if kind is EntryKind.PERSON else FrameAction.PUT
+        for t in things:
+            self.st.frames.append(Frame(action, t.name, t.source, name, t.number))
+        if kind is EntryKind.ROOM:
+            self.st.last_room = name
+
+    def find(self) -> None:
+        source = self.source()
+        if not self.roles.objects:
+            raise self.error(f"{self.c.lemma!r} needs an object or a person to look for")
+        for m in self.roles.objects:
+            if m.entity_kind is not None and m.entity_kind.is_place:
+                raise self.error(
+                    f"cannot {self.c.lemma} a place ({m.text!r})", "say 'go to ...'", m.col
+                )
+            t = self.resolve_object(m, source)
+            self.st.frames.append(
+                Frame(
+                    FrameAction.FIND,
+                    t.name,
+                    source or t.source,
+                    None,
+                    t.number,
+                    "robot",
+                    t.is_person,
+                )
+            )
+            if not t.is_person:
+                self.st.last_thing = _Thing(t.name, t.number, source or t.source)
+
+    def go(self) -> None:
+        person: str | None = None
+        for m in self.roles.objects + self.roles.goals:
+            if m.entity_kind is EntryKind.PERSON:
+                person = self.person(m)
+                break
+            if (
+                m.entity_kind is not None
+                and m.entity_kind.is_thing
+                or m.kind is MentionKind.THING_PRONOUN
+            ):
+                raise self.error(
+                    f"cannot {self.c.lemma} to an object ({m.text!r})",
+                    "say 'find ...' or 'bring ...'",
+                    m.col,
+                )
+        places = [m for m in self.roles.goals + self.roles.objects if _is_place(m)]
+        places += list(self.roles.person_places.values())
+        goal = self.most_specific(places) if places else None
+        if person is None and goal is None:
+            raise self.error(f"{self.c.lemma!r} needs a room, a location or a person to go to")
+        if person is not None:
+            self.st.frames.append(Frame(FrameAction.GO, person, None, goal, 1, "robot", True))
+        else:
+            self.st.frames.append(Frame(FrameAction.GO, None, None, goal))
+        if goal in self.lex.by_kind[EntryKind.ROOM]:
+            self.st.last_room = goal
+
+    # ---- roles ------------------------------------------------------------
+    def things(self) -> list[_Thing]:
+        """The objects of a carry/take/put clause (a pending take when none are named)."""
+        source = self.source()
+        objs = [m for m in self.roles.objects if m.entity_kind is not EntryKind.PERSON]
+        for m in objs:
+            if m.entity_kind is not None and m.entity_kind.is_place:
+                raise self.error(
+                    f"{self.c.lemma!r} needs an object, not a place ({m.text!r})", col=m.col
+                )
+        if not objs or all(m.kind is MentionKind.THING_PRONOUN for m in objs):
+            if self.st.pending:
+                return [_Thing(t.name, t.number, source or t.source) for t in self.st.pending]
+        if not objs:
+            raise self.error(f"{self.c.lemma!r} needs an object", "say e.g. 'bring me a coke'")
+        out = [self.resolve_object(m, source) for m in objs]
+        for t in out:
+            self.st.last_thing = t
+        return out
+
+    def resolve_object(self, m: Mention, source: str | None) -> _Thing:
+        """A thing mention (or a person for find) → name, count, source."""
+        if m.kind is MentionKind.THING_PRONOUN:
+            ante = self.st.last_thing
+            if ante is None:
+                raise self.error(f"{m.text!r} refers to nothing said before", col=m.col)
+            return _Thing(ante.name, ante.number, source or ante.source)
+        if m.entity_kind is EntryKind.PERSON:
+            return _Thing(self.person(m), 1, source, is_person=True)
+        assert m.entry is not None
+        name = m.entry.name
+        number = m.number if m.number is not None else (2 if m.plural else 1)
+        if m.entry.kind is EntryKind.INSTANCE and number != 1:
+            raise self.error(
+                f"{name!r} is one object, it cannot be counted ({number})",
+                f"say '{number} {self._category_hint(name)}s'",
+                m.col,
+            )
+        if number < 1:
+            raise self.error(f"cannot fetch {number} of {name!r}", col=m.col)
+        return _Thing(name, number, source)
+
+    def source(self) -> str | None:
+        places = [m for m in self.roles.sources if _is_place(m)]
+        for m in self.roles.sources:
+            if not _is_place(m):
+                raise self.error(
+                    f"{m.text!r} is not a room or a location", "say where the object is", m.col
+                )
+        return self.most_specific(places) if places else None
+
+    def goal(self) -> tuple[str, EntryKind] | None:
+        """The person or place a carry/take/put clause delivers to."""
+        cands = self.roles.goals + self.roles.recipients
+        for m in cands:
+            if m.entity_kind is EntryKind.PERSON:
+                return self.person(m), EntryKind.PERSON
+        places = [m for m in cands if _is_place(m)]
+        for m in cands:
+            if not _is_place(m):
+                raise self.error(f"cannot deliver to {m.text!r}", "name a person or a place", m.col)
+        if not places:
+            return None
+        name = self.most_specific(places)
+        kind = EntryKind.ROOM if name in self.lex.by_kind[EntryKind.ROOM] else EntryKind.LOCATION
+        return name, kind
+
+    def person(self, m: Mention) -> str:
+        if m.kind is MentionKind.SPEAKER:
+            name = self.speaker(m.col)
+        elif m.kind is MentionKind.PERSON_PRONOUN:
+            if self.st.last_person is None:
+                raise self.error(f"{m.text!r} refers to no person said before", col=m.col)
+            name = self.st.last_person
+        else:
+            assert m.entry is not None
+            name = m.entry.name
+        if m.kind is not MentionKind.SPEAKER:
+            self.st.last_person = name
+        return name
+
+    def speaker(self, col: int) -> str:
+        if not self.st.speaker:
+            raise self.error("'me' but the world names no speaker", "pass speaker='NAME'", col)
+        return self.st.speaker
+
+    def most_specific(self, places: Sequence[Mention]) -> str:
+        """A location beats a room; an ambiguous head word is told apart by a room."""
+        locs = [m for m in places if m.entry is not None and m.entry.kind is EntryKind.LOCATION]
+        if locs:
+            return self.ground_location(locs[-1])
+        assert places[-1].entry is not None
+        return places[-1].entry.name
+
+    def ground_location(self, m: Mention) -> str:
+        assert m.entry is not None
+        if not m.entry.ambiguous:
+            return m.entry.name
+        rooms = self.rooms or ([self.st.last_room] if self.st.last_room else [])
+        for room in rooms:
+            hits = [n for n in m.entry.names if self.lex.location_rooms.get(n) == room]
+            if len(hits) == 1:
+                return hits[0]
+        raise self.error(
+            f"{m.text!r} is ambiguous: it may be " + ", ".join(m.entry.names),
+            f"say e.g. '{m.entry.names[0].replace('_', ' ')}'",
+            m.col,
+        )
+
+    def _example_location(self) -> str:
+        locs = self.lex.by_kind[EntryKind.LOCATION]
+        return locs[0].replace("_", " ") if locs else "table"
+
+    def _category_hint(self, instance: str) -> str:
+        return instance.rstrip("0123456789") or instance
+
+
+def _is_place(m: Mention) -> bool:
+    return m.entity_kind is not None and m.entity_kind.is_place
+
+
+def _roles(clause: Clause) -> _Roles:
+    """Sort a clause's mentions into roles by preposition and verb class."""
+    vc = clause.verb_class
+    r = _Roles()
+    ms = clause.mentions
+    put_places: list[Mention] = []
+    for m in ms:
+        kind = m.entity_kind
+        if m.modifies is not None:
+            head = ms[m.modifies]
+            if head.entity_kind is EntryKind.PERSON and kind is not None and kind.is_place:
+                if vc is VerbClass.FIND:
+                    r.sources.append(m)  # "find alex in the bedroom": where to look
+                else:
+                    r.person_places[m.modifies] = m  # "give it to alex in the bedroom"
+                continue
+            if (
+                head.entity_kind is not None
+                and head.entity_kind.is_place
+                and kind is EntryKind.ROOM
+            ):
+                continue  # "the table in the kitchen": only tells tables apart
+        p = m.prep
+        is_person = kind is EntryKind.PERSON
+        if p is None or p == "for":
+            if kind is not None and kind.is_place:
+                if vc is VerbClass.FIND:
+                    r.sources.append(m)
+                elif vc in (VerbClass.GO, VerbClass.PUT):
+                    r.goals.append(m)
+                else:
+                    r.objects.append(m)
+            elif is_person and vc not in (VerbClass.FIND, VerbClass.GO):
+                r.recipients.append(m)
+            else:
+                r.objects.append(m)
+        elif p in SOURCE_PREPS:
+            r.sources.append(m)
+        elif p in GOAL_PREPS:
+            r.goals.append(m)
+        elif p in PLACE_PREPS:
+            if vc is VerbClass.PUT:
+                put_places.append(m)
+            elif vc is VerbClass.GO:
+                r.goals.append(m)
+            else:
+                r.sources.append(m)
+    if put_places:
+        if r.goals:
+            r.sources.extend(put_places)
+        else:
+            r.goals.append(put_places[-1])
+            r.sources.extend(put_places[:-1])
+    return r

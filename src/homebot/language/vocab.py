@@ -1,0 +1,190 @@
+"""The closed-class vocabulary of commands: verbs, prepositions, numbers, fillers.
+
+The world's own names (rooms, furniture, objects, people) live in
+:class:`homebot.language.lexicon.Lexicon`; this module holds the words that
+are the same in every home.
+"""
+
+from __future__ import annotations
+
+import re
+from enum import StrEnum
+
+__all__ = [
+    "VerbClass",
+    "VERBS",
+    "PARTICLE_VERBS",
+    "SOURCE_PREPS",
+    "PLACE_PREPS",
+    "GOAL_PREPS",
+    "PREPOSITIONS",
+    "NUMBER_WORDS",
+    "ONE_WORDS",
+    "IGNORABLE",
+    "BOUNDARY",
+    "CLAUSE_LEAD",
+    "OBJECT_PRONOUNS",
+    "PERSON_PRONOUNS",
+    "SPEAKER_WORDS",
+    "strip_wrapper",
+]
+
+
+class VerbClass(StrEnum):
+    """What a command verb asks for, before its roles decide the frame action.
+
+    ``carry`` verbs (bring, give, ...) become ``get`` for a person goal and
+    ``put`` for a place goal; ``take`` verbs (take, grasp, pick up) acquire an
+    object that a following clause may deliver ("... and give it to alex").
+    """
+
+    CARRY = "carry"
+    TAKE = "take"
+    PUT = "put"
+    FIND = "find"
+    GO = "go"
+
+
+VERBS: dict[str, VerbClass] = {
+    # carry: deliver to a person (or a place)
+    "bring": VerbClass.CARRY,
+    "fetch": VerbClass.CARRY,
+    "get": VerbClass.CARRY,
+    "give": VerbClass.CARRY,
+    "deliver": VerbClass.CARRY,
+    "hand": VerbClass.CARRY,
+    "carry": VerbClass.CARRY,
+    "serve": VerbClass.CARRY,
+    "retrieve": VerbClass.CARRY,
+    # take: acquire
+    "take": VerbClass.TAKE,
+    "grasp": VerbClass.TAKE,
+    "grab": VerbClass.TAKE,
+    "pick": VerbClass.TAKE,
+    "collect": VerbClass.TAKE,
+    "lift": VerbClass.TAKE,
+    # put: place on a location
+    "put": VerbClass.PUT,
+    "place": VerbClass.PUT,
+    "set": VerbClass.PUT,
+    "leave": VerbClass.PUT,
+    "store": VerbClass.PUT,
+    "drop": VerbClass.PUT,
+    # find
+    "find": VerbClass.FIND,
+    "locate": VerbClass.FIND,
+    "look": VerbClass.FIND,
+    "search": VerbClass.FIND,
+    "seek": VerbClass.FIND,
+    # go
+    "go": VerbClass.GO,
+    "navigate": VerbClass.GO,
+    "move": VerbClass.GO,
+    "come": VerbClass.GO,
+    "walk": VerbClass.GO,
+    "head": VerbClass.GO,
+    "drive": VerbClass.GO,
+    "enter": VerbClass.GO,
+    "proceed": VerbClass.GO,
+    "return": VerbClass.GO,
+}
+"""Command verbs by lemma."""
+
+PARTICLE_VERBS: frozenset[str] = frozenset({"up", "down"})
+"""Particles that may follow a verb ("pick up", "put down") and carry no role."""
+
+SOURCE_PREPS: frozenset[str] = frozenset({"from", "off", "out"})
+"""Prepositions that name where an object comes from."""
+
+PLACE_PREPS: frozenset[str] = frozenset({"in", "on", "at", "inside", "near", "by", "of"})
+"""Prepositions of position: a source for get/find, a goal for put."""
+
+GOAL_PREPS: frozenset[str] = frozenset({"to", "into", "onto", "toward", "towards"})
+"""Prepositions that name where an object or the robot ends up."""
+
+PREPOSITIONS: frozenset[str] = SOURCE_PREPS | PLACE_PREPS | GOAL_PREPS | {"for"}
+"""Every preposition that can open a role."""
+
+NUMBER_WORDS: dict[str, int] = {
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+    "five": 5,
+    "six": 6,
+    "seven": 7,
+    "eight": 8,
+    "nine": 9,
+    "ten": 10,
+    "couple": 2,
+    "pair": 2,
+}
+"""Counting words (digits are read as numbers too)."""
+
+ONE_WORDS: frozenset[str] = frozenset({"a", "an", "the", "one", "this", "that", "any", "some"})
+"""Determiners that count one (``some`` before a plural counts two, see semantics)."""
+
+OBJECT_PRONOUNS: frozenset[str] = frozenset({"it", "them", "this", "that"})
+"""Pronouns that refer to the last object mentioned."""
+
+PERSON_PRONOUNS: frozenset[str] = frozenset({"him", "her"})
+"""Pronouns that refer to the last person mentioned."""
+
+SPEAKER_WORDS: frozenset[str] = frozenset({"me", "myself", "us", "here"})
+"""Words that mean the speaker (``here``: "come here")."""
+
+BOUNDARY: frozenset[str] = frozenset({"and", "then", ",", ".", ";", "!", "?", "after", "next"})
+"""Tokens after which a new clause may start."""
+
+CLAUSE_LEAD: frozenset[str] = frozenset(
+    {"please", "also", "now", "first", "finally", "afterwards", "quickly", "just", "to"}
+)
+"""Words that may stand between a clause boundary and its verb."""
+
+IGNORABLE: frozenset[str] = frozenset(
+    {
+        "a", "an", "the", "this", "that", "these", "those", "some", "any", "all", "my",
+        "your", "of", "please", "kindly", "then", "and", "also", "now", "first",
+        "finally", "afterwards", "quickly", "just", "there", "again", "robot", "kejia",
+        "you", "i", "we", "thanks", "thank", "ok", "okay", "up", "down", "back",
+        "after", "next", "with", "over", "around", "one", "'s", "could", "can",
+        "would", "will", "must", "should", "do", "it", "them", "him", "her",
+    }
+)  # fmt: skip
+"""Words that carry no role and are never reported as unknown."""
+
+_WRAPPER = re.compile(
+    r"""\s*(?:
+        (?:hey\s+|hi\s+|ok(?:ay)?\s*,?\s+)?
+        (?:robot|kejia)\s*[,:]?\s*
+      | please\s*,?\s+
+      | (?:could|can|would|will)\s+you\s+(?:please\s+|kindly\s+)?
+      | i\s+(?:want|need|would\s+like|'d\s+like|wish)\s+(?:you\s+)?to\s+
+      | i\s+(?:want|need|would\s+like|'d\s+like)\s+you\s+
+      | (?:would|do)\s+you\s+mind\s+
+      | kindly\s+
+      | go\s+ahead\s+and\s+
+    )""",
+    re.IGNORECASE | re.VERBOSE,
+)
+
+
+def strip_wrapper(text: str) -> int:
+    """The length of the polite wrapper that opens ``text`` (0 when none).
+
+    The caller parses ``text[n:]`` so that the tagger sees a plain imperative,
+    and adds ``n`` to column numbers in error messages.
+
+    >>> t = "Could you please bring me a coke"
+    >>> t[strip_wrapper(t):]
+    'bring me a coke'
+    >>> t = "Robot, I want you to go to the study"
+    >>> t[strip_wrapper(t):]
+    'go to the study'
+    """
+    n = 0
+    while True:
+        m = _WRAPPER.match(text, n)
+        if m is None or m.end() == n:
+            return n
+        n = m.end()
