@@ -322,21 +322,26 @@ def _modifiable(head: Mention, m: Mention) -> bool:
 
 
 def _governing_prep(tokens: Sequence[Token], m: Mention, verb: int) -> int | None:
+    """The preposition heading a mention: the ``pobj`` arc, else the word in front."""
     root = next((t for t in tokens[m.start : m.end] if not m.start <= t.head < m.end), None)
     if root is not None and root.dep == "pobj":
         h = tokens[root.head]
-        if h.lower in PREPOSITIONS and verb < h.i < m.start:
+        if _is_role_prep(tokens, h.i) and verb < h.i < m.start:
             return h.i
     i = m.start - 1
-    while i > verb and (tokens[i].pos in ("DET", "NUM", "ADJ") or tokens[i].lower in IGNORABLE):
-        if tokens[i].lower in PREPOSITIONS and tokens[i].lower != "of":
-            break
-        i -= 1
-    if i > verb and tokens[i].lower in PREPOSITIONS:
-        if tokens[i].lower == "of" and i > 0 and tokens[i - 1].lower in ("couple", "pair"):
+    while i > verb and not _is_role_prep(tokens, i):
+        if not (tokens[i].pos in ("DET", "NUM", "ADJ") or tokens[i].lower in IGNORABLE):
             return None
-        return i
-    return None
+        i -= 1
+    return i if i > verb else None
+
+
+def _is_role_prep(tokens: Sequence[Token], i: int) -> bool:
+    """A preposition that opens a role; ``of`` only in ``out of``, never in ``a couple of``."""
+    word = tokens[i].lower
+    if word == "of":
+        return i > 0 and tokens[i - 1].lower == "out"
+    return word in PREPOSITIONS
 
 
 # ---- unknown words ----------------------------------------------------------

@@ -264,8 +264,9 @@ class Lexicon:
         }
         for n in self.names(kinds):
             surfaces.setdefault(n, n)
-        for attempt in [*(c.lower() for c in context), word.lower()]:
-            close = difflib.get_close_matches(attempt, sorted(surfaces), n=6, cutoff=0.6)
+        attempts = [(c.lower(), 0.8) for c in context] + [(word.lower(), 0.6)]
+        for attempt, cutoff in attempts:
+            close = difflib.get_close_matches(attempt, sorted(surfaces), n=6, cutoff=cutoff)
             picked = list(dict.fromkeys(surfaces[c] for c in close))[:3]
             if picked:
                 return "did you mean " + " or ".join(repr(p) for p in picked) + "?"

@@ -12,7 +12,7 @@ the two clauses make one ``get`` frame.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from homebot.errors import InputError
 from homebot.language.clauses import Clause, Mention, MentionKind, Where
@@ -31,6 +31,7 @@ class _Thing:
     number: int
     source: str | None
     is_person: bool = False
+    to_speaker_at: int | None = None  # a pending get/bring: column of its verb
 
 
 @dataclass
@@ -68,14 +69,23 @@ def build_frames(
     st = _State(speaker)
     for clause in clauses:
         _Clause(clause, lexicon, st, where).run()
-    _flush(st)
+    _flush(st, where)
     return st.frames
 
 
-def _flush(st: _State) -> None:
-    """A take that no clause delivered: the robot holds the object (goal ``None``)."""
+def _flush(st: _State, where: Where) -> None:
+    """Takes that no clause delivered: held (goal ``None``) or, for get/bring, to the speaker."""
     for t in st.pending:
-        st.frames.append(Frame(FrameAction.GET, t.name, t.source, None, t.number))
+        goal = None
+        if t.to_speaker_at is not None:
+            if not st.speaker:
+                raise InputError(
+                    where.at(t.to_speaker_at),
+                    f"no one to bring {t.name!r} to: the world names no speaker",
+                    "say 'to NAME' or pass speaker='NAME'",
+                )
+            goal = st.speaker
+        st.frames.append(Frame(FrameAction.GET, t.name, t.source, goal, t.number))
     st.pending.clear()
 
 
@@ -100,29 +110,36 @@ class _Clause:
     def run(self) -> None:
         vc = self.c.verb_class
         if vc in (VerbClass.FIND, VerbClass.GO):
-            _flush(self.st)
+            _flush(self.st, self.where)
             self.find() if vc is VerbClass.FIND else self.go()
             return
+        if not self.consumes_pending():
+            _flush(self.st, self.where)
         things = self.things()
-        goal = self.goal()
-        if vc is VerbClass.TAKE and goal is None:
-            _flush(self.st)
-            self.st.pending.extend(things)
-            return
         self.st.pending.clear()
-        if goal is None and vc is VerbClass.PUT:
+        goal = self.goal()
+        if goal is None and vc in (VerbClass.TAKE, VerbClass.CARRY):
+            # "take the cup ..." / "get the apple ...": a later clause may say where
+            # it goes; if none does, a take is held and a carry goes to the speaker
+            col = None if vc is VerbClass.TAKE else self.c.verb.idx
+            self.st.pending.extend(replace(t, to_speaker_at=col) for t in things)
+            return
+        if goal is None:
             raise self.error(
                 f"{self.c.lemma!r} needs a place to put things",
                 f"say e.g. '{self.c.lemma} it on the {self._example_location()}'",
             )
-        if goal is None:
-            goal = (self.speaker(self.c.verb.idx), EntryKind.PERSON)
         name, kind = goal
         action = FrameAction.GET if kind is EntryKind.PERSON else FrameAction.PUT
         for t in things:
             self.st.frames.append(Frame(action, t.name, t.source, name, t.number))
         if kind is EntryKind.ROOM:
             self.st.last_room = name
+
+    def consumes_pending(self) -> bool:
+        """Whether this clause delivers what an earlier take picked up ("... and give it to")."""
+        objs = [m for m in self.roles.objects if m.entity_kind is not EntryKind.PERSON]
+        return bool(self.st.pending) and all(m.kind is MentionKind.THING_PRONOUN for m in objs)
 
     def find(self) -> None:
         source = self.source()
@@ -186,9 +203,8 @@ class _Clause:
                 raise self.error(
                     f"{self.c.lemma!r} needs an object, not a place ({m.text!r})", col=m.col
                 )
-        if not objs or all(m.kind is MentionKind.THING_PRONOUN for m in objs):
-            if self.st.pending:
-                return [_Thing(t.name, t.number, source or t.source) for t in self.st.pending]
+        if self.st.pending:  # consumes_pending() said yes
+            return [_Thing(t.name, t.number, source or t.source) for t in self.st.pending]
         if not objs:
             raise self.error(f"{self.c.lemma!r} needs an object", "say e.g. 'bring me a coke'")
         out = [self.resolve_object(m, source) for m in objs]

@@ -96,7 +96,7 @@ PARTICLE_VERBS: frozenset[str] = frozenset({"up", "down"})
 SOURCE_PREPS: frozenset[str] = frozenset({"from", "off", "out"})
 """Prepositions that name where an object comes from."""
 
-PLACE_PREPS: frozenset[str] = frozenset({"in", "on", "at", "inside", "near", "by", "of"})
+PLACE_PREPS: frozenset[str] = frozenset({"in", "on", "at", "inside", "near", "by"})
 """Prepositions of position: a source for get/find, a goal for put."""
 
 GOAL_PREPS: frozenset[str] = frozenset({"to", "into", "onto", "toward", "towards"})
