@@ -1,0 +1,223 @@
+"""The plan-execute-monitor-replan loop (owned by neither the planner nor the robot).
+
+Before each step the executive checks that step *and every later step* of
+the plan against the current beliefs, so a conflict with a later action
+(a door seen closed on the way back, an object seen gone) is caught as
+early as possible. After each step it folds the outcome and observations
+into the beliefs. When an assumption fails (findObj sees no beer) it drops
+it, remembers the location as searched, makes the next assumption by the
+priors and replans; a hypothetical object is bound to the real one when it
+is seen. Replans and consecutive failures are bounded, and the task ends
+with a named failure rather than a loop.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from homebot.executive.trace import Trace
+from homebot.knowledge.beliefs import Beliefs
+from homebot.outcome import Outcome, Status
+from homebot.planning.lang.ast import Domain
+from homebot.planning.plan import GroundAction, NoPlan, Plan, validate_plan
+from homebot.planning.planner import Limits, Planner
+from homebot.planning.semantics import Model
+from homebot.sim.backend import ActionContext, Backend
+from homebot.tasks.goals import SubGoal, Task, next_location
+
+__all__ = ["Budget", "Executive", "RunResult"]
+
+
+@dataclass(frozen=True)
+class Budget:
+    """Bounds of one task."""
+
+    max_replans: int = 12
+    max_consecutive_failures: int = 4
+    max_sim_time: float = 3600.0
+    planning: Limits = Limits()
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """The end of a run: status, reason, final beliefs and the trace."""
+
+    status: Status
+    reason: str
+    beliefs: Beliefs
+    trace: Trace
+
+
+class _Fail(Exception):
+    def __init__(self, status: Status, reason: str) -> None:
+        super().__init__(reason)
+        self.status = status
+        self.reason = reason
+
+
+class Executive:
+    """Runs a :class:`Task` on a backend, planning from beliefs only."""
+
+    def __init__(
+        self, domain: Domain, planner: Planner, backend: Backend, budget: Budget | None = None
+    ) -> None:
+        self.domain = domain
+        self.planner = planner
+        self.backend = backend
+        self.budget = budget or Budget()
+
+    def run(self, task: Task, beliefs: Beliefs, trace: Trace | None = None) -> RunResult:
+        """Carry out every sub-goal of ``task`` in order."""
+        trace = trace or Trace()
+        wall0 = time.perf_counter()
+        self._planning_times: list[float] = []
+        self._replans = 0
+        self._bindings: dict[str, str] = {}
+        self._kinds = {h.name: h.category for h in task.hypotheses}
+        trace.goals = [g.describe() for g in task.subgoals]
+        for a in beliefs.assumptions():
+            trace.add(self.backend.time, "assumption", change="made", atom=str(a))
+        status, reason = Status.SUCCESS, ""
+        try:
+            for sub in task.subgoals:
+                beliefs = self._achieve(task, sub, beliefs, trace)
+        except _Fail as f:
+            status, reason = f.status, f.reason
+        trace.status = str(status)
+        trace.reason = reason
+        trace.add(self.backend.time, "task_end", status=str(status), reason=reason)
+        trace.metrics.update(
+            {
+                "sim_time": round(self.backend.time, 3),
+                "wall_time": time.perf_counter() - wall0,
+                "planning_time": sum(self._planning_times),
+                "planning_times": self._planning_times,
+                "plans": len(trace.plans),
+                "replans": self._replans,
+                "actions": sum(1 for e in trace.events if e.kind == "action_end"),
+                "distance": round(float(getattr(self.backend, "distance", 0.0)), 3),
+            }
+        )
+        return RunResult(status, reason, beliefs, trace)
+
+    # ---- one sub-goal --------------------------------------------------------------
+    def _achieve(self, task: Task, sub: SubGoal, beliefs: Beliefs, trace: Trace) -> Beliefs:
+        failures = 0
+        first = True
+        while True:
+            model = Model(self.domain, beliefs.problem(sub.goal).statics)
+            if _satisfied(model, beliefs, sub):
+                return beliefs
+            if self.backend.time > self.budget.max_sim_time:
+                raise _Fail(Status.TIMEOUT, f"sim time budget of {self.budget.max_sim_time:g} s used")
+            if not first:
+                self._replans += 1
+                if self._replans > self.budget.max_replans:
+                    raise _Fail(Status.EXECUTION_FAILED,
+                                f"gave up after {self.budget.max_replans} replans")
+            first = False
+            plan = self._plan(beliefs, sub, trace)
+            beliefs, ok, failed = self._execute(task, sub, plan, beliefs, model, trace)
+            if ok:
+                continue
+            failures = failures + 1 if failed else 0
+            if failures >= self.budget.max_consecutive_failures:
+                raise _Fail(Status.EXECUTION_FAILED,
+                            f"{failures} consecutive action failures")
+
+    def _plan(self, beliefs: Beliefs, sub: SubGoal, trace: Trace) -> Plan:
+        problem = beliefs.problem(sub.goal, sub.goal_not)
+        result = self.planner.plan(self.domain, problem, self.budget.planning)
+        self._planning_times.append(result.planning_time)
+        if isinstance(result, NoPlan):
+            trace.add(self.backend.time, "no_plan", reason=str(result.reason),
+                      message=result.message)
+            raise _Fail(Status.UNREACHABLE, f"no plan for {sub.describe()}: {result.message}")
+        trace.plans.append(result.actions)
+        trace.add(self.backend.time, "plan", index=len(trace.plans) - 1, actions=result.actions,
+                  planner=result.planner, planning_time=result.planning_time)
+        return result
+
+    def _execute(
+        self, task: Task, sub: SubGoal, plan: Plan, beliefs: Beliefs, model: Model, trace: Trace
+    ) -> tuple[Beliefs, bool, bool]:
+        """Run the plan; returns (beliefs, finished, an action failed)."""
+        steps = plan.steps
+        for i, step in enumerate(steps):
+            model = Model(self.domain, beliefs.problem(sub.goal).statics)
+            check = validate_plan(model, beliefs.state, steps[i:], sub.goal, sub.goal_not)
+            if not check.ok:
+                idx = (check.failed_step or 0) + i
+                trace.add(self.backend.time, "conflict", step=idx, action=str(steps[idx])
+                          if check.failed_step is not None else "", reason=check.describe(steps[i:]))
+                trace.add(self.backend.time, "replan", cause=check.describe(steps[i:]))
+                return beliefs, False, False
+            ctx = ActionContext(dict(self._bindings), dict(self._kinds))
+            t0 = self.backend.time
+            trace.add(t0, "action_start", action=str(step))
+            out = self.backend.execute(step, ctx)
+            trace.add(self.backend.time, "action_end", action=str(step), status=str(out.status),
+                      reason=out.reason, duration=round(out.duration, 3),
+                      **({"details": out.details} if out.details else {}))
+            before = beliefs
+            if out.ok:
+                beliefs = self._succeeded(step, out, beliefs, model)
+            beliefs = beliefs.observe_all(out.observations)
+            if not out.ok:
+                beliefs = self._failed(task, step, out, beliefs, trace)
+            _log_belief_change(trace, self.backend.time, before, beliefs)
+            if not out.ok:
+                trace.add(self.backend.time, "replan", cause=f"{step} {out.status}: {out.reason}")
+                return beliefs, False, out.status is not Status.NOT_FOUND
+        return beliefs, True, False
+
+    def _succeeded(self, step: GroundAction, out: Outcome, beliefs: Beliefs, model: Model) -> Beliefs:
+        beliefs = beliefs.after_state(model.apply(step.name, step.args, beliefs.state),
+                                      self.backend.time)
+        bound = out.details.get("bound")
+        if step.name == "findObj" and bound and bound != step.args[0]:
+            hyp = step.args[0]
+            self._bindings[hyp] = str(bound)
+            beliefs = beliefs.bind(hyp, str(bound))
+        return beliefs
+
+    def _failed(
+        self, task: Task, step: GroundAction, out: Outcome, beliefs: Beliefs, trace: Trace
+    ) -> Beliefs:
+        if step.name in ("findObj", "pickup") and out.status is Status.NOT_FOUND:
+            hyp_name = step.args[0]
+            hyp = task.hypothesis(hyp_name)
+            if hyp is None or hyp_name in self._bindings:
+                return beliefs
+            dropped = [a for a in beliefs.assumptions() if hyp_name in a.names]
+            for a in dropped:
+                trace.add(self.backend.time, "assumption", change="dropped", atom=str(a),
+                          reason=out.reason)
+            beliefs = beliefs.with_fluents((), dropped)
+            loc = next_location(beliefs, hyp)
+            if loc is None:
+                where = f" in {hyp.source}" if hyp.source else ""
+                searched = sorted(l for l, c in beliefs.searched)
+                raise _Fail(Status.NOT_FOUND,
+                            f"no {hyp.category} found{where} after searching "
+                            + ", ".join(searched))
+            beliefs = beliefs.assume(hyp_name, hyp.category, loc, self.backend.time)
+            trace.add(self.backend.time, "assumption", change="made",
+                      atom=f"assume(isPlaced({hyp_name},{loc}))")
+        return beliefs
+
+
+def _satisfied(model: Model, beliefs: Beliefs, sub: SubGoal) -> bool:
+    state = beliefs.state
+    return all(model.holds(g, state) for g in sub.goal) and not any(
+        model.holds(g, state) for g in sub.goal_not
+    )
+
+
+def _log_belief_change(trace: Trace, t: float, before: Beliefs, after: Beliefs) -> None:
+    old, new = before.state, after.state
+    added = sorted(str(a) for a in new - old)
+    removed = sorted(str(a) for a in old - new)
+    if added or removed:
+        trace.add(t, "belief", added=added, removed=removed)
