@@ -144,6 +144,13 @@ class _Clause:
     def find(self) -> None:
         source = self.source()
         if not self.roles.objects:
+            bare = [m for m in self.c.mentions if m.prep is None and _is_place(m)]
+            if bare:
+                raise self.error(
+                    f"cannot {self.c.lemma} a place ({bare[0].text!r})",
+                    f"say 'go to the {bare[0].text}'",
+                    bare[0].col,
+                )
             raise self.error(f"{self.c.lemma!r} needs an object or a person to look for")
         for m in self.roles.objects:
             if m.entity_kind is not None and m.entity_kind.is_place:

@@ -159,8 +159,7 @@ _WRAPPER = re.compile(
         (?:robot|kejia)\s*[,:]?\s*
       | please\s*,?\s+
       | (?:could|can|would|will)\s+you\s+(?:please\s+|kindly\s+)?
-      | i\s+(?:want|need|would\s+like|'d\s+like|wish)\s+(?:you\s+)?to\s+
-      | i\s+(?:want|need|would\s+like|'d\s+like)\s+you\s+
+      | i(?:\s+want|\s+need|\s+would\s+like|['’]d\s+like|\s+wish)\s+(?:you\s+)?to\s+
       | (?:would|do)\s+you\s+mind\s+
       | kindly\s+
       | go\s+ahead\s+and\s+
