@@ -1,0 +1,331 @@
+"""The ``homebot`` command: a thin typer shell over the library.
+
+Each subcommand parses options, calls one library function and prints.
+Errors the user can fix (:class:`~homebot.errors.HomebotError`) print one
+line and exit 2; an outcome other than success exits 1.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from homebot.errors import HomebotError, InputError
+
+__all__ = ["app", "main", "entry"]
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="homebot: a fast simulator of a domestic service robot for task planning.")
+world_app = typer.Typer(no_args_is_help=True, help="Check and show worlds.")
+domain_app = typer.Typer(no_args_is_help=True, help="Compile and check action domains.")
+map_app = typer.Typer(no_args_is_help=True, help="2D and topological maps.")
+app.add_typer(world_app, name="world")
+app.add_typer(domain_app, name="domain")
+app.add_typer(map_app, name="map")
+
+out = Console(highlight=False)
+
+WorldOpt = Annotated[str, typer.Option("--world", "-w", help="bundled world name or YAML path")]
+JsonOpt = Annotated[bool, typer.Option("--json", help="print JSON")]
+
+
+class _Exit(Exception):
+    def __init__(self, code: int) -> None:
+        self.code = code
+
+
+def _world(name: str) -> Any:
+    from homebot.world.io import load_world
+
+    return load_world(name)
+
+
+# ---- run / demo -------------------------------------------------------------------
+def _run(command: str, world: str, backend: str, planner: str, beliefs: str, seed: int,
+         as_json: bool, timeline: Path | None, render: Path | None, animate: Path | None) -> None:
+    from homebot.session import Episode, run_episode
+
+    ep = Episode(world=_world(world), command=command, backend=backend, planner=planner,
+                 beliefs=beliefs, seed=seed)
+    result, be = run_episode(ep)
+    data = result.trace.to_json()
+    if timeline is not None:
+        from homebot.viz.timeline import save_timeline
+
+        save_timeline(data, timeline)
+    if render is not None or animate is not None:
+        _pictures(ep.world, be, data, render, animate)
+    if as_json:
+        sys.stdout.write(json.dumps(data, indent=2) + "\n")
+    else:
+        _print_run(data)
+    if result.status != "success":
+        raise _Exit(1)
+
+
+def _pictures(world: Any, backend: Any, data: dict[str, Any], render: Path | None,
+              animate: Path | None) -> None:
+    try:
+        from homebot.viz import render as viz_render
+    except ImportError as exc:  # pragma: no cover - the kinematic part ships the renderer
+        raise InputError("--render", f"pictures are not available: {exc}") from None
+    fn = getattr(viz_render, "render_trace", None)
+    if fn is None:
+        raise InputError("--render", "this build cannot draw runs yet")
+    if render is not None:
+        fn(world, data, render)
+    if animate is not None:
+        from homebot.viz import animate as viz_animate
+
+        viz_animate.animate_trace(world, data, animate)
+
+
+def _print_run(data: dict[str, Any]) -> None:
+    out.print(f"[bold]command[/bold]  {data['command']}")
+    for f in data["frames"]:
+        out.print(f"[bold]frame[/bold]    {f}")
+    for g in data["goals"]:
+        out.print(f"[bold]goal[/bold]     {g}")
+    plan_i = 0
+    for e in data["events"]:
+        k = e["kind"]
+        if k == "plan":
+            t = Table(title=f"plan {plan_i} at t={e['t']:.1f} s "
+                      f"({e['planning_time'] * 1000:.0f} ms, {e['planner']})")
+            t.add_column("#", justify="right")
+            t.add_column("action")
+            for i, a in enumerate(e["actions"], 1):
+                t.add_row(str(i), a)
+            out.print(t)
+            plan_i += 1
+        elif k == "action_end":
+            mark = "[green]ok[/green]" if e["status"] == "success" else f"[red]{e['status']}[/red]"
+            why = f"  {e['reason']}" if e["reason"] else ""
+            out.print(f"  t={e['t']:7.1f}  {e['action']:<52} {mark}{why}")
+        elif k == "assumption":
+            out.print(f"  t={e['t']:7.1f}  [magenta]assumption {e['change']}[/magenta] {e['atom']}")
+        elif k == "replan":
+            out.print(f"  t={e['t']:7.1f}  [yellow]replan[/yellow]: {e['cause']}")
+        elif k == "conflict":
+            out.print(f"  t={e['t']:7.1f}  [yellow]conflict[/yellow]: {e['reason']}")
+    o = data["outcome"]
+    m = data["metrics"]
+    style = "green" if o["status"] == "success" else "red"
+    out.print(f"[bold {style}]outcome {o['status']}[/bold {style}] {o['reason']}")
+    out.print(f"sim time {m['sim_time']:.1f} s, wall {m['wall_time'] * 1000:.0f} ms, "
+              f"planning {m['planning_time'] * 1000:.0f} ms, replans {m['replans']}, "
+              f"distance {m['distance']:.1f} m")
+
+
+BackendOpt = Annotated[str, typer.Option("--backend", help="symbolic or kinematic")]
+PlannerOpt = Annotated[str, typer.Option("--planner", help="planner registry name")]
+BeliefOpt = Annotated[str, typer.Option("--beliefs", help="belief policy")]
+PathOpt = Annotated[Path | None, typer.Option(help="save a figure here")]
+
+
+@app.command()
+def demo(
+    backend: BackendOpt = "symbolic",
+    as_json: JsonOpt = False,
+    timeline: PathOpt = None,
+    render: PathOpt = None,
+    animate: PathOpt = None,
+    seed: Annotated[int, typer.Option(help="random seed")] = 0,
+) -> None:
+    """The paper's serving-drink task: "Bring a beer from the kitchen for me"."""
+    from homebot.session import DEMO_COMMAND
+
+    _run(DEMO_COMMAND, "kejia_home", backend, "asp", "map_and_people", seed, as_json,
+         timeline, render, animate)
+
+
+@app.command()
+def run(
+    command: Annotated[str, typer.Argument(help="the command in English")],
+    world: WorldOpt = "kejia_home",
+    backend: BackendOpt = "symbolic",
+    planner: PlannerOpt = "asp",
+    beliefs: BeliefOpt = "map_and_people",
+    seed: Annotated[int, typer.Option(help="random seed")] = 0,
+    as_json: JsonOpt = False,
+    timeline: PathOpt = None,
+    render: PathOpt = None,
+    animate: PathOpt = None,
+) -> None:
+    """Run one command in a world: parse, plan, execute, monitor, replan."""
+    _run(command, world, backend, planner, beliefs, seed, as_json, timeline, render, animate)
+
+
+@app.command()
+def parse(
+    command: Annotated[str, typer.Argument(help="the command in English")],
+    world: WorldOpt = "kejia_home",
+    as_json: JsonOpt = False,
+) -> None:
+    """Parse a command into the paper's action frames."""
+    from homebot.language import frames_to_json, parse_command
+
+    frames = parse_command(command, _world(world))
+    if as_json:
+        sys.stdout.write(json.dumps(frames_to_json(frames), indent=2) + "\n")
+    else:
+        for f in frames:
+            out.print(str(f))
+
+
+@app.command()
+def plan(
+    goal: Annotated[str, typer.Option(help="goal atoms, e.g. 'isHeld(beer1,jamie)'")],
+    world: WorldOpt = "kejia_home",
+    assume: Annotated[list[str] | None, typer.Option(help="an assumption isPlaced(O,L)")] = None,
+    kind: Annotated[list[str] | None, typer.Option(help="category of an assumed object: O=beer")] = None,
+    beliefs: BeliefOpt = "map_and_people",
+    planner: PlannerOpt = "asp",
+    domain: Annotated[str, typer.Option(help="bundled domain name or .hbd path")] = "kejia",
+    as_json: JsonOpt = False,
+) -> None:
+    """Plan once from the beliefs a policy gives, and print the plan."""
+    from homebot.knowledge.policies import make_beliefs
+    from homebot.planning.atoms import parse_atom
+    from homebot.planning.domain import load_domain
+    from homebot.planning.plan import NoPlan
+    from homebot.planning.planner import get_planner
+    from homebot.planning.problem import goal_from_text
+
+    w = _world(world)
+    b = make_beliefs(w, beliefs)
+    kinds = dict(_pair(k) for k in (kind or []))
+    for text in assume or []:
+        try:
+            a = parse_atom(text)
+        except ValueError as exc:
+            raise InputError("--assume", str(exc), "write isPlaced(o1,kitchen_table)") from None
+        if a.pred != "isPlaced" or len(a.args) != 2 or not all(isinstance(x, str) for x in a.args):
+            raise InputError("--assume", f"cannot assume {text!r}",
+                             "only isPlaced(OBJECT,LOCATION) can be assumed")
+        obj, loc = str(a.args[0]), str(a.args[1])
+        if loc not in b.static.locations:
+            from homebot.errors import UnknownNameError
+
+            raise UnknownNameError("--assume", "location", loc, b.static.locations)
+        b = b.assume(obj, kinds.get(obj, "object"), loc)
+    result = get_planner(planner).plan(load_domain(domain), b.problem(goal_from_text(goal)))
+    if isinstance(result, NoPlan):
+        if as_json:
+            sys.stdout.write(json.dumps({"plan": None, "reason": str(result.reason),
+                                         "message": result.message}) + "\n")
+        raise InputError("plan", f"no plan ({result.reason}): {result.message}")
+    if as_json:
+        sys.stdout.write(json.dumps({"plan": result.actions, "planner": result.planner,
+                                     "planning_time": result.planning_time}, indent=2) + "\n")
+        return
+    t = Table(title=f"plan ({len(result)} actions, {result.planning_time * 1000:.1f} ms)")
+    t.add_column("#", justify="right")
+    t.add_column("action")
+    for i, a in enumerate(result.actions, 1):
+        t.add_row(str(i), a)
+    out.print(t)
+
+
+def _pair(text: str) -> tuple[str, str]:
+    if "=" not in text:
+        raise InputError("--kind", f"expected OBJECT=CATEGORY, got {text!r}")
+    a, b = text.split("=", 1)
+    return a.strip(), b.strip()
+
+
+# ---- world / domain ----------------------------------------------------------------
+@world_app.command("check")
+def world_check(path: Annotated[str, typer.Argument(help="world YAML or bundled name")]) -> None:
+    """Load a world and run check_world on it."""
+    from homebot.world.check import check_world
+
+    problems = check_world(_world(path))
+    for p in problems:
+        out.print(f"{path}: {p.where}: {p.message}")
+    if problems:
+        raise _Exit(1)
+    out.print(f"{path}: ok")
+
+
+@world_app.command("show")
+def world_show(
+    name: Annotated[str, typer.Argument(help="world YAML or bundled name")],
+    out_path: Annotated[Path | None, typer.Option("--out", help="draw the map to a PNG")] = None,
+) -> None:
+    """Describe a world (and draw it with --out)."""
+    from homebot.world.io import describe_world
+
+    w = _world(name)
+    out.print(describe_world(w))
+    if out_path is not None:
+        from homebot.viz import render as viz_render
+
+        viz_render.render_world(w, out=out_path)
+        out.print(f"wrote {out_path}")
+
+
+@domain_app.command("compile")
+def domain_compile(
+    path: Annotated[str, typer.Argument(help=".hbd file or bundled domain name")],
+    routes: Annotated[bool, typer.Option(help="compress @route actions")] = False,
+) -> None:
+    """Print the ASP program a domain translates to."""
+    from homebot.planning.asp import translate_domain
+    from homebot.planning.domain import load_domain
+
+    sys.stdout.write(translate_domain(load_domain(path), compress_routes=routes).text())
+
+
+@domain_app.command("check")
+def domain_check(path: Annotated[str, typer.Argument(help=".hbd file or bundled name")]) -> None:
+    """Report every problem of a domain file."""
+    from homebot.planning.domain import domain_source
+    from homebot.planning.lang.check import check_domain
+    from homebot.planning.lang.parser import parse_domain
+
+    text, label = domain_source(path)
+    problems = check_domain(parse_domain(text, label))
+    for p in problems:
+        out.print(str(p))
+    if problems:
+        raise _Exit(1)
+    out.print(f"{label}: ok")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI; returns the exit code (0 ok, 1 task failed, 2 bad input)."""
+    try:
+        app(args=argv, standalone_mode=False, prog_name="homebot")
+    except _Exit as e:
+        return e.code
+    except HomebotError as e:
+        sys.stderr.write(f"error: {e}\n")
+        return 2
+    except typer.Exit as e:
+        return int(e.exit_code or 0)
+    except typer.Abort:
+        return 130
+    except Exception as e:  # click usage errors
+        import click
+
+        if isinstance(e, click.ClickException):
+            e.show()
+            return e.exit_code
+        raise
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
+
+
+def entry() -> None:
+    """Console-script entry point."""
+    sys.exit(main())

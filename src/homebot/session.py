@@ -1,0 +1,87 @@
+"""One episode, end to end: command → frames → task → executive on a backend.
+
+This is the library entry point behind ``homebot run`` and ``homebot demo``
+(the CLI only parses options and prints), and what the evaluator calls.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from homebot.errors import UnknownNameError
+from homebot.executive.loop import Budget, Executive, RunResult
+from homebot.executive.trace import Trace
+from homebot.knowledge.policies import make_beliefs
+from homebot.planning.domain import load_domain
+from homebot.planning.planner import get_planner
+from homebot.sim.backend import Backend
+from homebot.sim.faults import Faults
+from homebot.sim.symbolic import SymbolicBackend
+from homebot.tasks.goals import make_task
+from homebot.world.model import World
+
+__all__ = ["Episode", "run_episode", "backend_names", "make_backend", "DEMO_COMMAND"]
+
+DEMO_COMMAND = "Bring a beer from the kitchen for me"
+
+BackendFactory = Callable[[World, int, Faults], Backend]
+
+
+def _symbolic(world: World, seed: int, faults: Faults) -> Backend:
+    return SymbolicBackend(world, seed=seed, faults=faults)
+
+
+def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
+    from homebot.sim.kinematic import KinematicBackend
+
+    return KinematicBackend(world, seed=seed, faults=faults)  # type: ignore[no-any-return]
+
+
+_BACKENDS: dict[str, BackendFactory] = {"symbolic": _symbolic, "kinematic": _kinematic}
+
+
+def backend_names() -> list[str]:
+    """The registered backend names."""
+    return sorted(_BACKENDS)
+
+
+def make_backend(name: str, world: World, seed: int = 0, faults: Faults | None = None) -> Backend:
+    """A new backend of the registered kind ``name``."""
+    try:
+        factory = _BACKENDS[name]
+    except KeyError:
+        raise UnknownNameError("--backend", "backend", name, _BACKENDS) from None
+    return factory(world, seed, faults or Faults())
+
+
+@dataclass(frozen=True)
+class Episode:
+    """What to run: a world, a command and how."""
+
+    world: World
+    command: str
+    backend: str = "symbolic"
+    planner: str = "asp"
+    domain: str = "kejia"
+    beliefs: str = "map_and_people"
+    seed: int = 0
+    speaker: str | None = None
+    faults: Faults = field(default_factory=Faults)
+    budget: Budget = field(default_factory=Budget)
+
+
+def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
+    """Parse, make the task, run it; returns the result and the backend (for pictures)."""
+    from homebot.language import parse_command
+
+    frames = parse_command(ep.command, ep.world, speaker=ep.speaker)
+    beliefs = make_beliefs(ep.world, ep.beliefs)
+    task, beliefs = make_task(frames, beliefs)
+    backend = make_backend(ep.backend, ep.world, ep.seed, ep.faults)
+    trace = Trace(command=ep.command, frames=[str(f) for f in frames])
+    executive = Executive(load_domain(ep.domain), get_planner(ep.planner), backend, ep.budget)
+    result = executive.run(task, beliefs, trace)
+    result.trace.metrics["backend"] = ep.backend
+    result.trace.metrics["seed"] = ep.seed
+    return result, backend
