@@ -177,13 +177,14 @@ def world_from_semantic(
     centres = {r.name: r.rect.center for r in smap.rooms}
     people = []
     for person in facts.get("people", []) or []:
-        if isinstance(person, dict) and "pose" not in person and person.get("room") in centres:
-            person = {**person, "pose": list(centres[person["room"]])}
+        if isinstance(person, dict) and "pose" not in person:
+            # an unknown room keeps a placeholder pose, so the room is what gets reported
+            person = {**person, "pose": list(centres.get(str(person.get("room")), (0.0, 0.0)))}
         people.append(person)
     first = smap.rooms[0].name if smap.rooms else ""
     robot = facts.get("robot", {"room": first})
-    if isinstance(robot, dict) and "pose" not in robot and robot.get("room") in centres:
-        robot = {**robot, "pose": list(centres[robot["room"]])}
+    if isinstance(robot, dict) and "pose" not in robot:
+        robot = {**robot, "pose": list(centres.get(str(robot.get("room")), (0.0, 0.0)))}
     data: dict[str, Any] = {
         "name": facts.get("name", name),
         "categories": facts.get("categories", [{"name": "object"}]),

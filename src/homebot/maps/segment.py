@@ -26,7 +26,7 @@ from a grid and is left to the editor.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import ndimage
@@ -380,7 +380,28 @@ def _describe(grid: OccupancyGrid, merged: np.ndarray, p: SegmentParams) -> Segm
         ProposedDoor(f"door_{k}", d.rooms, d.center, d.width, d.rect)
         for k, d in enumerate(doors, start=1)
     ]
-    return Segmentation(grid, labels, tuple(rooms), tuple(doors))
+    return Segmentation(grid, labels, tuple(_snap(rooms, doors)), tuple(doors))
+
+
+def _snap(rooms: list[ProposedRoom], doors: list[ProposedDoor]) -> list[ProposedRoom]:
+    """Move the facing sides of two rooms joined by a door onto the door's wall line.
+
+    Regions stop half a wall short of the wall; snapping makes the rooms share
+    the wall, as a world file wants (see :func:`homebot.world.check.check_world`).
+    """
+    rects = {r.name: r.rect for r in rooms}
+    for d in doors:
+        a, b = (rects[n] for n in d.rooms)
+        cx, cy = d.center
+        if d.rect.depth >= d.rect.width:  # vertical wall at x = cx
+            lo, hi = (d.rooms[0], d.rooms[1]) if a.center[0] < b.center[0] else d.rooms[::-1]
+            rects[lo] = replace(rects[lo], x2=cx)
+            rects[hi] = replace(rects[hi], x1=cx)
+        else:
+            lo, hi = (d.rooms[0], d.rooms[1]) if a.center[1] < b.center[1] else d.rooms[::-1]
+            rects[lo] = replace(rects[lo], y2=cy)
+            rects[hi] = replace(rects[hi], y1=cy)
+    return [replace(r, rect=rects[r.name]) for r in rooms]
 
 
 def _rect(x1: float, y1: float, x2: float, y2: float) -> Rect:
