@@ -1,0 +1,435 @@
+"""The RGBD camera on the pan/tilt neck: what the robot sees of objects and people.
+
+Perception is geometric and seeded. An object is seen when its centre (top
+of its location's surface plus half its height) lies inside the view frustum
+(57° horizontal field of view, the vertical one from the 640 × 480 aspect
+ratio, depth 0.01–5 m along the optical axis) and the 3D line of sight to it
+is clear (:mod:`homebot.sim.sight`): no wall (closed doors are walls), no
+furniture box (footprint × [0, surface height]) and no other object's box in
+between — so a small object behind a taller one is not seen. A seen object is
+then missed with probability ``miss_prob``; with probability ``false_prob``
+per visible placement surface, an object that is elsewhere is wrongly
+reported there (a false detection the beliefs must later revise). All draws
+come from the numpy Generator passed in, in world order.
+
+Angles: ``pan`` is counter-clockwise from the base's heading, ``tilt`` is
+positive looking down (ROS pitch), both limited by
+:class:`homebot.robot.spec.NeckSpec`.
+
+>>> import numpy as np
+>>> from homebot.world.model import Pose
+>>> pan, tilt = look_at(Pose(0.0, 0.0, 0.0), (1.5, 0.0, 0.8))
+>>> round(pan, 3), round(tilt, 2)
+(0.0, 0.45)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from homebot.errors import InputError
+from homebot.knowledge.observations import LocationSearched, ObjectSeen, PersonSeen
+from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
+from homebot.sim.sight import (
+    boxes_block,
+    furniture_boxes,
+    object_boxes,
+    object_centres,
+    wall_geometry,
+    walls_block,
+)
+from homebot.world.model import Location, Pose, World
+
+__all__ = [
+    "PERSON_HEIGHT",
+    "PERSON_POINTS",
+    "CameraPose",
+    "camera_pose",
+    "in_view",
+    "line_of_sight",
+    "look_at",
+    "surface_point",
+    "location_visible",
+    "observe",
+    "people_seen",
+    "search_location",
+]
+
+PERSON_HEIGHT = 1.7
+"""A person is a cylinder this tall (metres)."""
+PERSON_POINTS = (0.9, 1.3, 1.6)
+"""Heights on a person's axis; the person is seen when any of them is."""
+
+Vec3 = tuple[float, float, float]
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class CameraPose:
+    """The camera's optical centre and axes in the map frame (unit vectors)."""
+
+    position: Vec3
+    forward: Vec3
+    left: Vec3
+    up: Vec3
+
+
+def _neck_height(spec: KejiaSpec, elevator: float | None) -> float:
+    return spec.neck_height(spec.elevator.travel if elevator is None else elevator)
+
+
+def camera_pose(
+    base_pose: Pose,
+    pan: float,
+    tilt: float,
+    *,
+    elevator: float | None = None,
+    camera_height: float | None = None,
+    spec: KejiaSpec = DEFAULT_SPEC,
+) -> CameraPose:
+    """Where the camera is and where it looks.
+
+    Args:
+        base_pose: the robot's base in the map frame.
+        pan: neck pan (rad, counter-clockwise from the base heading).
+        tilt: neck tilt (rad, positive looks down).
+        elevator: elevator position (0 = bottom), ``None`` for the top.
+        camera_height: if given, the optical centre's height, overriding the spec.
+        spec: the robot.
+    """
+    nx, ny, _ = spec.neck.xyz
+    nz = _neck_height(spec, elevator)
+    psi = base_pose.yaw + pan
+    cb, sb = math.cos(base_pose.yaw), math.sin(base_pose.yaw)
+    cp, sp = math.cos(psi), math.sin(psi)
+    ct, st = math.cos(tilt), math.sin(tilt)
+    ox, oy, oz = spec.camera.offset
+    fx, fz = ox * ct + oz * st, -ox * st + oz * ct  # offset in the pan frame
+    x = base_pose.x + cb * nx - sb * ny + cp * fx - sp * oy
+    y = base_pose.y + sb * nx + cb * ny + sp * fx + cp * oy
+    z = nz + fz if camera_height is None else float(camera_height)
+    return CameraPose(
+        position=(x, y, z),
+        forward=(ct * cp, ct * sp, -st),
+        left=(-sp, cp, 0.0),
+        up=(st * cp, st * sp, ct),
+    )
+
+
+def in_view(
+    cam: CameraPose, points: FloatArray, spec: KejiaSpec = DEFAULT_SPEC
+) -> NDArray[np.bool_]:
+    """For ``(N, 3)`` points, whether each lies in the view frustum and depth range."""
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    v = pts - np.asarray(cam.position)
+    depth = v @ np.asarray(cam.forward)
+    side = v @ np.asarray(cam.left)
+    high = v @ np.asarray(cam.up)
+    c = spec.camera
+    th, tv = math.tan(c.hfov / 2.0), math.tan(c.vfov / 2.0)
+    ok = (
+        (depth >= c.near)
+        & (depth <= c.far)
+        & (np.abs(side) <= depth * th)
+        & (np.abs(high) <= depth * tv)
+    )
+    return np.asarray(ok & np.isfinite(pts).all(axis=1), dtype=bool)
+
+
+def line_of_sight(
+    world: World,
+    origin: Vec3,
+    points: FloatArray,
+    *,
+    own_object: NDArray[np.intp] | None = None,
+    objects: bool = True,
+) -> NDArray[np.bool_]:
+    """For ``(N, 3)`` points, whether the straight line from ``origin`` to each is clear.
+
+    Args:
+        world: the world (walls, furniture, objects).
+        origin: the eye.
+        points: the targets.
+        own_object: per point, the index (into ``world.objects``) of the object
+            the point belongs to, or -1; that object does not hide itself.
+        objects: whether objects can block the view (people are not hidden by them).
+    """
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    n = pts.shape[0]
+    start = np.tile(np.asarray(origin, dtype=np.float64), (n, 1))
+    blocked = walls_block(wall_geometry(world.rooms, world.doors), start, pts)
+    blocked |= boxes_block(start, pts, furniture_boxes(world))
+    if objects:
+        idx, boxes = object_boxes(world)
+        exclude = None
+        if own_object is not None and idx:
+            exclude = np.asarray(own_object)[:, None] == np.asarray(idx)[None, :]
+        blocked |= boxes_block(start, pts, boxes, exclude=exclude)
+    return ~blocked
+
+
+def look_at(
+    base_pose: Pose,
+    target_xyz: Vec3,
+    camera_height: float | None = None,
+    *,
+    elevator: float | None = None,
+    spec: KejiaSpec = DEFAULT_SPEC,
+) -> tuple[float, float]:
+    """Pan and tilt that point the optical axis at ``target_xyz``, clamped to the neck's limits.
+
+    The pan turns about the vertical axis of the neck; the camera sits off the
+    tilt axis (``CameraSpec.offset``, in the vertical plane of the pan), so the
+    tilt is refined from the camera's own position a few times.
+    """
+    tx, ty, tz = (float(v) for v in target_xyz)
+    plo, phi = spec.neck.pan_limits
+    tlo, thi = spec.neck.tilt_limits
+    nx, ny, _ = spec.neck.xyz
+    cb, sb = math.cos(base_pose.yaw), math.sin(base_pose.yaw)
+    ax, ay = base_pose.x + cb * nx - sb * ny, base_pose.y + sb * nx + cb * ny
+    heading = math.atan2(ty - ay, tx - ax) - base_pose.yaw
+    pan = min(max(math.atan2(math.sin(heading), math.cos(heading)), plo), phi)
+    tilt = 0.0
+    for _ in range(5):
+        cam = camera_pose(
+            base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
+        )
+        cx, cy, cz = cam.position
+        # Horizontal distance along the pan direction from the camera to the target.
+        along = (tx - cx) * math.cos(base_pose.yaw + pan) + (ty - cy) * math.sin(
+            base_pose.yaw + pan
+        )
+        tilt = min(max(math.atan2(cz - tz, along), tlo), thi)
+    return pan, tilt
+
+
+def surface_point(location: Location, lift: float = 0.02) -> Vec3:
+    """The centre of a location's top, ``lift`` above it (where to look to search it)."""
+    cx, cy = location.rect.center
+    return (cx, cy, location.height + lift)
+
+
+def _check_prob(name: str, p: float) -> float:
+    if not (math.isfinite(p) and 0.0 <= p <= 1.0):
+        raise InputError(f"camera {name}", f"{p!r} is not a probability", "use a value in [0, 1]")
+    return float(p)
+
+
+def location_visible(
+    world: World,
+    location: str,
+    cam: CameraPose,
+    *,
+    spec: KejiaSpec = DEFAULT_SPEC,
+) -> bool:
+    """Whether the centre of ``location``'s top is in view and in sight from ``cam``."""
+    pt = np.asarray([surface_point(world.location(location))])
+    return bool(in_view(cam, pt, spec)[0] and line_of_sight(world, cam.position, pt)[0])
+
+
+def observe(
+    world: World,
+    base_pose: Pose,
+    pan: float,
+    tilt: float,
+    *,
+    rng: np.random.Generator,
+    camera_height: float | None = None,
+    elevator: float | None = None,
+    miss_prob: float = 0.0,
+    false_prob: float = 0.0,
+    t: float = 0.0,
+    spec: KejiaSpec = DEFAULT_SPEC,
+) -> list[ObjectSeen]:
+    """The objects the camera sees from ``base_pose`` with the neck at ``(pan, tilt)``.
+
+    Args:
+        world: the true world.
+        base_pose: the robot's base.
+        pan: neck pan (rad).
+        tilt: neck tilt (rad, positive down).
+        rng: the seeded generator for misses and false detections.
+        camera_height: optical-centre height, overriding the spec and ``elevator``.
+        elevator: elevator position (0 = bottom), ``None`` for the top.
+        miss_prob: probability that a visible object is not detected.
+        false_prob: probability, per visible placement surface, of reporting
+            an object that is elsewhere as standing there.
+        t: simulated time stamped on the observations.
+        spec: the robot.
+
+    Returns:
+        One :class:`ObjectSeen` per detection, in world order (true
+        detections first, then false ones), with the measured ``pose``.
+
+    Raises:
+        InputError: a probability outside [0, 1].
+    """
+    miss = _check_prob("miss_prob", miss_prob)
+    false = _check_prob("false_prob", false_prob)
+    cam = camera_pose(
+        base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
+    )
+    idx, centres = object_centres(world)
+    visible = in_view(cam, centres, spec)
+    if visible.any():
+        sel = np.flatnonzero(visible)
+        own = np.asarray(idx, dtype=np.intp)[sel]
+        clear = line_of_sight(world, cam.position, centres[sel], own_object=own)
+        visible[sel[~clear]] = False
+    out: list[ObjectSeen] = []
+    for k in np.flatnonzero(visible):
+        if miss > 0.0 and rng.random() < miss:
+            continue
+        o = world.objects[idx[int(k)]]
+        x, y, z = (float(v) for v in centres[k])
+        out.append(ObjectSeen(t, o.name, o.category, o.location, (x, y, z)))
+    if false > 0.0:
+        out.extend(_false_detections(world, cam, idx, visible, rng, false, t, spec))
+    return out
+
+
+def _false_detections(
+    world: World,
+    cam: CameraPose,
+    idx: list[int],
+    visible: NDArray[np.bool_],
+    rng: np.random.Generator,
+    prob: float,
+    t: float,
+    spec: KejiaSpec,
+) -> list[ObjectSeen]:
+    surfaces = [loc for loc in world.locations if loc.placement]
+    if not surfaces:
+        return []
+    pts = np.asarray([surface_point(loc) for loc in surfaces])
+    seen_here = {world.objects[idx[int(k)]].name for k in np.flatnonzero(visible)}
+    ok = in_view(cam, pts, spec)
+    ok[ok] = line_of_sight(world, cam.position, pts[ok])
+    out = []
+    for j in np.flatnonzero(ok):
+        loc = surfaces[int(j)]
+        if rng.random() >= prob:
+            continue
+        others = [
+            world.objects[i]
+            for i in idx
+            if world.objects[i].location != loc.name and world.objects[i].name not in seen_here
+        ]
+        if not others:
+            continue
+        o = others[int(rng.integers(len(others)))]
+        out.append(ObjectSeen(t, o.name, o.category, loc.name, surface_point(loc, 0.0)))
+    return out
+
+
+def search_location(
+    world: World,
+    location: str,
+    base_pose: Pose,
+    pan: float | None = None,
+    tilt: float | None = None,
+    *,
+    rng: np.random.Generator,
+    looked_for: str = "",
+    camera_height: float | None = None,
+    elevator: float | None = None,
+    miss_prob: float = 0.0,
+    false_prob: float = 0.0,
+    t: float = 0.0,
+    spec: KejiaSpec = DEFAULT_SPEC,
+) -> tuple[list[ObjectSeen], LocationSearched | None]:
+    """Look at ``location`` and report what is on it (the core of ``findObj``).
+
+    When ``pan``/``tilt`` are not given the neck is aimed at the centre of the
+    location's top (:func:`look_at`). The :class:`LocationSearched` names
+    every object seen on it and what was looked for, so the beliefs can
+    record "looked for and not seen"; it is ``None`` when the location's top
+    itself cannot be seen from here (out of view or hidden), since then
+    nothing can be concluded about what is not on it.
+
+    Returns:
+        The detections on ``location`` (see :func:`observe`) and the search record.
+    """
+    loc = world.location(location)
+    if pan is None or tilt is None:
+        aim = look_at(base_pose, surface_point(loc), camera_height, elevator=elevator, spec=spec)
+        pan = aim[0] if pan is None else pan
+        tilt = aim[1] if tilt is None else tilt
+    cam = camera_pose(
+        base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
+    )
+    seen = observe(
+        world,
+        base_pose,
+        pan,
+        tilt,
+        rng=rng,
+        camera_height=camera_height,
+        elevator=elevator,
+        miss_prob=miss_prob,
+        false_prob=false_prob,
+        t=t,
+        spec=spec,
+    )
+    here = [s for s in seen if s.location == location]
+    if not location_visible(world, location, cam, spec=spec):
+        return here, None
+    return here, LocationSearched(t, location, tuple(s.obj for s in here), looked_for)
+
+
+def _distance_to_rect(loc: Location, x: float, y: float) -> float:
+    r = loc.rect
+    dx = max(r.x1 - x, 0.0, x - r.x2)
+    dy = max(r.y1 - y, 0.0, y - r.y2)
+    return math.hypot(dx, dy)
+
+
+def people_seen(
+    world: World,
+    base_pose: Pose,
+    pan: float,
+    tilt: float,
+    *,
+    rng: np.random.Generator,
+    camera_height: float | None = None,
+    elevator: float | None = None,
+    miss_prob: float = 0.0,
+    near_radius: float = 1.5,
+    t: float = 0.0,
+    spec: KejiaSpec = DEFAULT_SPEC,
+) -> list[PersonSeen]:
+    """The people the camera sees (a person is a 1.7 m cylinder).
+
+    A person is seen when any of the points :data:`PERSON_POINTS` on their
+    axis is in view with a clear line of sight (walls and furniture; objects
+    are too small to hide a person). Each seen person is missed with
+    probability ``miss_prob``. ``location`` is the nearest location in the
+    person's room within ``near_radius`` metres, or ``""``.
+    """
+    miss = _check_prob("miss_prob", miss_prob)
+    cam = camera_pose(
+        base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
+    )
+    out: list[PersonSeen] = []
+    for person in world.people:
+        px, py = person.pose.x, person.pose.y
+        pts = np.asarray([(px, py, h) for h in PERSON_POINTS])
+        ok = in_view(cam, pts, spec)
+        if not ok.any():
+            continue
+        if not line_of_sight(world, cam.position, pts[ok], objects=False).any():
+            continue
+        if miss > 0.0 and rng.random() < miss:
+            continue
+        near = [
+            (_distance_to_rect(loc, px, py), loc.name) for loc in world.locations_in(person.room)
+        ]
+        near = [(d, n) for d, n in near if d <= near_radius]
+        location = min(near)[1] if near else ""
+        out.append(PersonSeen(t, person.name, person.room, location, (px, py)))
+    return out
