@@ -50,8 +50,12 @@ def find_person(who: str, src: str = "none") -> str:
     return f"action(robot, find, {who}, {src}, none)"
 
 
-def go(goal: str, person: str = "none") -> str:
-    return f"action(robot, go, {person}, none, {goal})"
+def go(goal: str) -> str:
+    return f"action(robot, go, none, none, {goal})"
+
+
+def go_person(who: str, src: str = "none") -> str:
+    return f"action(robot, go, {who}, {src}, none)"
 
 
 TABLE: list[tuple[str, list[str]]] = [
@@ -198,9 +202,9 @@ TABLE: list[tuple[str, list[str]]] = [
     ("Go to the corridor1", [go("corridor1")]),
     ("Go to the shoe cabinet in the corridor1", [go("shoe_cabinet")]),
     ("Return to the study", [go("study")]),
-    ("Come to me", [go("none", "jamie")]),
-    ("Come here", [go("none", "jamie")]),
-    ("Go to alex in the bedroom", [go("bedroom", "alex")]),
+    ("Come to me", [go_person("jamie")]),
+    ("Come here", [go_person("jamie")]),
+    ("Go to alex in the bedroom", [go_person("alex", "bedroom")]),
     # --- polite wrappers
     ("Could you please fetch me an apple", [get("apple", "none", "jamie")]),
     ("Could you bring me a beer from the kitchen, please?", [get("beer", "kitchen", "jamie")]),
@@ -229,6 +233,19 @@ TABLE: list[tuple[str, list[str]]] = [
     (
         "Bring me a coke then put the cup on the desk",
         [get("coke", "none", "jamie"), put("cup", "none", "desk")],
+    ),
+    # --- coordinated objects, each with its own places
+    (
+        "Put the cup on the kitchen table and the bowl on the dining table",
+        [put("cup", "none", "kitchen_table"), put("bowl", "none", "dining_table")],
+    ),
+    (
+        "Bring a coke from the kitchen and a beer from the cupboard to alex",
+        [get("coke", "kitchen", "alex"), get("beer", "cupboard", "alex")],
+    ),
+    (
+        "Take the cup from the kitchen table, the bowl from the sink and put them on the desk",
+        [put("cup", "kitchen_table", "desk"), put("bowl", "sink", "desk")],
     ),
 ]
 

@@ -77,6 +77,7 @@ class Mention:
             prepositional phrase modifies, or ``None`` when it hangs off the verb.
         text: the words, as written.
         col: character offset in the command.
+        coordinated: the phrase follows ``and`` or a comma and no preposition.
     """
 
     start: int
@@ -89,6 +90,7 @@ class Mention:
     modifies: int | None
     text: str
     col: int
+    coordinated: bool = False
 
     @property
     def entity_kind(self) -> EntryKind | None:
@@ -293,7 +295,7 @@ def _attach(tokens: Sequence[Token], mentions: list[Mention], verb: int) -> list
     for m in mentions:
         p = _governing_prep(tokens, m, verb)
         if p is None:
-            out.append(m)
+            out.append(replace(m, coordinated=_after_conjunction(tokens, m.start, verb)))
             continue
         word = tokens[p].lower
         if word == "of" and p > 0 and tokens[p - 1].lower == "out":
@@ -307,6 +309,14 @@ def _attach(tokens: Sequence[Token], mentions: list[Mention], verb: int) -> list
                 modifies = k
         out.append(replace(m, prep=word, modifies=modifies))
     return out
+
+
+def _after_conjunction(tokens: Sequence[Token], start: int, verb: int) -> bool:
+    """Whether a noun phrase follows ``and`` or a comma ("... and *the bowl* on ...")."""
+    i = start - 1
+    while i > verb and tokens[i].pos in ("DET", "NUM", "ADJ"):
+        i -= 1
+    return i > verb and tokens[i].lower in ("and", ",")
 
 
 def _modifiable(head: Mention, m: Mention) -> bool:

@@ -28,8 +28,9 @@ class FrameAction(StrEnum):
     * ``get``: deliver an object to a person (``goal`` is the person).
     * ``put``: place an object on a location (``goal`` is a location or room).
     * ``find``: find an object or a person (``source`` is where to look).
-    * ``go``: go to a room or location (``goal``); ``object`` is set when the
-      robot is to go to a person.
+    * ``go``: go to a room or location (``goal``); to go to a person, the
+      person is the ``object`` and the room they are said to be in its
+      ``source`` (the paper: source is the object's starting position).
     """
 
     GET = "get"

@@ -20,7 +20,7 @@ from homebot.language.frames import Frame, FrameAction
 from homebot.language.lexicon import EntryKind, Lexicon
 from homebot.language.vocab import GOAL_PREPS, PLACE_PREPS, SOURCE_PREPS, VerbClass
 
-__all__ = ["build_frames"]
+__all__ = ["build_frames", "split_coordination"]
 
 
 @dataclass(frozen=True)
@@ -68,9 +68,64 @@ def build_frames(
     """
     st = _State(speaker)
     for clause in clauses:
-        _Clause(clause, lexicon, st, where).run()
+        for k, part in enumerate(split_coordination(clause)):
+            _Clause(part, lexicon, st, where, continuation=k > 0).run()
     _flush(st, where)
     return st.frames
+
+
+def split_coordination(clause: Clause) -> list[Clause]:
+    """Split "put the cup on the desk and the bowl on the sofa" into one clause per object.
+
+    A new part starts at a coordinated object ("and the bowl") once the part
+    before it has an object *and* a prepositional phrase after it; "bring me
+    a coke and a beer" stays one clause, whose roles both objects share. A
+    part that names no goal borrows the goal of the nearest part that does
+    ("a coke from the kitchen and a beer from the cupboard *to alex*").
+    """
+    groups: list[list[Mention]] = [[]]
+    for m in clause.mentions:
+        cur = groups[-1]
+        has_object = any(_is_object(x) for x in cur)
+        has_prep_after = any(x.prep is not None for x in cur if has_object)
+        if _is_object(m) and m.coordinated and has_object and has_prep_after:
+            groups.append([])
+        groups[-1].append(m)
+    if len(groups) == 1:
+        return [clause]
+    parts = [_sub_clause(clause, g) for g in groups]
+    goals = [_goal_mentions(p) for p in parts]
+    out: list[Clause] = []
+    for k, part in enumerate(parts):
+        if not goals[k]:
+            donor = next((goals[j] for j in [*range(k + 1, len(parts)), *range(k - 1, -1, -1)]
+                          if goals[j]), [])  # fmt: skip
+            part = _sub_clause(part, [*part.mentions, *donor])
+        out.append(part)
+    return out
+
+
+def _is_object(m: Mention) -> bool:
+    return m.prep is None and (
+        m.kind is MentionKind.THING_PRONOUN
+        or (m.entity_kind is not None and m.entity_kind.is_thing)
+    )
+
+
+def _sub_clause(clause: Clause, mentions: Sequence[Mention]) -> Clause:
+    """A clause over some of the mentions, with ``modifies`` indices renumbered."""
+    index = {id(m): k for k, m in enumerate(mentions)}
+    fixed = []
+    for m in mentions:
+        head = clause.mentions[m.modifies] if m.modifies is not None else None
+        new = index.get(id(head)) if head is not None else None
+        fixed.append(replace(m, modifies=new))
+    return replace(clause, mentions=tuple(fixed))
+
+
+def _goal_mentions(clause: Clause) -> list[Mention]:
+    r = _roles(clause)
+    return [*r.goals, *r.recipients]
 
 
 def _flush(st: _State, where: Where) -> None:
@@ -92,11 +147,14 @@ def _flush(st: _State, where: Where) -> None:
 class _Clause:
     """Frames of one clause; a short-lived helper around the shared state."""
 
-    def __init__(self, clause: Clause, lexicon: Lexicon, st: _State, where: Where) -> None:
+    def __init__(
+        self, clause: Clause, lexicon: Lexicon, st: _State, where: Where, continuation: bool
+    ) -> None:
         self.c = clause
         self.lex = lexicon
         self.st = st
         self.where = where
+        self.continuation = continuation  # a later part of a coordinated clause
         self.roles = _roles(clause)
         rooms = [
             m for m in clause.mentions if m.entry is not None and m.entry.kind is EntryKind.ROOM
@@ -113,12 +171,15 @@ class _Clause:
             _flush(self.st, self.where)
             self.find() if vc is VerbClass.FIND else self.go()
             return
-        if not self.consumes_pending():
-            _flush(self.st, self.where)
-        things = self.things()
-        self.st.pending.clear()
         goal = self.goal()
-        if goal is None and vc in (VerbClass.TAKE, VerbClass.CARRY):
+        holding = goal is None and vc in (VerbClass.TAKE, VerbClass.CARRY)
+        consumes = self.consumes_pending() and not (self.continuation and holding)
+        if not consumes and not (self.continuation and holding):
+            _flush(self.st, self.where)
+        things = self.things(use_pending=consumes)
+        if consumes:
+            self.st.pending.clear()
+        if holding:
             # "take the cup ..." / "get the apple ...": a later clause may say where
             # it goes; if none does, a take is held and a carry goes to the speaker
             col = None if vc is VerbClass.TAKE else self.c.verb.idx
@@ -194,14 +255,15 @@ class _Clause:
         if person is None and goal is None:
             raise self.error(f"{self.c.lemma!r} needs a room, a location or a person to go to")
         if person is not None:
-            self.st.frames.append(Frame(FrameAction.GO, person, None, goal, 1, "robot", True))
+            # the person is the object and where they are its source ("alex in the bedroom")
+            self.st.frames.append(Frame(FrameAction.GO, person, goal, None, 1, "robot", True))
         else:
             self.st.frames.append(Frame(FrameAction.GO, None, None, goal))
         if goal in self.lex.by_kind[EntryKind.ROOM]:
             self.st.last_room = goal
 
     # ---- roles ------------------------------------------------------------
-    def things(self) -> list[_Thing]:
+    def things(self, use_pending: bool) -> list[_Thing]:
         """The objects of a carry/take/put clause (a pending take when none are named)."""
         source = self.source()
         objs = [m for m in self.roles.objects if m.entity_kind is not EntryKind.PERSON]
@@ -210,7 +272,7 @@ class _Clause:
                 raise self.error(
                     f"{self.c.lemma!r} needs an object, not a place ({m.text!r})", col=m.col
                 )
-        if self.st.pending:  # consumes_pending() said yes
+        if use_pending:
             return [_Thing(t.name, t.number, source or t.source) for t in self.st.pending]
         if not objs:
             raise self.error(f"{self.c.lemma!r} needs an object", "say e.g. 'bring me a coke'")
