@@ -1,0 +1,91 @@
+"""The global planner: Dijkstra's algorithm on the costmap's planning grid.
+
+Dijkstra runs in compiled code (``skimage.graph.MCP_Geometric``, 8-connected,
+edge cost = mean cell cost × step length) on the costmap's coarse planning grid
+(0.1 m by default), stopping as soon as the goal cell is settled. A start or
+goal inside the inflated zone (the robot parked close to furniture) is snapped
+to the nearest passable planning cell within ``snap`` metres; the returned path
+still begins at the exact start and ends at the exact goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from skimage.graph import MCP_Geometric
+
+from homebot.nav.costmap import Costmap
+
+__all__ = ["GlobalPlanner", "PlannedPath"]
+
+
+@dataclass(frozen=True, eq=False)
+class PlannedPath:
+    """A global path.
+
+    Attributes:
+        points: waypoints ``(n, 2)`` in the map frame, start first, goal last.
+        cost: the Dijkstra path cost (cell-cost metres).
+    """
+
+    points: np.ndarray
+    cost: float
+
+    @property
+    def length(self) -> float:
+        """Length of the polyline in metres."""
+        d = np.diff(self.points, axis=0)
+        return float(np.hypot(d[:, 0], d[:, 1]).sum())
+
+
+class GlobalPlanner:
+    """Dijkstra over a :class:`Costmap`'s planning grid.
+
+    Args:
+        costmap: the costmap to plan on (its changes are picked up on the next query).
+        snap: how far (m) a blocked start or goal may be moved to a passable cell.
+    """
+
+    def __init__(self, costmap: Costmap, *, snap: float = 0.35) -> None:
+        self.costmap = costmap
+        self.snap = snap
+
+    def _snap(self, costs: np.ndarray, cell: tuple[int, int]) -> tuple[int, int] | None:
+        r, c = cell
+        rows, cols = costs.shape
+        if 0 <= r < rows and 0 <= c < cols and np.isfinite(costs[r, c]):
+            return cell
+        k = max(1, round(self.snap / (self.costmap.grid.resolution * self.costmap.factor)))
+        r0, r1 = max(0, r - k), min(rows, r + k + 1)
+        c0, c1 = max(0, c - k), min(cols, c + k + 1)
+        if r0 >= r1 or c0 >= c1:
+            return None
+        win = costs[r0:r1, c0:c1]
+        ok = np.isfinite(win)
+        if not ok.any():
+            return None
+        rr, cc = np.nonzero(ok)
+        d = (rr + r0 - r) ** 2 + (cc + c0 - c) ** 2
+        i = int(np.argmin(d))
+        return (int(rr[i] + r0), int(cc[i] + c0))
+
+    def plan(self, start: tuple[float, float], goal: tuple[float, float]) -> PlannedPath | None:
+        """A path from ``start`` to ``goal`` (map points), or ``None`` when there is none."""
+        cm = self.costmap
+        costs = cm.plan_costs()
+        s = self._snap(costs, cm.plan_cell(*start))
+        g = self._snap(costs, cm.plan_cell(*goal))
+        if s is None or g is None:
+            return None
+        if s == g:
+            return PlannedPath(np.array([start, goal], dtype=np.float64), 0.0)
+        mcp = MCP_Geometric(costs, fully_connected=True)
+        cum, _ = mcp.find_costs([s], [g], find_all_ends=True)
+        total = float(cum[g])
+        if not np.isfinite(total):
+            return None
+        cells = np.asarray(mcp.traceback(g))
+        pts = cm.plan_cell_centre(cells[:, 0], cells[:, 1])
+        pts = np.vstack(([start], pts[1:-1], [goal])) if len(pts) > 2 else np.array([start, goal])
+        return PlannedPath(np.asarray(pts, dtype=np.float64), total)
