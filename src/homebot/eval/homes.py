@@ -58,7 +58,7 @@ MAX_ROOMS = 50
 
 _WALL_GAP = 0.05  # furniture stands this far off the wall
 _PIECE_GAP = 0.9  # clear corridor between two pieces
-_DOOR_SIDE = 0.3  # clear wall beside a door opening
+_DOOR_SIDE = 0.35  # clear wall beside a door opening
 _DOOR_APPROACH = 0.9  # clear floor in front of a door opening, on both sides
 _DOOR_WIDTH = 1.0
 _DOOR_THICKNESS = 0.25

@@ -33,6 +33,10 @@ __all__ = [
 
 _MAX_DEPTH = 64
 
+# libyaml's C parser and emitter when PyYAML has them (about 10x faster), else pure Python.
+_Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_BaseDumper: type[yaml.SafeDumper] = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
 
 def _build(loader: yaml.SafeLoader, node: yaml.Node, path: Path, lines: dict[Path, int]) -> Any:
     """Turn a composed node into plain data, recording the line of every key and item."""
@@ -76,7 +80,7 @@ def parse_yaml(text: str, source: str = "<string>") -> tuple[Any, SourceMap]:
     Raises:
         InputError: malformed YAML, naming ``source:LINE``.
     """
-    loader = yaml.SafeLoader(text)
+    loader = _Loader(text)
     lines: dict[Path, int] = {}
     try:
         node = loader.get_single_node()
@@ -136,7 +140,7 @@ def load_world(name_or_path: str | os.PathLike[str]) -> World:
     return loads_world(_read(path), str(path))
 
 
-class _Dumper(yaml.SafeDumper):
+class _Dumper(_BaseDumper):  # type: ignore[valid-type,misc]
     """Block style for structure, flow style for short lists of numbers and names."""
 
     def ignore_aliases(self, data: Any) -> bool:
