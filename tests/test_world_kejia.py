@@ -178,3 +178,18 @@ def test_people_and_robot_stand_in_free_floor(home: World) -> None:
 def test_dining_table_is_a_multi_word_name(home: World) -> None:
     assert home.location("dining_table").kind == "table"
     assert {o.name for o in home.objects_on("dining_table")} >= {"apple1", "orange1", "plate1"}
+
+
+def test_describe_world_summarises_rooms_furniture_objects_people(home: World) -> None:
+    from homebot.world import describe_world
+
+    text = describe_world(home)
+    lines = text.splitlines()
+    assert lines[0] == "world kejia_home: 7 rooms, 7 doors, 16 locations, 15 objects, 2 people"
+    assert "  study_corridor1: corridor1 <-> study (open)" in lines
+    assert (
+        "  kitchen/cupboard (cupboard, h 0.9 m): coke1 (coke), coke2 (coke), beer1 (beer)" in lines
+    )
+    assert "  kitchen/oven (oven, h 0.9 m, no placement)" in lines
+    assert "  jamie (speaker) in study at (4.3, 1.5)" in lines
+    assert lines[-1] == "robot: in study at (2.5, 3.6, yaw 0)"

@@ -20,7 +20,7 @@ import yaml
 from homebot.errors import InputError
 from homebot.world.bundled import UnknownWorldError, bundled_world_file, bundled_worlds
 from homebot.world.model import World
-from homebot.world.schema import Path, SourceMap, world_from_data, world_to_data
+from homebot.world.schema import KeyPath, SourceMap, world_from_data, world_to_data
 
 __all__ = [
     "parse_yaml",
@@ -38,7 +38,9 @@ _Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _BaseDumper: type[yaml.SafeDumper] = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 
-def _build(loader: yaml.SafeLoader, node: yaml.Node, path: Path, lines: dict[Path, int]) -> Any:
+def _build(
+    loader: yaml.SafeLoader, node: yaml.Node, path: KeyPath, lines: dict[KeyPath, int]
+) -> Any:
     """Turn a composed node into plain data, recording the line of every key and item."""
     if len(path) > _MAX_DEPTH:
         raise yaml.constructor.ConstructorError(
@@ -81,7 +83,7 @@ def parse_yaml(text: str, source: str = "<string>") -> tuple[Any, SourceMap]:
         InputError: malformed YAML, naming ``source:LINE``.
     """
     loader = _Loader(text)
-    lines: dict[Path, int] = {}
+    lines: dict[KeyPath, int] = {}
     try:
         node = loader.get_single_node()
         data = None

@@ -47,10 +47,17 @@ from homebot.world.model import (
     World,
 )
 
-__all__ = ["Path", "SourceMap", "world_from_data", "world_to_data", "NAME_PATTERN"]
+__all__ = [
+    "KeyPath",
+    "SourceMap",
+    "format_path",
+    "world_from_data",
+    "world_to_data",
+    "NAME_PATTERN",
+]
 
 #: One step of a key path: a mapping key or a sequence index.
-Path = tuple[str | int, ...]
+KeyPath = tuple[str | int, ...]
 
 #: Names become ASP constants, so they must look like one.
 NAME_PATTERN = re.compile(r"^[a-z][a-z0-9_]*$")
@@ -73,9 +80,9 @@ class SourceMap:
     """
 
     source: str = "<data>"
-    lines: Mapping[Path, int] = field(default_factory=dict)
+    lines: Mapping[KeyPath, int] = field(default_factory=dict)
 
-    def line(self, path: Path) -> int | None:
+    def line(self, path: KeyPath) -> int | None:
         """The line of ``path``, or of its nearest ancestor that has one."""
         for n in range(len(path), -1, -1):
             found = self.lines.get(path[:n])
@@ -83,7 +90,7 @@ class SourceMap:
                 return found
         return None
 
-    def where(self, path: Path) -> str:
+    def where(self, path: KeyPath) -> str:
         """``file:LINE: key.path[2].name`` for an error message."""
         line = self.line(path)
         head = f"{self.source}:{line}" if line is not None else self.source
@@ -91,7 +98,7 @@ class SourceMap:
         return f"{head}: {dotted}" if dotted else head
 
 
-def format_path(path: Path) -> str:
+def format_path(path: KeyPath) -> str:
     """Render a key path the way a person reads it: ``rooms[2].name``.
 
     >>> format_path(("rooms", 2, "name"))
@@ -126,13 +133,13 @@ class _Reader:
     def __init__(self, smap: SourceMap) -> None:
         self.smap = smap
 
-    def error(self, path: Path, problem: str, hint: str = "") -> InputError:
+    def error(self, path: KeyPath, problem: str, hint: str = "") -> InputError:
         return InputError(self.smap.where(path), problem, hint)
 
     def mapping(
         self,
         value: object,
-        path: Path,
+        path: KeyPath,
         required: Sequence[str],
         optional: Sequence[str] = (),
     ) -> dict[str, Any]:
@@ -153,25 +160,25 @@ class _Reader:
                 raise self.error(path, f"missing key {key!r}", f"add '{key}: ...'")
         return dict(value)
 
-    def seq(self, value: object, path: Path, *, nonempty: bool = False) -> list[Any]:
+    def seq(self, value: object, path: KeyPath, *, nonempty: bool = False) -> list[Any]:
         if not isinstance(value, list):
             raise self.error(path, f"expected a list, got {_kind_of(value)}")
         if nonempty and not value:
             raise self.error(path, "the list is empty", "give at least one entry")
         return value
 
-    def text(self, value: object, path: Path) -> str:
+    def text(self, value: object, path: KeyPath) -> str:
         if not isinstance(value, str) or not value:
             raise self.error(path, f"expected a non-empty text, got {_kind_of(value)}")
         return value
 
-    def name(self, value: object, path: Path) -> str:
+    def name(self, value: object, path: KeyPath) -> str:
         text = self.text(value, path)
         if not NAME_PATTERN.match(text):
             raise self.error(path, f"bad name {text!r}", _NAME_HINT)
         return text
 
-    def number(self, value: object, path: Path) -> float:
+    def number(self, value: object, path: KeyPath) -> float:
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise self.error(path, f"expected a number, got {_kind_of(value)}")
         out = float(value)
@@ -179,18 +186,18 @@ class _Reader:
             raise self.error(path, f"expected a finite number, got {out}")
         return out
 
-    def boolean(self, value: object, path: Path) -> bool:
+    def boolean(self, value: object, path: KeyPath) -> bool:
         if not isinstance(value, bool):
             raise self.error(path, f"expected true or false, got {_kind_of(value)}")
         return value
 
-    def vector(self, value: object, path: Path, sizes: Sequence[int], what: str) -> list[float]:
+    def vector(self, value: object, path: KeyPath, sizes: Sequence[int], what: str) -> list[float]:
         if not isinstance(value, list) or len(value) not in sizes:
             want = " or ".join(str(n) for n in sizes)
             raise self.error(path, f"expected {what} ({want} numbers), got {_kind_of(value)}")
         return [self.number(v, path + (i,)) for i, v in enumerate(value)]
 
-    def rect(self, value: object, path: Path) -> Rect:
+    def rect(self, value: object, path: KeyPath) -> Rect:
         x1, y1, x2, y2 = self.vector(value, path, (4,), "a rect [x1, y1, x2, y2]")
         if not x1 < x2:
             raise self.error(path, f"rect has x2 ({x2}) <= x1 ({x1})", "write [x1, y1, x2, y2]")
@@ -198,11 +205,11 @@ class _Reader:
             raise self.error(path, f"rect has y2 ({y2}) <= y1 ({y1})", "write [x1, y1, x2, y2]")
         return Rect(x1, y1, x2, y2)
 
-    def pose(self, value: object, path: Path) -> Pose:
+    def pose(self, value: object, path: KeyPath) -> Pose:
         nums = self.vector(value, path, (2, 3), "a pose [x, y, yaw]")
         return Pose(nums[0], nums[1], nums[2] if len(nums) == 3 else 0.0)
 
-    def ref(self, value: object, path: Path, kind: str, known: Mapping[str, Any]) -> str:
+    def ref(self, value: object, path: KeyPath, kind: str, known: Mapping[str, Any]) -> str:
         name = self.text(value, path)
         if name not in known:
             plural = _PLURALS.get(kind, kind + "s")
@@ -216,9 +223,9 @@ class _Names:
 
     def __init__(self, reader: _Reader) -> None:
         self.reader = reader
-        self.seen: dict[str, tuple[str, Path]] = {}
+        self.seen: dict[str, tuple[str, KeyPath]] = {}
 
-    def add(self, name: str, kind: str, path: Path) -> None:
+    def add(self, name: str, kind: str, path: KeyPath) -> None:
         if name in self.seen:
             other_kind, other_path = self.seen[name]
             line = self.reader.smap.line(other_path)
@@ -231,12 +238,12 @@ class _Names:
         self.seen[name] = (kind, path)
 
 
-def _categories(r: _Reader, raw: object) -> tuple[list[Category], list[Path]]:
+def _categories(r: _Reader, raw: object) -> tuple[list[Category], list[KeyPath]]:
     cats: list[Category] = []
-    paths: list[Path] = []
+    paths: list[KeyPath] = []
     seen: dict[str, int] = {}
     for i, item in enumerate(r.seq(raw, ("categories",), nonempty=True)):
-        path: Path = ("categories", i)
+        path: KeyPath = ("categories", i)
         d = r.mapping(item, path, ("name",), ("parent", "graspable", "priors"))
         name = r.name(d["name"], path + ("name",))
         if name in seen:
@@ -286,7 +293,7 @@ def world_from_data(data: object, smap: SourceMap | None = None) -> World:
 
     rooms: dict[str, Room] = {}
     for i, item in enumerate(r.seq(top["rooms"], ("rooms",), nonempty=True)):
-        path: Path = ("rooms", i)
+        path: KeyPath = ("rooms", i)
         d = r.mapping(item, path, ("name", "rect"))
         name = r.name(d["name"], path + ("name",))
         names.add(name, "room", path)
