@@ -19,6 +19,7 @@ import yaml
 
 from homebot.errors import InputError
 from homebot.world.bundled import UnknownWorldError, bundled_world_file, bundled_worlds
+from homebot.world.describe import describe_world
 from homebot.world.model import World
 from homebot.world.schema import KeyPath, SourceMap, world_from_data, world_to_data
 
@@ -29,6 +30,7 @@ __all__ = [
     "dumps_world",
     "write_world",
     "atomic_write_text",
+    "describe_world",
 ]
 
 _MAX_DEPTH = 64
