@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import os
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from homebot.errors import InputError, UnknownNameError
+from homebot.eval.homes import generate_home
 from homebot.world import (
     Door,
     DoorState,
@@ -227,3 +231,30 @@ def test_world_value_is_built_not_blindly_passed() -> None:
     w = loads_world(SMALL)
     assert isinstance(w, World)
     assert w.robot_room == "hall" and w.robot_pose == Pose(1.0, 1.0, 0.0)
+
+
+# ---- property-based round trips -------------------------------------------------------
+_coord = st.floats(min_value=-1e4, max_value=1e4, allow_nan=False, allow_infinity=False)
+
+
+@settings(max_examples=60, deadline=None)
+@given(x=_coord, y=_coord, yaw=_coord, w=st.floats(min_value=1e-3, max_value=50.0))
+def test_any_finite_numbers_round_trip_exactly(x: float, y: float, yaw: float, w: float) -> None:
+    base = loads_world(SMALL)
+    world = replace(
+        base,
+        robot_pose=Pose(x, y, yaw),
+        rooms=(replace(base.rooms[0], rect=Rect(x, y, x + w, y + w)),) + base.rooms[1:],
+    )
+    assert loads_world(dumps_world(world)) == world
+
+
+@settings(max_examples=15, deadline=None)
+@given(
+    rooms=st.integers(min_value=4, max_value=12),
+    objects=st.integers(min_value=0, max_value=60),
+    seed=st.integers(min_value=0, max_value=2**32 - 1),
+)
+def test_generated_homes_round_trip(rooms: int, objects: int, seed: int) -> None:
+    world = generate_home(rooms, objects, seed)
+    assert loads_world(dumps_world(world)) == world
