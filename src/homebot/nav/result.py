@@ -1,0 +1,58 @@
+"""The result of one navigation: a value with a status, a reason and the trajectory."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from homebot.knowledge.observations import DoorObserved
+from homebot.outcome import Status
+from homebot.world.model import DoorState
+
+__all__ = ["NavResult"]
+
+
+@dataclass(frozen=True)
+class NavResult:
+    """How a ``go_to`` / ``move_in`` ended.
+
+    Attributes:
+        status: success, unreachable ("no path", goal inside an obstacle), blocked
+            (a closed door or an obstacle that did not go away), timeout, or
+            execution_failed (a collision).
+        reason: human-readable reason, "" on success.
+        trajectory: ``(t, x, y, yaw)`` samples, one per control tick, start included.
+        distance: metres driven.
+        duration: simulated seconds spent.
+        door: the door that blocked the way, or "".
+        doors: doors whose state the laser observed on the way, in order, with the time.
+        replans: how many times the global path was re-planned.
+    """
+
+    status: Status
+    reason: str = ""
+    trajectory: tuple[tuple[float, float, float, float], ...] = ()
+    distance: float = 0.0
+    duration: float = 0.0
+    door: str = ""
+    doors: tuple[tuple[float, str, DoorState], ...] = field(default=())
+    replans: int = 0
+
+    @property
+    def ok(self) -> bool:
+        """True on success."""
+        return self.status is Status.SUCCESS
+
+    def door_observations(self) -> tuple[DoorObserved, ...]:
+        """The door observations as :mod:`homebot.knowledge.observations` values."""
+        return tuple(DoorObserved(t, name, state) for t, name, state in self.doors)
+
+    def details(self) -> dict[str, Any]:
+        """JSON-able details for an :class:`~homebot.outcome.Outcome`."""
+        return {
+            "distance": round(self.distance, 4),
+            "duration": round(self.duration, 4),
+            "door": self.door,
+            "replans": self.replans,
+            "trajectory": [[round(v, 4) for v in p] for p in self.trajectory],
+        }
