@@ -24,7 +24,8 @@ from homebot.planning.plan import GroundAction, NoPlan, Plan, validate_plan
 from homebot.planning.planner import Limits, Planner
 from homebot.planning.semantics import Model
 from homebot.sim.backend import ActionContext, Backend
-from homebot.tasks.goals import SubGoal, Task, next_location
+from homebot.planning.atoms import Atom
+from homebot.tasks.goals import Hypothesis, SubGoal, Task, next_location
 
 __all__ = ["Budget", "Executive", "RunResult"]
 
@@ -185,27 +186,43 @@ class Executive:
     def _failed(
         self, task: Task, step: GroundAction, out: Outcome, beliefs: Beliefs, trace: Trace
     ) -> Beliefs:
-        if step.name in ("findObj", "pickup") and out.status is Status.NOT_FOUND:
-            hyp_name = step.args[0]
-            hyp = task.hypothesis(hyp_name)
-            if hyp is None or hyp_name in self._bindings:
-                return beliefs
-            dropped = [a for a in beliefs.assumptions() if hyp_name in a.names]
-            for a in dropped:
-                trace.add(self.backend.time, "assumption", change="dropped", atom=str(a),
-                          reason=out.reason)
-            beliefs = beliefs.with_fluents((), dropped)
-            loc = next_location(beliefs, hyp)
-            if loc is None:
-                where = f" in {hyp.source}" if hyp.source else ""
-                searched = sorted(l for l, c in beliefs.searched)
-                raise _Fail(Status.NOT_FOUND,
-                            f"no {hyp.category} found{where} after searching "
-                            + ", ".join(searched))
-            beliefs = beliefs.assume(hyp_name, hyp.category, loc, self.backend.time)
-            trace.add(self.backend.time, "assumption", change="made",
-                      atom=f"assume(isPlaced({hyp_name},{loc}))")
+        """Revise every assumption the failed search disproved."""
+        if step.name not in ("findObj", "pickup") or out.status is not Status.NOT_FOUND:
+            return beliefs
+        loc = step.args[1]
+        for hyp in task.hypotheses:
+            if hyp.name in self._bindings:
+                continue
+            atom = Atom("assume", (Atom("isPlaced", (hyp.name, loc)),))
+            if not beliefs.holds(atom):
+                continue
+            if hyp.name != step.args[0] and not _searched(beliefs, loc, hyp.category):
+                continue
+            beliefs = self._revise(hyp, atom, beliefs, trace, out.reason)
         return beliefs
+
+    def _revise(
+        self, hyp: Hypothesis, atom: Atom, beliefs: Beliefs, trace: Trace, reason: str
+    ) -> Beliefs:
+        trace.add(self.backend.time, "assumption", change="dropped", atom=str(atom), reason=reason)
+        beliefs = beliefs.with_fluents((), [atom])
+        loc = next_location(beliefs, hyp)
+        if loc is None:
+            where = f" in {hyp.source}" if hyp.source else ""
+            searched = sorted({place for place, cat in beliefs.searched
+                               if beliefs.static.categories.is_a(hyp.category, cat)
+                               or beliefs.static.categories.is_a(cat, hyp.category)})
+            raise _Fail(Status.NOT_FOUND,
+                        f"no {hyp.category} found{where} after searching " + ", ".join(searched))
+        beliefs = beliefs.assume(hyp.name, hyp.category, loc, self.backend.time)
+        trace.add(self.backend.time, "assumption", change="made",
+                  atom=f"assume(isPlaced({hyp.name},{loc}))")
+        return beliefs
+
+
+def _searched(beliefs: Beliefs, location: str, category: str) -> bool:
+    cats = beliefs.static.categories
+    return any(loc == location and cats.is_a(category, c) for loc, c in beliefs.searched)
 
 
 def _satisfied(model: Model, beliefs: Beliefs, sub: SubGoal) -> bool:

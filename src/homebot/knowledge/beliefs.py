@@ -237,9 +237,12 @@ class Beliefs:
             return self.with_fluents((), gone, Provenance.OBSERVED, t)
         if isinstance(obs, DoorObserved):
             a = Atom("open", (obs.door,))
+            lock = Atom("locked", (obs.door,))
             if obs.state is DoorState.OPEN:
-                return self.with_fluents([a], (), Provenance.OBSERVED, t)
-            return self.with_fluents((), [a], Provenance.OBSERVED, t)
+                return self.with_fluents([a], [lock], Provenance.OBSERVED, t)
+            if obs.state is DoorState.LOCKED:
+                return self.with_fluents([lock], [a], Provenance.OBSERVED, t)
+            return self.with_fluents((), [a, lock], Provenance.OBSERVED, t)
         if isinstance(obs, RobotAt):
             old = [x for x in self.fluents if x.args and x.args[0] == ROBOT
                    and x.pred in ("inRoom", "isNear")]

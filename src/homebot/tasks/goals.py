@@ -218,7 +218,8 @@ def next_location(beliefs: Beliefs, hyp: Hypothesis) -> str | None:
     """The most likely place for ``hyp`` not yet searched, by the category priors.
 
     Within a source room: the priors that stand in it, in order (its
-    plausible places); with no source, every prior in order. ``None`` when
+    plausible places), or every surface of the room when no prior stands
+    there; with no source, every prior in order. ``None`` when
     every plausible place has been searched.
     """
     s = beliefs.static
@@ -230,6 +231,8 @@ def next_location(beliefs: Beliefs, hyp: Hypothesis) -> str | None:
         if hyp.source in s.rooms:
             in_room = [loc for loc, room in s.locations.items() if room == hyp.source]
             candidates = [p for p in priors if p in in_room]
+            if not candidates:  # no prior here: every surface of the room is plausible
+                candidates = sorted(loc for loc in in_room if s.placement[loc])
         else:
             candidates = [p for p in priors if p in s.locations]
     for loc in candidates:
