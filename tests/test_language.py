@@ -8,6 +8,8 @@ import subprocess
 import sys
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from homebot.errors import InputError, UnknownNameError
 from homebot.language import (
@@ -234,6 +236,25 @@ TABLE: list[tuple[str, list[str]]] = [
         "Bring me a coke then put the cup on the desk",
         [get("coke", "none", "jamie"), put("cup", "none", "desk")],
     ),
+    (
+        "Go to the kitchen. After that, bring me a coke",
+        [go("kitchen"), get("coke", "none", "jamie")],
+    ),
+    (
+        "First go to the kitchen, then bring me a coke",
+        [go("kitchen"), get("coke", "none", "jamie")],
+    ),
+    (
+        "Go to the bedroom and find alex, then give him a juice",
+        [go("bedroom"), find_person("alex"), get("juice", "none", "alex")],
+    ),
+    # --- places described by other places
+    ("Put the cup on the nightstand next to the bed", [put("cup", "none", "nightstand")]),
+    ("Put the cup on the table next to the sofa", [put("cup", "none", "tea_table")]),
+    (
+        "Take the cup from the table near the oven and put it on the table next to the sofa",
+        [put("cup", "kitchen_table", "tea_table")],
+    ),
     # --- coordinated objects, each with its own places
     (
         "Put the cup on the kitchen table and the bowl on the dining table",
@@ -405,6 +426,27 @@ def test_bad_commands_raise_input_error(command: str, match: str, world: World) 
     with pytest.raises(InputError, match=match) as err:
         parse_command(command, world)
     assert "command " in str(err.value)  # names the command and the column
+
+
+_WORDS = (
+    "bring take put find go give me it them him the a two 3 of and then , . from to in on for "
+    "at into out up next cup cups coke beer1 kitchen table kitchen_table dining tea alex jamie "
+    "study bedroom please could you look pick fridge shoe cabinet living room here some bear !"
+).split()
+
+
+@settings(
+    max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(st.lists(st.sampled_from(_WORDS), max_size=12).map(" ".join) | st.text(max_size=20))
+def test_any_text_gives_frames_or_input_error(world: World, text: str) -> None:
+    """Never a traceback: any text parses into frames or raises InputError."""
+    try:
+        out = parse_command(text, world)
+    except InputError as err:
+        assert str(err)
+    else:
+        assert out and all(isinstance(f, Frame) for f in out)
 
 
 def test_non_text_is_an_input_error(world: World) -> None:

@@ -34,6 +34,7 @@ from homebot.language.vocab import (
     CLAUSE_LEAD,
     GOAL_PREPS,
     IGNORABLE,
+    NEAR_PREPS,
     NUMBER_WORDS,
     OBJECT_PRONOUNS,
     PARTICLE_VERBS,
@@ -171,7 +172,12 @@ def _find_mentions(tokens: Sequence[Token], lexicon: Lexicon) -> list[Mention]:
             found[t.i] = _mention(tokens, t.i, t.i + 1, MentionKind.SPEAKER, None)
         elif t.lower in PERSON_PRONOUNS:
             found[t.i] = _mention(tokens, t.i, t.i + 1, MentionKind.PERSON_PRONOUN, None)
-        elif t.lower in OBJECT_PRONOUNS and t.dep != "det" and not _starts_np(tokens, t.i + 1):
+        elif (
+            t.lower in OBJECT_PRONOUNS
+            and t.dep != "det"
+            and not _starts_np(tokens, t.i + 1)
+            and not (t.i > 0 and tokens[t.i - 1].lower in ("after", "before"))  # "after that"
+        ):
             found[t.i] = _mention(tokens, t.i, t.i + 1, MentionKind.THING_PRONOUN, None)
     return [found[k] for k in sorted(found)]
 
@@ -280,6 +286,8 @@ def _no_verb(tokens: Sequence[Token], where: Where) -> InputError:
     if not tokens:
         return InputError(where.at(0), "empty command", "say e.g. 'bring me a coke'")
     first = next((t for t in tokens if t.lower not in IGNORABLE), tokens[0])
+    if first.lower == "look":
+        return InputError(where.at(first.idx), "'look' needs 'for'", "say 'look for the cup'")
     hint = UnknownNameError("", "verb", first.lower, known).hint
     return InputError(
         where.at(first.idx),
@@ -300,11 +308,14 @@ def _attach(tokens: Sequence[Token], mentions: list[Mention], verb: int) -> list
         word = tokens[p].lower
         if word == "of" and p > 0 and tokens[p - 1].lower == "out":
             word = "from"
+        start = p
+        if word == "to" and p > 0 and tokens[p - 1].lower in ("next", "close"):
+            word, start = "near", p - 1  # "next to the bed"
         modifies = None
         head = tokens[p].head
         for k, other in enumerate(out):
             if other.start <= head < other.end or (
-                other.end == p and word in PLACE_PREPS and _modifiable(other, m)
+                other.end == start and word in PLACE_PREPS and _modifiable(other, m, word)
             ):
                 modifies = k
         out.append(replace(m, prep=word, modifies=modifies))
@@ -319,10 +330,12 @@ def _after_conjunction(tokens: Sequence[Token], start: int, verb: int) -> bool:
     return i > verb and tokens[i].lower in ("and", ",")
 
 
-def _modifiable(head: Mention, m: Mention) -> bool:
+def _modifiable(head: Mention, m: Mention, word: str) -> bool:
     """Whether "HEAD in M" reads as M modifying HEAD when the parse says nothing."""
     if head.entity_kind is EntryKind.PERSON:
         return True  # "alex in the bedroom"
+    if word in NEAR_PREPS and head.entity_kind is not None and head.entity_kind.is_place:
+        return True  # "the nightstand next to the bed"
     return (
         head.entry is not None
         and head.entry.ambiguous

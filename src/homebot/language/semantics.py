@@ -18,7 +18,7 @@ from homebot.errors import InputError
 from homebot.language.clauses import Clause, Mention, MentionKind, Where
 from homebot.language.frames import Frame, FrameAction
 from homebot.language.lexicon import EntryKind, Lexicon
-from homebot.language.vocab import GOAL_PREPS, PLACE_PREPS, SOURCE_PREPS, VerbClass
+from homebot.language.vocab import GOAL_PREPS, NEAR_PREPS, PLACE_PREPS, SOURCE_PREPS, VerbClass
 
 __all__ = ["build_frames", "split_coordination"]
 
@@ -359,7 +359,8 @@ class _Clause:
         assert m.entry is not None
         if not m.entry.ambiguous:
             return m.entry.name
-        rooms = self.rooms or ([self.st.last_room] if self.st.last_room else [])
+        rooms = [*self.modifier_rooms(m), *self.rooms]
+        rooms += [self.st.last_room] if self.st.last_room else []
         for room in rooms:
             hits = [n for n in m.entry.names if self.lex.location_rooms.get(n) == room]
             if len(hits) == 1:
@@ -369,6 +370,19 @@ class _Clause:
             f"say e.g. '{m.entry.names[0].replace('_', ' ')}'",
             m.col,
         )
+
+    def modifier_rooms(self, m: Mention) -> list[str]:
+        """Rooms that phrases modifying ``m`` point to ("the table next to the sofa")."""
+        k = next((j for j, x in enumerate(self.c.mentions) if x is m), None)
+        out: list[str] = []
+        for x in self.c.mentions:
+            if k is None or x.modifies != k or x.entry is None or x.entry.ambiguous:
+                continue
+            if x.entry.kind is EntryKind.ROOM:
+                out.append(x.entry.name)
+            elif x.entry.kind is EntryKind.LOCATION and x.entry.name in self.lex.location_rooms:
+                out.append(self.lex.location_rooms[x.entry.name])
+        return out
 
     def _example_location(self) -> str:
         locs = self.lex.by_kind[EntryKind.LOCATION]
@@ -398,12 +412,9 @@ def _roles(clause: Clause) -> _Roles:
                 else:
                     r.person_places[m.modifies] = m  # "give it to alex in the bedroom"
                 continue
-            if (
-                head.entity_kind is not None
-                and head.entity_kind.is_place
-                and kind is EntryKind.ROOM
-            ):
-                continue  # "the table in the kitchen": only tells tables apart
+            if head.entity_kind is not None and head.entity_kind.is_place:
+                if kind is EntryKind.ROOM or m.prep in NEAR_PREPS:
+                    continue  # "the table in the kitchen", "the nightstand next to the bed"
         p = m.prep
         is_person = kind is EntryKind.PERSON
         if p is None or p == "for":

@@ -15,6 +15,7 @@ __all__ = [
     "VERBS",
     "PARTICLE_VERBS",
     "SOURCE_PREPS",
+    "NEAR_PREPS",
     "PLACE_PREPS",
     "GOAL_PREPS",
     "PREPOSITIONS",
@@ -96,7 +97,10 @@ PARTICLE_VERBS: frozenset[str] = frozenset({"up", "down"})
 SOURCE_PREPS: frozenset[str] = frozenset({"from", "off", "out"})
 """Prepositions that name where an object comes from."""
 
-PLACE_PREPS: frozenset[str] = frozenset({"in", "on", "at", "inside", "near", "by"})
+NEAR_PREPS: frozenset[str] = frozenset({"near", "by", "beside"})
+"""Prepositions of nearness; after a place they only describe it ("next to the bed")."""
+
+PLACE_PREPS: frozenset[str] = frozenset({"in", "on", "at", "inside"}) | NEAR_PREPS
 """Prepositions of position: a source for get/find, a goal for put."""
 
 GOAL_PREPS: frozenset[str] = frozenset({"to", "into", "onto", "toward", "towards"})
