@@ -12,6 +12,7 @@ from homebot.maps.editor_format import format_map_text, parse_map_text, write_ma
 from homebot.maps.grid import rasterise, save_map
 from homebot.maps.import_world import (
     check_against_grid,
+    export_map,
     facts_from_world,
     import_map,
     import_map_to_file,
@@ -140,3 +141,9 @@ def test_door_blocked_on_the_grid_is_reported() -> None:
     problems = check_against_grid(semantic_from_world(world), grid)
     assert [p.name for p in problems] == ["study_corridor1"]
     assert "occupied" in problems[0].message
+
+
+def test_export_then_import_gives_the_world_back(tmp_path: Path) -> None:
+    world = load_world("kejia_home")
+    export_map(world, tmp_path / "kejia.txt", tmp_path / "kejia_facts.yaml")
+    assert import_map(tmp_path / "kejia.txt", facts_yaml=tmp_path / "kejia_facts.yaml") == world

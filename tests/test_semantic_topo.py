@@ -14,7 +14,7 @@ from homebot.maps.grid import rasterise
 from homebot.maps.import_world import world_from_semantic
 from homebot.maps.semantic import MapDoor, SemanticMap
 from homebot.maps.topo import build_topology, topology_from_world
-from homebot.viz.topo_draw import draw_topology
+from homebot.viz.topo_draw import draw_topology, draw_world_topology
 from homebot.world.model import DoorState, Rect
 
 HOME = Path(__file__).with_name("test_semantic_home.txt")
@@ -106,3 +106,10 @@ def test_draw_png_and_svg(smap: SemanticMap, tmp_path: Path) -> None:
         draw_topology(t, tmp_path / "graph.gif")
     with pytest.raises(InputError, match="folder does not exist"):
         draw_topology(t, tmp_path / "nope" / "graph.png")
+
+
+def test_draw_kejia_home(tmp_path: Path) -> None:
+    from homebot.world.io import load_world
+
+    out = draw_world_topology(load_world("kejia_home"), tmp_path / "kejia.png")
+    assert out.stat().st_size > 10_000

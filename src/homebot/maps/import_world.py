@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from homebot.errors import InputError, UnknownNameError, did_you_mean
-from homebot.maps.editor_format import read_map_text
+from homebot.maps.editor_format import atomic_write_text, read_map_text, write_map_text
 from homebot.maps.grid import OccupancyGrid, load_map
 from homebot.maps.semantic import Problem, SemanticMap, semantic_from_world, validate
 from homebot.world.io import parse_yaml, write_world
@@ -48,6 +48,7 @@ __all__ = [
     "check_against_grid",
     "import_map",
     "import_map_to_file",
+    "export_map",
 ]
 
 #: Surface height (m) of furniture whose height neither the map nor the facts give.
@@ -294,3 +295,15 @@ def import_map_to_file(
     world = import_map(map_txt, grid_yaml=grid_yaml, facts_yaml=facts_yaml)
     write_world(world, out)
     return world
+
+
+def export_map(world: World, map_txt: str | Path, facts_yaml: str | Path) -> None:
+    """Write a world as a map-editor text file plus a facts file (both atomically).
+
+    :func:`import_map` of the two gives the world back.
+    """
+    import yaml
+
+    write_map_text(semantic_from_world(world), map_txt)
+    text = yaml.safe_dump(facts_from_world(world), sort_keys=False, allow_unicode=True)
+    atomic_write_text(facts_yaml, "# homebot facts file (see homebot.maps.import_world)\n" + text)

@@ -19,11 +19,11 @@ from pathlib import Path
 import numpy as np
 
 from homebot.errors import InputError
-from homebot.maps.grid import OccupancyGrid
-from homebot.maps.topo import TopoMap
-from homebot.world.model import DoorState
+from homebot.maps.grid import OccupancyGrid, rasterise
+from homebot.maps.topo import TopoMap, topology_from_world
+from homebot.world.model import DoorState, World
 
-__all__ = ["draw_topology"]
+__all__ = ["draw_topology", "draw_world_topology"]
 
 _STYLE = {DoorState.OPEN: "-", DoorState.CLOSED: "--", DoorState.LOCKED: ":"}
 
@@ -119,16 +119,18 @@ def draw_topology(
             zorder=5,
         )
     for n in topo.nodes:
-        ax.plot(*n.center, "o", markersize=22, color="#2e86c1", zorder=6)
+        ax.plot(*n.center, "o", markersize=12, color="#2e86c1", zorder=6)
         ax.annotate(
             n.room,
             n.center,
             fontsize=8,
             ha="center",
-            va="center",
-            color="white",
+            va="top",
             weight="bold",
             zorder=7,
+            xytext=(0, -9),
+            textcoords="offset points",
+            bbox={"boxstyle": "round,pad=0.2", "facecolor": "white", "edgecolor": "#2e86c1"},
         )
     ax.set_aspect("equal")
     ax.autoscale_view()
@@ -147,3 +149,14 @@ def draw_topology(
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def draw_world_topology(
+    world: World, out: str | Path, *, with_grid: bool = True, resolution: float = 0.05
+) -> Path:
+    """Figure 4 for a world: its topological map over its rasterised grid.
+
+    This is what ``homebot map topo WORLD --out graph.png`` draws.
+    """
+    grid = rasterise(world, resolution) if with_grid else None
+    return draw_topology(topology_from_world(world), out, grid=grid, title=world.name)
