@@ -157,8 +157,8 @@ class _Builder:
     def subgoal(self, f: Frame) -> SubGoal:
         s = self.beliefs.static
         if f.action is FrameAction.GET:
-            person = f.goal
-            if person is None or person not in s.people:
+            person = f.goal or ROBOT  # "take the cup": the robot just holds it
+            if person != ROBOT and person not in s.people:
                 raise InputError("command", f"'get' needs a person to bring it to, not {person!r}")
             return SubGoal(f, frozenset(Atom("isHeld", (o, person)) for o in self._things(f)))
         if f.action is FrameAction.PUT:
