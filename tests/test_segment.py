@@ -95,8 +95,26 @@ def test_two_rooms_one_door() -> None:
 def test_an_opening_wider_than_a_door_is_one_room() -> None:
     seg = segment_rooms(_grid(_two_rooms(16)))  # 1.6 m opening
     assert len(seg.rooms) == 1 and seg.doors == ()
-    narrow = segment_rooms(_grid(_two_rooms(16)), SegmentParams(door_max_width=1.8))
-    assert len(narrow.rooms) == 2
+    strict = segment_rooms(_grid(_two_rooms(9)), SegmentParams(door_max_width=0.8))
+    assert len(strict.rooms) == 1 and strict.doors == ()
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_kejia_home_as_a_noisy_scan(seed: int) -> None:
+    """Speckles and ragged wall edges narrow the corridor below a door's width in places."""
+    from scipy import ndimage
+
+    world = load_world("kejia_home")
+    g = rasterise(world, 0.05)
+    rng = np.random.default_rng(seed)
+    free = ~g.occupied
+    occ = g.occupied | ((rng.random(free.shape) < 0.01) & free)
+    ragged = ndimage.binary_dilation(g.occupied) & free & (rng.random(free.shape) < 0.3)
+    seg = segment_rooms(OccupancyGrid(occ | ragged, g.resolution, g.origin))
+    assert len(seg.rooms) == 7
+    assert len(seg.doors) == 7
+    for door in world.doors:
+        assert min(math.dist(d.center, door.rect.center) for d in seg.doors) <= 0.3
 
 
 def test_unknown_cells_are_not_free_and_islands_are_ignored() -> None:

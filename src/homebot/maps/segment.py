@@ -14,9 +14,14 @@ image work):
    so region borders fall on the passages' narrowest points.
 3. **Merging.** A region smaller than ``min_room_area`` joins the neighbour
    it is most widely connected to; two regions joined by a passage wider
-   than ``door_max_width`` are one room. Every remaining passage between two
-   regions (a connected piece of their common border) is a door, centred on
-   the passage.
+   than ``door_max_width`` are one room; so are two regions whose passages
+   all stay narrow for longer than ``max_door_depth`` across (a corridor
+   narrowed by clutter or scan noise, a gap beside furniture: a door is a
+   short gap in a thin wall). Every remaining passage between two regions (a
+   connected piece of their common border) is a door, centred on the passage.
+
+Free-standing furniture (thick blocked islands) and clutter (tiny ones) are
+removed before all this, so a table does not split its room.
 
 Rooms get provisional names ``room_1, room_2, ...`` (ordered left to right,
 then bottom to top) and doors ``door_1, ...``; furniture cannot be named
@@ -59,6 +64,9 @@ class SegmentParams:
         door_depth: thickness (m) across the wall of a proposed door rectangle.
         wall_max_thickness: free-standing obstacles at least this thick (m) are
             furniture, not walls, and are ignored.
+        max_door_depth: a passage that stays narrow for longer than this (m) across
+            its line is a corridor's narrowing or a gap by furniture, not a door in
+            a wall; the regions on its two sides are merged.
     """
 
     door_max_width: float = 1.3
@@ -67,6 +75,7 @@ class SegmentParams:
     min_door_width: float = 0.3
     door_depth: float = 0.25
     wall_max_thickness: float = 0.3
+    max_door_depth: float = 0.6
 
     def check(self) -> None:
         """Raise :class:`InputError` when a knob is not a positive number."""
@@ -232,7 +241,10 @@ def _pairs(labels: np.ndarray, dist: np.ndarray) -> dict[tuple[int, int], float]
     return out
 
 
-def _merge(labels: np.ndarray, dist: np.ndarray, res: float, p: SegmentParams) -> np.ndarray:
+def _merge(
+    labels: np.ndarray, dist: np.ndarray, free: np.ndarray, grid: OccupancyGrid, p: SegmentParams
+) -> np.ndarray:
+    res = grid.resolution
     labels = labels.copy()
     min_cells = p.min_room_area / (res * res)
     while True:
@@ -255,7 +267,71 @@ def _merge(labels: np.ndarray, dist: np.ndarray, res: float, p: SegmentParams) -
             _, (a, b) = max(wide)
             labels[labels == b] = a
             continue
+        shallowest: dict[tuple[int, int], float] = {}
+        for a, b, x1, y1, x2, y2 in _passages(labels, grid, p):
+            d = _passage_depth(free, grid, x1, y1, x2, y2, p)
+            shallowest[(a, b)] = min(d, shallowest.get((a, b), math.inf))
+        deep = [(d, ab) for ab, d in shallowest.items() if d > p.max_door_depth]
+        if deep:
+            _, (a, b) = max(deep)
+            labels[labels == b] = a
+            continue
         return labels
+
+
+def _longest_run(line: np.ndarray) -> int:
+    if line.size == 0 or not line.any():
+        return 0
+    padded = np.concatenate([[0], line.astype(np.int8), [0]])
+    edges = np.flatnonzero(np.diff(padded))
+    return int((edges[1::2] - edges[0::2]).max())
+
+
+def _passage_depth(
+    free: np.ndarray,
+    grid: OccupancyGrid,
+    x1: float,
+    y1: float,
+    x2: float,
+    y2: float,
+    p: SegmentParams,
+) -> float:
+    """How far (m) a passage stays narrow across its own line: a door in a wall is shallow.
+
+    Lines parallel to the passage are probed at rising offsets on both sides;
+    the passage ends where such a line has a free run half again as long as the
+    passage is wide (the room opens up). A narrowing of a corridor, or a gap
+    between furniture, stays narrow for much longer than a wall is thick.
+    """
+    res = grid.resolution
+    along_y = (y2 - y1) >= (x2 - x1)
+    width = int(round(max(x2 - x1, y2 - y1) / res)) + 1
+    half = int(math.ceil(width * 1.5 / 2.0)) + 1
+    need = int(math.ceil(width * 1.5))
+    r0, c0 = grid.world_to_cell((x1 + x2) / 2.0, (y1 + y2) / 2.0)
+    limit = int(math.ceil(p.max_door_depth / res)) + 1
+    rows, cols = free.shape
+
+    def narrow(k: int) -> bool:
+        if along_y:
+            c = c0 + k
+            if not 0 <= c < cols:
+                return False
+            line = free[max(0, r0 - half) : r0 + half + 1, c]
+        else:
+            r = r0 + k
+            if not 0 <= r < rows:
+                return False
+            line = free[r, max(0, c0 - half) : c0 + half + 1]
+        return _longest_run(line) < need
+
+    steps = 1
+    for direction in (1, -1):
+        k = direction
+        while abs(k) <= limit and narrow(k):
+            steps += 1
+            k += direction
+    return steps * res
 
 
 # ---- doors ---------------------------------------------------------------
@@ -325,7 +401,7 @@ def segment_rooms(grid: OccupancyGrid, params: SegmentParams | None = None) -> S
     from skimage.segmentation import watershed
 
     regions = watershed(-dist, seeds, mask=free)  # type: ignore[no-untyped-call]
-    merged = _merge(np.asarray(regions, dtype=np.int32), dist, res, p)
+    merged = _merge(np.asarray(regions, dtype=np.int32), dist, free, grid, p)
     return _describe(grid, merged, p)
 
 
