@@ -116,18 +116,51 @@ def _action_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]
     neg_pre = [lit for lit in a.pre if not lit.positive]
     body = _typed_params(a) + [_body_literal(x, fluents) for x in pos_pre + neg_pre]
     out.append(f"possible({term},t) :- {', '.join(body)}.")
-    out.extend(_effect_rules(a.effects, f"occ({term},t)", fluents))
+    out.extend(_effect_rules(a.effects, f"occ({term},t)", a.param_names, fluents, a.name))
     return out
 
 
-def _effect_rules(effects: tuple[Effect, ...], occ: str, fluents: set[str]) -> list[str]:
+def _effect_rules(
+    effects: tuple[Effect, ...],
+    occ: str,
+    params: tuple[str, ...],
+    fluents: set[str],
+    prefix: str,
+) -> list[str]:
+    """Effect rules; an effect that needs only some parameters joins on a projection.
+
+    ``del(isNear(robot,L),t) :- occ(moveTo(L0,R),t), holds(isNear(robot,L),t-1)``
+    grounds once per pair of moveTo and place; through
+    ``moveTo__(t) :- occ(moveTo(L0,R),t)`` it grounds once per place.
+    ``del X if X`` is written ``del X`` (deleting a false fluent changes nothing).
+    """
     out: list[str] = []
+    projections: dict[tuple[str, ...], str] = {}
     for e in effects:
         head = "add" if e.add else "del"
-        cond = [_body_literal(c, fluents) for c in e.condition]
-        body = ", ".join([occ, *cond])
+        cond = [] if _self_delete(e) else list(e.condition)
+        if not e.add and not cond and any(is_variable(n) and n not in params for n in e.atom.names):
+            cond = [Literal(e.atom, True, e.pos)]  # binds the free variables
+        used = set(e.atom.names) | {n for c in cond for n in c.atom.names}
+        keep = tuple(p for p in params if p in used)
+        if not cond or len(keep) == len(params):
+            trigger = occ
+        else:
+            name = f"{prefix}__{'_'.join(keep)}" if keep else f"{prefix}__"
+            trigger = _term(name, (*keep, "t"))
+            if keep not in projections:
+                projections[keep] = f"{trigger} :- {occ}."
+                out.append(projections[keep])
+        body = ", ".join([trigger, *(_body_literal(c, fluents) for c in cond)])
         out.append(f"{head}({e.atom},t) :- {body}.")
     return out
+
+
+def _self_delete(e: Effect) -> bool:
+    return (
+        not e.add and len(e.condition) == 1 and e.condition[0].positive
+        and e.condition[0].atom == e.atom
+    )
 
 
 def _route_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]:
@@ -143,8 +176,8 @@ def _route_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]:
     out.append(
         f"possible({term},t) :- {_atom(at.atom, fluents)}, reach({a.name},{src},{dst},_)."
     )
-    out.extend(_effect_rules(a.effects, f"occ({term},t)", fluents))
-    out.append(f"#minimize {{ C,t : occ({term},t), reach({a.name},{src},{dst},C) }}.")
+    out.extend(_effect_rules(a.effects, f"occ({term},t)", (dst, src), fluents, route_term(a.name)))
+    out.append(f"#minimize {{ C-1,t : occ({term},t), reach({a.name},{src},{dst},C) }}.")
     return out
 
 

@@ -15,7 +15,7 @@ from homebot.planning.atoms import Atom, is_variable
 from homebot.planning.lang.ast import Domain, Literal
 from homebot.planning.lang.check import ASSUME
 
-__all__ = ["Model", "StepCheck", "State"]
+__all__ = ["Model", "StepCheck", "State", "unify"]
 
 State = frozenset[Atom]
 
@@ -51,6 +51,11 @@ class Model:
         self._fluent = {p.name for p in domain.predicates if p.fluent} | {ASSUME}
 
     # ---- public API -----------------------------------------------------
+    @property
+    def fluent_predicates(self) -> frozenset[str]:
+        """Names of the predicates a state holds (fluents and ``assume``)."""
+        return frozenset(self._fluent)
+
     def check(self, action: str, args: tuple[str, ...], state: State) -> StepCheck:
         """Test the preconditions of ``action(args)`` in ``state``."""
         decl = self.domain.action(action)
@@ -110,7 +115,7 @@ class Model:
                     yield from rec(i + 1, b)
                 return
             for cand in self._candidates(atom, state):
-                nb = _unify(atom, cand, b)
+                nb = unify(atom, cand, b)
                 if nb is not None:
                     yield from rec(i + 1, nb)
 
@@ -129,7 +134,13 @@ class Model:
         return out or ["the preconditions cannot hold together"]
 
 
-def _unify(pattern: Atom, ground: Atom, b: dict[str, str]) -> dict[str, str] | None:
+def unify(pattern: Atom, ground: Atom, b: dict[str, str]) -> dict[str, str] | None:
+    """``b`` extended so that ``pattern`` becomes ``ground``, or ``None`` when they differ.
+
+    >>> from homebot.planning.atoms import parse_atom
+    >>> unify(parse_atom("inRoom(X,R)"), parse_atom("inRoom(robot,kitchen)"), {})
+    {'X': 'robot', 'R': 'kitchen'}
+    """
     if pattern.pred != ground.pred or len(pattern.args) != len(ground.args):
         return None
     out = b
@@ -137,7 +148,7 @@ def _unify(pattern: Atom, ground: Atom, b: dict[str, str]) -> dict[str, str] | N
         if isinstance(p, Atom):
             if not isinstance(g, Atom):
                 return None
-            sub = _unify(p, g, out)
+            sub = unify(p, g, out)
             if sub is None:
                 return None
             out = sub
@@ -153,3 +164,5 @@ def _unify(pattern: Atom, ground: Atom, b: dict[str, str]) -> dict[str, str] | N
             return None
     return out
 
+
+_unify = unify  # the old private name
