@@ -139,3 +139,57 @@ def test_draw_two_rooms_and_a_door_then_save(server: tuple[str, Path]) -> None:
     assert door.rect.as_tuple() == (-5.6, 0.8, -5.35, 2.05)
     assert saved.furniture == ()
     assert (ARTIFACTS / "editor.png").stat().st_size > 10_000
+
+
+def test_accept_proposal_add_move_and_resize_furniture_then_save_world(
+    server: tuple[str, Path],
+) -> None:
+    from playwright.sync_api import sync_playwright
+
+    from homebot.world.check import check_world
+
+    url, text = server
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=ARGS, headless=True)
+        try:
+            page = browser.new_page(viewport={"width": 1280, "height": 720})
+            page.goto(url)
+            page.wait_for_selector("body[data-ready='1']", timeout=15000)
+            box = page.locator("#canvas").bounding_box()
+            assert box is not None
+
+            def at(x: float, y: float) -> tuple[float, float]:
+                sx, sy = page.evaluate(f"editor.toScreen({x}, {y})")
+                return box["x"] + sx, box["y"] + sy
+
+            def drag(a: tuple[float, float], b: tuple[float, float]) -> None:
+                page.mouse.move(*at(*a))
+                page.mouse.down()
+                page.mouse.move(*at((a[0] + b[0]) / 2, (a[1] + b[1]) / 2))
+                page.mouse.move(*at(*b))
+                page.mouse.up()
+
+            page.click("#propose")
+            page.wait_for_function("editor.entities.filter(e => e.type === 'room').length === 7")
+            page.click("#tool-furniture")
+            drag((-7.5, -0.5), (-6.5, 0.3))
+            page.fill("#prop-name", "kitchen_table")
+            page.fill("#prop-height", "0.75")
+            page.click("#tool-select")
+            drag((-7.0, -0.1), (-6.8, 0.1))  # move by (+0.2, +0.2)
+            drag((-6.3, 0.5), (-6.0, 0.6))  # resize by the top-right corner handle
+            rect = page.evaluate("editor.entities.find(e => e.name === 'kitchen_table').rect")
+            assert rect == [-7.3, -0.3, -6.0, 0.6]
+            page.click("#save-world")
+            page.wait_for_selector("body[data-saved='200']", timeout=15000)
+        finally:
+            browser.close()
+
+    world = load_world(text.with_name("home.world.yaml"))
+    assert len(world.rooms) == 7 and len(world.doors) == 7
+    table = world.location("kitchen_table")
+    assert table.rect.as_tuple() == (-7.3, -0.3, -6.0, 0.6)
+    assert table.height == 0.75
+    assert world.room(table.room).rect.contains(*table.rect.center)
+    assert check_world(world) == []
+    assert read_map_text(text).furniture[0].name == "kitchen_table"
