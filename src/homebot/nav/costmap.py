@@ -25,7 +25,7 @@ import numpy as np
 from scipy import ndimage
 
 from homebot.maps.grid import OccupancyGrid
-from homebot.robot.spec import BaseSpec
+from homebot.robot.spec import BaseSpec, LaserSpec
 from homebot.sim.laser import LaserScan
 from homebot.world.model import Rect
 
@@ -64,12 +64,15 @@ class Costmap:
         self._plan_version = -1
         self._plan_costs: np.ndarray | None = None
         self._mark_pts = np.zeros((0, 2))
+        self.unexplained = np.zeros((0, 2))
+        """Hits of the last update the static map does not explain, ``(k, 2)``."""
         self._recompute_static()
 
     # ---- static layer ------------------------------------------------------
     def _recompute_static(self) -> None:
         self.static_dist = ndimage.distance_transform_edt(~self._static) * self.grid.resolution
-        self._dist_flat = self.static_dist.ravel()
+        # padded by a ring of zeros, so that a clipped look-up off the map reads 0
+        self._dist_pad = np.pad(self.static_dist, 1).ravel()
         self.version += 1
 
     def block(self, rect: Rect) -> None:
@@ -89,15 +92,30 @@ class Costmap:
     def clearance(self, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
         """Distance (m) from each point to the nearest static obstacle; 0 off the map."""
         g = self.grid
-        rows, cols = g.world_to_cells(xs, ys)
-        inside = (rows >= 0) & (cols >= 0) & (rows < g.rows) & (cols < g.cols)
-        flat = np.where(inside, rows * g.cols + cols, 0)
-        return np.where(inside, self._dist_flat[flat], 0.0)
+        if g.origin[2] == 0.0:
+            inv = 1.0 / g.resolution
+            c = ((xs - g.origin[0]) * inv + 1.0).astype(np.intp)
+            r = ((ys - g.origin[1]) * inv + 1.0).astype(np.intp)
+        else:
+            r, c = g.world_to_cells(xs, ys)
+            r += 1
+            c += 1
+        # np.minimum/np.maximum: np.clip's Python wrapper costs more than the work here
+        c = np.minimum(np.maximum(c, 0), g.cols + 1)
+        r = np.minimum(np.maximum(r, 0), g.rows + 1)
+        out: np.ndarray = self._dist_pad[r * (g.cols + 2) + c]
+        return out
+
+    def clearance_at(self, x: float, y: float) -> float:
+        """:meth:`clearance` of one point."""
+        r, c = self.grid.world_to_cell(x, y)
+        if not self.grid.in_bounds(r, c):
+            return 0.0
+        return float(self.static_dist[r, c])
 
     def is_lethal(self, x: float, y: float) -> bool:
         """True when a robot centred at ``(x, y)`` could touch a static obstacle or a mark."""
-        d = float(self.clearance(np.array([x]), np.array([y]))[0])
-        if d < self.inflation:
+        if self.clearance_at(x, y) < self.inflation:
             return True
         pts = self._mark_pts
         if pts.shape[0] == 0:
@@ -111,46 +129,59 @@ class Costmap:
 
     # ---- marks -----------------------------------------------------------------
     def update(self, scan: LaserScan) -> int:
-        """Fold a scan into the marks layer; returns how many marks changed.
+        """Fold a whole scan into the marks layer; see :meth:`update_beams`."""
+        lp = scan.pose
+        return self.update_beams(lp.x, lp.y, lp.yaw, scan.ranges, scan.spec)
 
-        A hit within ``obstacle_range`` whose cell lies more than two cells from any
-        static obstacle is marked (so range noise on walls never marks). A mark in the
-        scan's field of view and range is cleared when its beam reads farther than it.
+    def update_beams(
+        self, x: float, y: float, yaw: float, ranges: np.ndarray, spec: LaserSpec
+    ) -> int:
+        """Fold laser ranges into the marks layer; returns how many marks changed.
+
+        ``ranges`` has one entry per beam of ``spec``; ``nan`` marks a beam that was
+        not cast (it neither marks nor clears). A hit within ``obstacle_range``
+        whose cell lies more than two cells from any static obstacle is marked (so
+        range noise on walls never marks); such hits are kept in
+        :attr:`unexplained`. A mark in range is cleared when the beams around its
+        bearing all read farther than it.
         """
         g = self.grid
         res = g.resolution
         changed = 0
-        lp = scan.pose
-        rng = scan.ranges
-        sp = scan.spec
-        # clear marks the beams now pass through
+        n = ranges.shape[0]
         if self._mark_pts.shape[0]:
-            dx = self._mark_pts[:, 0] - lp.x
-            dy = self._mark_pts[:, 1] - lp.y
+            dx = self._mark_pts[:, 0] - x
+            dy = self._mark_pts[:, 1] - y
             dist = np.hypot(dx, dy)
-            bearing = np.arctan2(dy, dx) - lp.yaw
-            bearing = (bearing + math.pi) % (2 * math.pi) - math.pi
-            beam = np.rint((bearing - sp.angle_min) / sp.angle_increment).astype(np.intp)
-            seen = (beam >= 0) & (beam < sp.beams) & (dist < self.obstacle_range)
-            beam = np.clip(beam, 0, sp.beams - 1)
-            gone = seen & (rng[beam] > dist + 2.0 * res)
+            bearing = (np.arctan2(dy, dx) - yaw + math.pi) % (2 * math.pi) - math.pi
+            beam = np.rint((bearing - spec.angle_min) / spec.angle_increment).astype(np.intp)
+            seen = (beam >= 0) & (beam < n) & (dist < self.obstacle_range)
+            b0 = np.clip(beam, 0, n - 1)
+            read = np.fmin(
+                np.fmin(ranges[np.maximum(b0 - 1, 0)], ranges[b0]),
+                ranges[np.minimum(b0 + 1, n - 1)],
+            )
+            gone = seen & (read > dist + 2.0 * res)
             if gone.any():
                 rows, cols = g.world_to_cells(self._mark_pts[gone, 0], self._mark_pts[gone, 1])
                 self.marks[rows, cols] = False
                 changed += int(gone.sum())
-        # add new marks
-        near = (rng < self.obstacle_range) & (rng < sp.range_max)
+        near = ranges < min(self.obstacle_range, spec.range_max)
+        self.unexplained = np.zeros((0, 2))
         if near.any():
-            a = scan.angles[near] + lp.yaw
-            hx = lp.x + rng[near] * np.cos(a)
-            hy = lp.y + rng[near] * np.sin(a)
+            a = spec.angle_min + np.flatnonzero(near) * spec.angle_increment + yaw
+            hx = x + ranges[near] * np.cos(a)
+            hy = y + ranges[near] * np.sin(a)
             rows, cols = g.world_to_cells(hx, hy)
             inside = (rows >= 0) & (cols >= 0) & (rows < g.rows) & (cols < g.cols)
             rows, cols = rows[inside], cols[inside]
-            new = (self.static_dist[rows, cols] > 2.0 * res) & ~self.marks[rows, cols]
-            if new.any():
-                self.marks[rows[new], cols[new]] = True
-                changed += int(new.sum())
+            odd = self.static_dist[rows, cols] > 2.0 * res
+            if odd.any():
+                self.unexplained = np.column_stack((hx[inside][odd], hy[inside][odd]))
+                new = odd & ~self.marks[rows, cols]
+                if new.any():
+                    self.marks[rows[new], cols[new]] = True
+                    changed += int(new.sum())
         if changed:
             r, c = np.nonzero(self.marks)
             self._mark_pts = np.column_stack(

@@ -78,8 +78,14 @@ class DWA:
         self.config = config or DWAConfig()
         cfg = self.config
         self._times = np.linspace(cfg.horizon / cfg.steps, cfg.horizon, cfg.steps)
-        self._fv = np.linspace(0.0, 1.0, cfg.v_samples)
-        self._fw = np.linspace(-1.0, 1.0, cfg.w_samples)
+        fv, fw = np.meshgrid(
+            np.linspace(0.0, 1.0, cfg.v_samples),
+            np.linspace(-1.0, 1.0, cfg.w_samples),
+            indexing="ij",
+        )
+        self._fv = fv.ravel()
+        self._fw = fw.ravel()
+        self._w_step = 1.0 / max(1, cfg.w_samples - 1)
 
     def window(self, v: float, w: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """The sampled commands ``(vs, ws)``, flat, reachable within ``dt``."""
@@ -89,11 +95,10 @@ class DWA:
         w_lo = max(-b.max_angular_speed, w - b.max_angular_accel * dt)
         w_hi = min(b.max_angular_speed, w + b.max_angular_accel * dt)
         vs = v_lo + self._fv * (v_hi - v_lo)
-        ws = 0.5 * (w_lo + w_hi) + self._fw * 0.5 * (w_hi - w_lo)
+        ws = 0.5 * (w_lo + w_hi) + self._fw * (0.5 * (w_hi - w_lo))
         if w_lo <= 0.0 <= w_hi:  # make sure "straight on" is a candidate
-            ws[np.argmin(np.abs(ws))] = 0.0
-        vv, ww = np.meshgrid(vs, ws, indexing="ij")
-        return vv.ravel(), ww.ravel()
+            ws[np.abs(ws) <= self._w_step * (w_hi - w_lo) * 0.5] = 0.0
+        return vs, ws
 
     def command(
         self,
@@ -130,7 +135,7 @@ class DWA:
                 dy = ys[:, :, None] - near[None, None, :, 1]
                 dm = np.sqrt((dx * dx + dy * dy).min(axis=2)).min(axis=1)
                 clear = np.minimum(clear, dm)
-        here = float(cm.clearance(np.array([pose.x]), np.array([pose.y]))[0])
+        here = cm.clearance_at(pose.x, pose.y)
         # from inside the inflated zone (parked close), allow moves that do not get closer
         need = min(cm.inflation, max(here - 0.01, self.base.inscribed_radius + cm.grid.resolution))
         ok = clear >= need

@@ -179,40 +179,84 @@ class KinematicBody:
         self.last_scan = s
         return s
 
-    def _scan_could_matter(self) -> bool:
-        """Whether a scan now could add or clear a mark (else casting it is skipped)."""
-        lp = mount_pose(self.pose, self.spec.laser)
+    def _beams_that_matter(self, lp: Pose) -> np.ndarray:
+        """Indices of the beams that could add or clear a mark from laser pose ``lp``.
+
+        Every other beam ends on the static map within range or beyond
+        ``obstacle_range``, so it can neither add nor clear a mark: casting it would
+        change nothing the navigation reads. Those that matter point at a person, at a
+        cell where the truth differs from the map (a closed door), or at a mark.
+        """
+        sp = self.spec.laser
+        n = sp.beams
         reach = self.costmap.obstacle_range + 0.5
-        for x, y, r in self.people.values():
-            if math.hypot(x - lp.x, y - lp.y) < reach + r:
-                return True
-        for pts in (self._diff_pts, self.costmap.mark_points):
-            if pts.shape[0] and bool(
-                (np.abs(pts[:, 0] - lp.x) < reach).any()
-                and (np.hypot(pts[:, 0] - lp.x, pts[:, 1] - lp.y) < reach).any()
-            ):
-                return True
-        return False
+        los: list[np.ndarray] = []
+        his: list[np.ndarray] = []
+        circles = self.people_circles()
+        for pts, radius in (
+            (circles[:, :2], circles[:, 2]),
+            (self._diff_pts, None),
+            (self.costmap.mark_points, None),
+        ):
+            if pts.shape[0] == 0:
+                continue
+            dx, dy = pts[:, 0] - lp.x, pts[:, 1] - lp.y
+            d = np.hypot(dx, dy)
+            r = np.full(d.shape, self.resolution) if radius is None else radius
+            near = d < reach + r
+            if not near.any():
+                continue
+            d, r = d[near], r[near]
+            half = np.where(d > r, np.arcsin(np.minimum(r / np.maximum(d, 1e-9), 1.0)), math.pi)
+            bearing = (np.arctan2(dy[near], dx[near]) - lp.yaw + math.pi) % (2 * math.pi) - math.pi
+            lo = np.floor((bearing - half - sp.angle_min) / sp.angle_increment) - 1
+            hi = np.ceil((bearing + half - sp.angle_min) / sp.angle_increment) + 1
+            lo = np.clip(lo, 0, n).astype(np.intp)
+            hi = np.clip(hi, -1, n - 1).astype(np.intp)
+            ok = lo <= hi
+            los.append(lo[ok])
+            his.append(hi[ok])
+        if not los:
+            return np.zeros(0, dtype=np.intp)
+        lo_all, hi_all = np.concatenate(los), np.concatenate(his)
+        if lo_all.shape[0] == 0:
+            return np.zeros(0, dtype=np.intp)
+        cover = np.bincount(lo_all, minlength=n + 1) - np.bincount(hi_all + 1, minlength=n + 1)
+        return np.flatnonzero(np.cumsum(cover[:n]) > 0)
 
     def _sense(self) -> list[str]:
-        """Scan if it could matter, fold it into the costmap; return doors newly seen closed."""
-        if not self._scan_could_matter():
-            return []
-        scan = self.scan()
-        self.costmap.update(scan)
-        return self._check_doors(scan)
+        """Read the laser for navigation; return the doors newly seen closed.
 
-    def _check_doors(self, scan: LaserScan) -> list[str]:
+        Only the beams that could matter (:meth:`_beams_that_matter`) are cast, up to
+        ``obstacle_range``; noise is drawn for them from the body's generator.
+        """
+        sp = self.spec.laser
+        lp = mount_pose(self.pose, sp)
+        beams = self._beams_that_matter(lp)
+        if beams.shape[0] == 0:
+            return []
+        sub = self.laser.cast_from(
+            lp.x,
+            lp.y,
+            lp.yaw,
+            self.people_circles(),
+            beams=beams,
+            max_range=self.costmap.obstacle_range + 0.5,
+        )
+        if sp.noise_sigma > 0:
+            hit = sub < sp.range_max
+            noisy = sub + self.rng.standard_normal(sub.shape[0]) * sp.noise_sigma
+            sub = np.where(hit, np.clip(noisy, sp.range_min, sp.range_max), sp.range_max)
+        full = np.full(sp.beams, np.nan)
+        full[beams] = sub
+        self.costmap.update_beams(lp.x, lp.y, lp.yaw, full, sp)
+        if self.costmap.unexplained.shape[0] == 0:
+            return []
+        return self._check_doors(self.costmap.unexplained, lp)
+
+    def _check_doors(self, hits: np.ndarray, lp: Pose) -> list[str]:
+        """Doors whose opening the unexplained ``hits`` cover (seen closed); blocks them."""
         closed: list[str] = []
-        hits = scan.hits()
-        if hits.shape[0] == 0:
-            return closed
-        # only hits the map does not explain (not on or next to a wall or the door frame)
-        unexplained = self.costmap.clearance(hits[:, 0], hits[:, 1]) > 1.5 * self.resolution
-        hits = hits[unexplained]
-        if hits.shape[0] == 0:
-            return closed
-        lp = scan.pose
         thick = max(0.1, self.resolution)
         for door in self.world.doors:
             if self.doors_seen.get(door.name) is DoorState.CLOSED:
@@ -496,11 +540,16 @@ class _Drive:
 
     def _collision(self, pose: Pose) -> str:
         b = self.b
-        if b.footprint.hits_grid(b.truth_grid, pose):
+        # far from every truth obstacle (centre clearance beyond the circumscribed radius
+        # plus a cell's diagonal) no footprint point can touch one: skip the full check
+        safe = b.spec.base.circumscribed_radius + 1.5 * b.resolution
+        if b.laser.clearance(pose.x, pose.y) <= safe and b.footprint.hits_grid(b.truth_grid, pose):
             return f"an obstacle at ({pose.x:.2f}, {pose.y:.2f})"
-        names = sorted(b.people)
-        i = b.footprint.hits_circles(pose, b.people_circles())
-        return names[i] if i >= 0 else ""
+        for name in sorted(b.people):
+            x, y, r = b.people[name]
+            if b.footprint.distance_to_circle(pose, x, y) < r:
+                return name
+        return ""
 
     def _path_lethal(self) -> bool:
         if self.path is None:

@@ -71,17 +71,16 @@ def rollout(
     Returns:
         ``(xs, ys, yaws)``, each ``(n, k)``.
     """
-    v = np.asarray(v, dtype=np.float64)[:, None]
-    w = np.asarray(w, dtype=np.float64)[:, None]
+    v = np.asarray(v, dtype=np.float64)
+    w = np.asarray(w, dtype=np.float64)
     tt = np.asarray(times, dtype=np.float64)[None, :]
-    th = yaw + w * tt
-    small = np.abs(w) < 1e-6
-    ws = np.where(small, 1.0, w)
-    s0, c0 = math.sin(yaw), math.cos(yaw)
-    sth, cth = np.sin(th), np.cos(th)
-    # arc for w != 0, straight line (limit) for w ~ 0
-    xs = np.where(small, x + v * tt * c0, x + v / ws * (sth - s0))
-    ys = np.where(small, y + v * tt * s0, y - v / ws * (cth - c0))
+    # a yaw rate of exactly 0 becomes 1e-9 rad/s: the arc formula then equals the
+    # straight line to ~1e-9 m (float64 keeps sin differences of 1e-9 exact enough)
+    ws = np.where(np.abs(w) < 1e-9, 1e-9, w)
+    th = yaw + ws[:, None] * tt
+    r = (v / ws)[:, None]
+    xs = x + r * (np.sin(th) - math.sin(yaw))
+    ys = y - r * (np.cos(th) - math.cos(yaw))
     return xs, ys, th
 
 

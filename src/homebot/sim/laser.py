@@ -31,6 +31,8 @@ __all__ = ["Laser", "LaserScan", "mount_pose", "no_people"]
 
 _MAX_ITER = 400
 _MIN_STEP = 0.3  # smallest sphere-tracing step, in cells
+_MARCH_STRIDE = 0.5  # fixed-march sample spacing, in cells
+_MARCH_BUDGET = 12000  # beams x samples below which the fixed march is used
 
 
 def no_people() -> np.ndarray:
@@ -119,6 +121,7 @@ class Laser:
         # distance (cells) from each cell centre to the nearest occupied cell centre; a
         # point anywhere in its cell is then at least (d - sqrt 2) cells from any occupied square
         edt = ndimage.distance_transform_edt(~occ)
+        self._edt = edt
         step = np.maximum((edt - math.sqrt(2.0)) * res, res * _MIN_STEP)
         step[occ] = 0.0
         self._step = step.ravel()
@@ -152,15 +155,26 @@ class Laser:
         return LaserScan(t, lp, self.angles, ranges, self.spec, rng)
 
     def cast_from(
-        self, x: float, y: float, yaw: float, people: np.ndarray | None = None
+        self,
+        x: float,
+        y: float,
+        yaw: float,
+        people: np.ndarray | None = None,
+        *,
+        beams: np.ndarray | None = None,
+        max_range: float | None = None,
     ) -> np.ndarray:
-        """Noiseless ranges of all beams from a laser at map pose ``(x, y, yaw)``.
+        """Noiseless ranges from a laser at map pose ``(x, y, yaw)``.
 
         Args:
             x: laser x in the map frame.
             y: laser y.
             yaw: laser heading.
             people: circles ``(n, 3)`` of ``(x, y, radius)`` the beams also hit.
+            beams: indices of the beams to cast (default: all); the result has one
+                range per index.
+            max_range: stop tracing here (a beam with nothing closer reads
+                ``range_max``); saves time when only near obstacles matter.
 
         Returns:
             Ranges clipped to ``[range_min, range_max]`` (``range_max`` means no hit).
@@ -172,14 +186,52 @@ class Laser:
         dx, dy = x - g.origin[0], y - g.origin[1]
         res = self._res
         gx, gy = c0 * dx + s0 * dy + res, -s0 * dx + c0 * dy + res  # +1 cell: the padding
+        rel = self.angles if beams is None else self.angles[beams]
         if not (0.0 <= gx < (g.cols + 2) * res and 0.0 <= gy < (g.rows + 2) * res):
-            return np.full(self.angles.shape[0], sp.range_min)  # off the map: inside a wall
-        a = self.angles + (yaw - g.origin[2])
+            return np.full(rel.shape[0], sp.range_min)  # off the map: inside a wall
+        a = rel + (yaw - g.origin[2])
         ux, uy = np.cos(a), np.sin(a)
-        t = self._trace(gx, gy, ux, uy, sp.range_max)
+        cap = sp.range_max if max_range is None else min(max_range, sp.range_max)
+        if rel.shape[0] * cap / (res * _MARCH_STRIDE) <= _MARCH_BUDGET:
+            t = self._march(gx, gy, ux, uy, cap)
+        else:
+            t = self._trace(gx, gy, ux, uy, cap)
+        if cap < sp.range_max:
+            t[t >= cap] = sp.range_max
         if people is not None and len(people):
-            t = np.minimum(t, _circle_hits(x, y, self.angles + yaw, people, sp.range_max))
+            t = np.minimum(t, _circle_hits(x, y, rel + yaw, people, sp.range_max))
         return np.clip(t, sp.range_min, sp.range_max)
+
+    def clearance(self, x: float, y: float) -> float:
+        """Distance (m) from ``(x, y)``'s cell to the nearest occupied cell (0 off the grid)."""
+        g = self.grid
+        r, c = g.world_to_cell(x, y)
+        if not g.in_bounds(r, c):
+            return 0.0
+        return float(self._edt[r + 1, c + 1]) * self._res
+
+    def _march(
+        self, gx: float, gy: float, ux: np.ndarray, uy: np.ndarray, rmax: float
+    ) -> np.ndarray:
+        """Fixed-stride march of a few short beams at once (one 2D array, no Python loop)."""
+        cols, inv, res = self._cols, self._inv, self._res
+        stride = res * _MARCH_STRIDE
+        tk = (np.arange(math.ceil(rmax / stride)) + 1.0) * stride
+        px = gx + ux[:, None] * tk[None, :]
+        py = gy + uy[:, None] * tk[None, :]
+        ci = (py * inv).astype(np.intp) * cols + (px * inv).astype(np.intp)
+        hit = np.take(self._step, ci, mode="clip") == 0.0
+        first = hit.argmax(axis=1)
+        rows = np.arange(ux.shape[0])
+        found = hit[rows, first]
+        t_end = np.where(found, tk[first], rmax)
+        hx, hy = gx + t_end * ux, gy + t_end * uy
+        out = _cell_entry(gx, gy, ux, uy, t_end, hx, hy, res, inv)
+        # the entry lies after the last free sample
+        out = np.maximum(out, np.where(first > 0, tk[np.maximum(first - 1, 0)], 0.0))
+        cj = (hy * inv).astype(np.intp) * cols + (hx * inv).astype(np.intp)
+        out[~found | np.take(self._border, cj, mode="clip")] = rmax
+        return out
 
     def _trace(
         self, gx: float, gy: float, ux: np.ndarray, uy: np.ndarray, rmax: float
@@ -197,7 +249,7 @@ class Laser:
             ci = (cy + t * vy).astype(np.intp) * cols + (cx + t * vx).astype(np.intp)
             s = step[ci]
             if it % 4 == 3:  # drop finished beams now and then (cheaper than every time)
-                done = s == 0.0
+                done = (s == 0.0) | (t >= rmax)
                 if done.any():
                     t_end[idx[done]] = t[done]
                     keep = ~done
@@ -213,7 +265,7 @@ class Laser:
         hx, hy = gx + t_end * ux, gy + t_end * uy
         ci = (hy * inv).astype(np.intp) * cols + (hx * inv).astype(np.intp)
         out = _cell_entry(gx, gy, ux, uy, t_end, hx, hy, res, inv)
-        out[self._border[ci]] = rmax
+        out[self._border[ci] | (t_end >= rmax)] = rmax
         return out
 
 def _cell_entry(
@@ -228,12 +280,14 @@ def _cell_entry(
     inv: float,
 ) -> np.ndarray:
     """Where each ray enters the occupied cell containing ``(px, py)`` (slab method)."""
-    # the near side of the cell along each axis (ray direction decides which side)
+    # the near side of the cell along each axis (ray direction decides which side); an
+    # axis the ray runs parallel to gives a huge negative time and never wins the max
     x0 = (np.floor(px * inv) + (ux < 0)) * res
     y0 = (np.floor(py * inv) + (uy < 0)) * res
-    with np.errstate(divide="ignore", invalid="ignore"):
-        tx = np.where(ux != 0, (x0 - gx) / ux, -np.inf)
-        ty = np.where(uy != 0, (y0 - gy) / uy, -np.inf)
+    tx = (x0 - gx) / np.where(np.abs(ux) < 1e-12, 1e-12, ux)
+    ty = (y0 - gy) / np.where(np.abs(uy) < 1e-12, 1e-12, uy)
+    tx[np.abs(ux) < 1e-12] = -np.inf
+    ty[np.abs(uy) < 1e-12] = -np.inf
     entry = np.maximum(tx, ty)
     # the entry lies at most one step behind; never report beyond the sample that hit
     return np.clip(entry, 0.0, t)
