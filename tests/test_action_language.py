@@ -36,7 +36,10 @@ def _parse(body: str) -> object:
 
 
 def test_every_construct_parses() -> None:
-    d = checked(parse_domain(HEADER + """
+    d = checked(
+        parse_domain(
+            HEADER
+            + """
 # a comment
 @route(from: A, to: B)
 action go(B: place, A: place)
@@ -50,7 +53,10 @@ action lift(X: box, P: place)
     del at(X, P), assume(at(X, P))
     del at(Y, P) if at(Y, P), box(Y)
 end
-""", "toy.hbd"))
+""",
+            "toy.hbd",
+        )
+    )
     go = d.action("go")
     lift = d.action("lift")
     assert go is not None and lift is not None
@@ -83,10 +89,16 @@ end
         ("action a(X: box, X: box)\nend\n", "toy.hbd:15:", "appears twice"),
         ("action a(x: box)\nend\n", "toy.hbd:15:", "upper-case"),
         ("action a(X: box)\n    pre not at(X, P)\nend\n", "toy.hbd:16:", "not bound"),
-        ("@route(from: A, to: Q)\naction a(A: place, B: place)\nend\n", "toy.hbd:15:",
-         "not a parameter"),
-        ("@route(from: A, to: B)\naction a(A: place, B: place)\nend\n", "toy.hbd:15:",
-         "exactly one fluent precondition"),
+        (
+            "@route(from: A, to: Q)\naction a(A: place, B: place)\nend\n",
+            "toy.hbd:15:",
+            "not a parameter",
+        ),
+        (
+            "@route(from: A, to: B)\naction a(A: place, B: place)\nend\n",
+            "toy.hbd:15:",
+            "exactly one fluent precondition",
+        ),
         ("action a(X: box)\n    pre near(X, X)\nend\n", "toy.hbd:16:", "expects 'place'"),
     ],
 )
@@ -116,9 +128,9 @@ def test_declaration_errors() -> None:
 def test_golden_translation_of_the_kejia_domain() -> None:
     d = load_domain("kejia")
     assert translate_domain(d).text() == (GOLDEN / "kejia.lp").read_text()
-    assert translate_domain(d, compress_routes=True).text() == (
-        GOLDEN / "kejia_routes.lp"
-    ).read_text()
+    assert (
+        translate_domain(d, compress_routes=True).text() == (GOLDEN / "kejia_routes.lp").read_text()
+    )
 
 
 def test_kejia_domain_is_table1() -> None:
@@ -131,11 +143,24 @@ def test_kejia_domain_is_table1() -> None:
     assert pre["findPerson"] == ["assume(isNear(H,L))", "human(H)", "isNear(robot,L)"]
     assert pre["moveIn"] == ["door(D,R1,R2)", "open(D)", "inRoom(robot,R1)"]
     assert pre["moveTo"] == ["inRoom(robot,R)", "inRoom(L,R)", "not isNear(robot,L)"]
-    eff = {a.name: sorted(("+" if e.add else "-") + str(e.atom)
-                          + (" if " + ",".join(str(c) for c in e.condition) if e.condition else "")
-                          for e in a.effects) for a in d.actions}
-    assert eff["pickup"] == sorted(["+isHeld(O,robot)", "+inHand(O,G)", "-empty(G)",
-                                    "-isPlaced(O,L)", "-inRoom(O,R) if inRoom(robot,R)"])
+    eff = {
+        a.name: sorted(
+            ("+" if e.add else "-")
+            + str(e.atom)
+            + (" if " + ",".join(str(c) for c in e.condition) if e.condition else "")
+            for e in a.effects
+        )
+        for a in d.actions
+    }
+    assert eff["pickup"] == sorted(
+        [
+            "+isHeld(O,robot)",
+            "+inHand(O,G)",
+            "-empty(G)",
+            "-isPlaced(O,L)",
+            "-inRoom(O,R) if inRoom(robot,R)",
+        ]
+    )
     assert eff["moveTo"] == sorted(["+isNear(robot,L)", "-isNear(robot,L1) if isNear(robot,L1)"])
 
 

@@ -18,8 +18,18 @@ def _err(capsys: pytest.CaptureFixture[str], argv: list[str]) -> tuple[int, str]
 
 
 def test_plan_table3_json(capsys: pytest.CaptureFixture[str]) -> None:
-    code = main(["plan", "--goal", "isHeld(o_a3_1,jamie)", "--assume",
-                 "isPlaced(o_a3_1,kitchen_table)", "--kind", "o_a3_1=beer", "--json"])
+    code = main(
+        [
+            "plan",
+            "--goal",
+            "isHeld(o_a3_1,jamie)",
+            "--assume",
+            "isPlaced(o_a3_1,kitchen_table)",
+            "--kind",
+            "o_a3_1=beer",
+            "--json",
+        ]
+    )
     assert code == 0
     data = json.loads(capsys.readouterr().out)
     assert len(data["plan"]) == 11 and data["plan"][4] == "findObj(o_a3_1,kitchen_table)"
@@ -28,8 +38,16 @@ def test_plan_table3_json(capsys: pytest.CaptureFixture[str]) -> None:
 def test_parse_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["parse", "Bring a beer from the kitchen for me", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert data == [{"actor": "robot", "action": "get", "object": "beer", "source": "kitchen",
-                     "goal": "jamie", "number": 1}]
+    assert data == [
+        {
+            "actor": "robot",
+            "action": "get",
+            "object": "beer",
+            "source": "kitchen",
+            "goal": "jamie",
+            "number": 1,
+        }
+    ]
 
 
 def test_run_with_timeline(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -59,10 +77,14 @@ def test_failed_task_exits_1(capsys: pytest.CaptureFixture[str]) -> None:
         (["parse", "Bring me a beer", "--world", "kejia_hom"], "did you mean 'kejia_home'"),
         (["plan", "--goal", "isNear(robot,jamy)"], "did you mean 'jamie'"),
         (["plan", "--goal", "isHeld(beer1,"], "goal"),
-        (["plan", "--goal", "isHeld(o1,jamie)", "--assume", "isPlaced(o1,kitchn_table)"],
-         "did you mean 'kitchen_table'"),
-        (["plan", "--goal", "isPlaced(o1,oven)", "--assume", "isPlaced(o1,kitchen_table)"],
-         "no plan"),
+        (
+            ["plan", "--goal", "isHeld(o1,jamie)", "--assume", "isPlaced(o1,kitchn_table)"],
+            "did you mean 'kitchen_table'",
+        ),
+        (
+            ["plan", "--goal", "isPlaced(o1,oven)", "--assume", "isPlaced(o1,kitchen_table)"],
+            "no plan",
+        ),
         (["run", "Bring me a beer", "--planner", "nope"], "unknown planner"),
         (["run", "Bring me a beer", "--backend", "nope"], "unknown backend"),
     ],

@@ -65,10 +65,18 @@ def test_hypothesis_binding_keeps_the_plan_names(kejia_home: World) -> None:
 
 
 def test_answer_set_to_plan_is_pure() -> None:
-    steps = decode_answer(["occ(give(o1,jamie,gripper),3)", "occ(moveTo(jamie,study),2)",
-                           "occ(pickup(o1,desk,gripper),1)"])
+    steps = decode_answer(
+        [
+            "occ(give(o1,jamie,gripper),3)",
+            "occ(moveTo(jamie,study),2)",
+            "occ(pickup(o1,desk,gripper),1)",
+        ]
+    )
     assert [str(s) for s in steps] == [
-        "pickup(o1,desk,gripper)", "moveTo(jamie,study)", "give(o1,jamie,gripper)"]
+        "pickup(o1,desk,gripper)",
+        "moveTo(jamie,study)",
+        "give(o1,jamie,gripper)",
+    ]
 
 
 def test_route_steps_expand(kejia_home: World, kejia_domain: Domain) -> None:
@@ -103,23 +111,26 @@ def test_known_object_plan(kejia_home: World, kejia_domain: Domain) -> None:
 
 def test_horizon_limit_is_a_typed_no_plan(kejia_home: World, kejia_domain: Domain) -> None:
     b = make_beliefs(kejia_home).assume("o_a3_1", "beer", "kitchen_table")
-    res = ClingoPlanner().plan(kejia_domain, b.problem([A("isHeld(o_a3_1,jamie)")]),
-                               Limits(max_horizon=4))
+    res = ClingoPlanner().plan(
+        kejia_domain, b.problem([A("isHeld(o_a3_1,jamie)")]), Limits(max_horizon=4)
+    )
     assert isinstance(res, NoPlan) and res.reason is NoPlanReason.HORIZON
     assert "4 steps" in res.message
 
 
 def test_timeout_is_a_typed_no_plan(kejia_home: World, kejia_domain: Domain) -> None:
     b = make_beliefs(kejia_home).assume("o_a3_1", "beer", "kitchen_table")
-    res = ClingoPlanner().plan(kejia_domain, b.problem([A("isHeld(o_a3_1,jamie)")]),
-                               Limits(timeout=0.0))
+    res = ClingoPlanner().plan(
+        kejia_domain, b.problem([A("isHeld(o_a3_1,jamie)")]), Limits(timeout=0.0)
+    )
     assert isinstance(res, NoPlan) and res.reason is NoPlanReason.TIMEOUT
 
 
 def test_unsatisfiable_goal(kejia_home: World, kejia_domain: Domain) -> None:
     b = make_beliefs(kejia_home).assume("o1", "beer", "kitchen_table")
-    res = ClingoPlanner().plan(kejia_domain, b.problem([A("isPlaced(o1,oven)")]),
-                               Limits(max_horizon=12))
+    res = ClingoPlanner().plan(
+        kejia_domain, b.problem([A("isPlaced(o1,oven)")]), Limits(max_horizon=12)
+    )
     assert isinstance(res, NoPlan) and res.reason is NoPlanReason.HORIZON
 
 

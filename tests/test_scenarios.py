@@ -6,13 +6,13 @@ import json
 from dataclasses import dataclass, replace
 
 import pytest
+from tests.test_paper_plans import TABLE3, TABLE4
 
 from homebot.cli import main
 from homebot.executive.loop import RunResult
 from homebot.session import Episode, run_episode
 from homebot.sim.symbolic import SymbolicBackend
 from homebot.world.model import DoorState, World
-from tests.test_paper_plans import TABLE3, TABLE4
 
 
 def _run(world: World, command: str, seed: int = 0) -> tuple[RunResult, SymbolicBackend]:
@@ -35,8 +35,9 @@ def test_demo_json_matches_the_paper(capsys: pytest.CaptureFixture[str]) -> None
     for obj in ("cup1", "bottle1", "bowl1"):
         assert f"isPlaced({obj},kitchen_table)" in belief["added"]
     assert not any("beer" in a for a in belief["added"])
-    made = [e["atom"] for e in trace["events"]
-            if e["kind"] == "assumption" and e["change"] == "made"]
+    made = [
+        e["atom"] for e in trace["events"] if e["kind"] == "assumption" and e["change"] == "made"
+    ]
     assert made == ["assume(isPlaced(o_a3_1,kitchen_table))", "assume(isPlaced(o_a3_1,cupboard))"]
     assert trace["outcome"] == {"status": "success", "reason": ""}
     assert trace["metrics"]["replans"] == 1
@@ -67,15 +68,22 @@ def test_no_beer_in_the_kitchen_is_a_named_failure(kejia_home: World) -> None:
         assert place in result.reason
     assert "beer" in result.reason
     # it searched each plausible place once, not in a loop
-    finds = [e.data["action"] for e in result.trace.events
-             if e.kind == "action_end" and e.data["action"].startswith("findObj")]
-    assert finds == ["findObj(o_a3_1,kitchen_table)", "findObj(o_a3_1,cupboard)",
-                     "findObj(o_a3_1,refrigerator)"]
+    finds = [
+        e.data["action"]
+        for e in result.trace.events
+        if e.kind == "action_end" and e.data["action"].startswith("findObj")
+    ]
+    assert finds == [
+        "findObj(o_a3_1,kitchen_table)",
+        "findObj(o_a3_1,cupboard)",
+        "findObj(o_a3_1,refrigerator)",
+    ]
 
 
 def test_take_coke_and_put_it_on_the_dining_table(kejia_home: World) -> None:
-    result, backend = _run(kejia_home,
-                           "Take the coke from the cupboard and put it on the dining table")
+    result, backend = _run(
+        kejia_home, "Take the coke from the cupboard and put it on the dining table"
+    )
     assert result.status == "success"
     on_table = {o.name for o in backend.truth.objects_on("dining_table")}
     assert on_table & {"coke1", "coke2"}
@@ -89,8 +97,11 @@ def test_closed_door_noticed_and_route_changed(kejia_home: World) -> None:
     ends = [e for e in result.trace.events if e.kind == "action_end"]
     blocked = [e for e in ends if e.data["status"] == "blocked"]
     assert blocked and "living_room_corridor1" in blocked[0].data["action"]
-    removed = [e for e in result.trace.events if e.kind == "belief"
-               and "open(living_room_corridor1)" in e.data["removed"]]
+    removed = [
+        e
+        for e in result.trace.events
+        if e.kind == "belief" and "open(living_room_corridor1)" in e.data["removed"]
+    ]
     assert removed, "the beliefs must record the door closed"
     later = [a for p in result.trace.plans[1:] for a in p]
     assert any("dining_room" in a for a in later)  # the new route goes around
@@ -122,8 +133,9 @@ CATALOGUE = [
     Case("go_room", "Go to the kitchen", "success"),
     Case("go_furniture", "Navigate to the dining table", "success"),
     Case("fetch_any", "Fetch me an apple", "success"),
-    Case("find_then_take", "Find a beer in the kitchen, then take it and bring it to me",
-         "success"),
+    Case(
+        "find_then_take", "Find a beer in the kitchen, then take it and bring it to me", "success"
+    ),
     Case("put_on_table", "Take the coke from the cupboard and put it on the desk", "success"),
     Case("give_alex", "Take the coke from the cupboard and give it to alex", "success"),
     Case("missing", "Bring me a beer from the bedroom", "not_found"),

@@ -7,6 +7,7 @@ line and exit 2; an outcome other than success exits 1.
 
 from __future__ import annotations
 
+import importlib
 import json
 import sys
 from pathlib import Path
@@ -20,8 +21,12 @@ from homebot.errors import HomebotError, InputError
 
 __all__ = ["app", "main", "entry"]
 
-app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
-                  help="homebot: a fast simulator of a domestic service robot for task planning.")
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+    help="homebot: a fast simulator of a domestic service robot for task planning.",
+)
 world_app = typer.Typer(no_args_is_help=True, help="Check and show worlds.")
 domain_app = typer.Typer(no_args_is_help=True, help="Compile and check action domains.")
 map_app = typer.Typer(no_args_is_help=True, help="2D and topological maps.")
@@ -47,12 +52,28 @@ def _world(name: str) -> Any:
 
 
 # ---- run / demo -------------------------------------------------------------------
-def _run(command: str, world: str, backend: str, planner: str, beliefs: str, seed: int,
-         as_json: bool, timeline: Path | None, render: Path | None, animate: Path | None) -> None:
+def _run(
+    command: str,
+    world: str,
+    backend: str,
+    planner: str,
+    beliefs: str,
+    seed: int,
+    as_json: bool,
+    timeline: Path | None,
+    render: Path | None,
+    animate: Path | None,
+) -> None:
     from homebot.session import Episode, run_episode
 
-    ep = Episode(world=_world(world), command=command, backend=backend, planner=planner,
-                 beliefs=beliefs, seed=seed)
+    ep = Episode(
+        world=_world(world),
+        command=command,
+        backend=backend,
+        planner=planner,
+        beliefs=beliefs,
+        seed=seed,
+    )
     result, be = run_episode(ep)
     data = result.trace.to_json()
     if timeline is not None:
@@ -69,10 +90,11 @@ def _run(command: str, world: str, backend: str, planner: str, beliefs: str, see
         raise _Exit(1)
 
 
-def _pictures(world: Any, backend: Any, data: dict[str, Any], render: Path | None,
-              animate: Path | None) -> None:
+def _pictures(
+    world: Any, backend: Any, data: dict[str, Any], render: Path | None, animate: Path | None
+) -> None:
     try:
-        from homebot.viz import render as viz_render
+        viz_render = importlib.import_module("homebot.viz.render")
     except ImportError as exc:  # pragma: no cover - the kinematic part ships the renderer
         raise InputError("--render", f"pictures are not available: {exc}") from None
     fn = getattr(viz_render, "render_trace", None)
@@ -81,8 +103,7 @@ def _pictures(world: Any, backend: Any, data: dict[str, Any], render: Path | Non
     if render is not None:
         fn(world, data, render)
     if animate is not None:
-        from homebot.viz import animate as viz_animate
-
+        viz_animate = importlib.import_module("homebot.viz.animate")
         viz_animate.animate_trace(world, data, animate)
 
 
@@ -96,8 +117,10 @@ def _print_run(data: dict[str, Any]) -> None:
     for e in data["events"]:
         k = e["kind"]
         if k == "plan":
-            t = Table(title=f"plan {plan_i} at t={e['t']:.1f} s "
-                      f"({e['planning_time'] * 1000:.0f} ms, {e['planner']})")
+            t = Table(
+                title=f"plan {plan_i} at t={e['t']:.1f} s "
+                f"({e['planning_time'] * 1000:.0f} ms, {e['planner']})"
+            )
             t.add_column("#", justify="right")
             t.add_column("action")
             for i, a in enumerate(e["actions"], 1):
@@ -118,9 +141,11 @@ def _print_run(data: dict[str, Any]) -> None:
     m = data["metrics"]
     style = "green" if o["status"] == "success" else "red"
     out.print(f"[bold {style}]outcome {o['status']}[/bold {style}] {o['reason']}")
-    out.print(f"sim time {m['sim_time']:.1f} s, wall {m['wall_time'] * 1000:.0f} ms, "
-              f"planning {m['planning_time'] * 1000:.0f} ms, replans {m['replans']}, "
-              f"distance {m['distance']:.1f} m")
+    out.print(
+        f"sim time {m['sim_time']:.1f} s, wall {m['wall_time'] * 1000:.0f} ms, "
+        f"planning {m['planning_time'] * 1000:.0f} ms, replans {m['replans']}, "
+        f"distance {m['distance']:.1f} m"
+    )
 
 
 BackendOpt = Annotated[str, typer.Option("--backend", help="symbolic or kinematic")]
@@ -141,8 +166,18 @@ def demo(
     """The paper's serving-drink task: "Bring a beer from the kitchen for me"."""
     from homebot.session import DEMO_COMMAND
 
-    _run(DEMO_COMMAND, "kejia_home", backend, "asp", "map_and_people", seed, as_json,
-         timeline, render, animate)
+    _run(
+        DEMO_COMMAND,
+        "kejia_home",
+        backend,
+        "asp",
+        "map_and_people",
+        seed,
+        as_json,
+        timeline,
+        render,
+        animate,
+    )
 
 
 @app.command()
@@ -184,7 +219,9 @@ def plan(
     goal: Annotated[str, typer.Option(help="goal atoms, e.g. 'isHeld(beer1,jamie)'")],
     world: WorldOpt = "kejia_home",
     assume: Annotated[list[str] | None, typer.Option(help="an assumption isPlaced(O,L)")] = None,
-    kind: Annotated[list[str] | None, typer.Option(help="category of an assumed object: O=beer")] = None,
+    kind: Annotated[
+        list[str] | None, typer.Option(help="category of an assumed object: O=beer")
+    ] = None,
     beliefs: BeliefOpt = "map_and_people",
     planner: PlannerOpt = "asp",
     domain: Annotated[str, typer.Option(help="bundled domain name or .hbd path")] = "kejia",
@@ -207,8 +244,11 @@ def plan(
         except ValueError as exc:
             raise InputError("--assume", str(exc), "write isPlaced(o1,kitchen_table)") from None
         if a.pred != "isPlaced" or len(a.args) != 2 or not all(isinstance(x, str) for x in a.args):
-            raise InputError("--assume", f"cannot assume {text!r}",
-                             "only isPlaced(OBJECT,LOCATION) can be assumed")
+            raise InputError(
+                "--assume",
+                f"cannot assume {text!r}",
+                "only isPlaced(OBJECT,LOCATION) can be assumed",
+            )
         obj, loc = str(a.args[0]), str(a.args[1])
         if loc not in b.static.locations:
             from homebot.errors import UnknownNameError
@@ -218,18 +258,29 @@ def plan(
     result = get_planner(planner).plan(load_domain(domain), b.problem(goal_from_text(goal)))
     if isinstance(result, NoPlan):
         if as_json:
-            sys.stdout.write(json.dumps({"plan": None, "reason": str(result.reason),
-                                         "message": result.message}) + "\n")
+            sys.stdout.write(
+                json.dumps({"plan": None, "reason": str(result.reason), "message": result.message})
+                + "\n"
+            )
         raise InputError("plan", f"no plan ({result.reason}): {result.message}")
     if as_json:
-        sys.stdout.write(json.dumps({"plan": result.actions, "planner": result.planner,
-                                     "planning_time": result.planning_time}, indent=2) + "\n")
+        sys.stdout.write(
+            json.dumps(
+                {
+                    "plan": result.actions,
+                    "planner": result.planner,
+                    "planning_time": result.planning_time,
+                },
+                indent=2,
+            )
+            + "\n"
+        )
         return
     t = Table(title=f"plan ({len(result)} actions, {result.planning_time * 1000:.1f} ms)")
     t.add_column("#", justify="right")
     t.add_column("action")
-    for i, a in enumerate(result.actions, 1):
-        t.add_row(str(i), a)
+    for i, action in enumerate(result.actions, 1):
+        t.add_row(str(i), action)
     out.print(t)
 
 
@@ -265,8 +316,7 @@ def world_show(
     w = _world(name)
     out.print(describe_world(w))
     if out_path is not None:
-        from homebot.viz import render as viz_render
-
+        viz_render = importlib.import_module("homebot.viz.render")
         viz_render.render_world(w, out=out_path)
         out.print(f"wrote {out_path}")
 
@@ -297,6 +347,78 @@ def domain_check(path: Annotated[str, typer.Argument(help=".hbd file or bundled 
     if problems:
         raise _Exit(1)
     out.print(f"{label}: ok")
+
+
+# ---- maps / editor --------------------------------------------------------------------
+@map_app.command("export")
+def map_export(
+    world: Annotated[str, typer.Argument(help="world YAML or bundled name")],
+    out_yaml: Annotated[Path, typer.Argument(help="map_server YAML to write (PGM beside it)")],
+    resolution: Annotated[float, typer.Option(help="metres per cell")] = 0.05,
+) -> None:
+    """Rasterise a world into a ROS map_server map (PGM + YAML)."""
+    from homebot.maps.grid import rasterise, save_map
+
+    save_map(rasterise(_world(world), resolution), out_yaml)
+    out.print(f"wrote {out_yaml}")
+
+
+@map_app.command("topo")
+def map_topo(
+    world: Annotated[str, typer.Argument(help="world YAML or bundled name")],
+    out_path: Annotated[Path, typer.Option("--out", help="PNG or SVG to write")],
+    grid: Annotated[bool, typer.Option(help="draw the occupancy grid underneath")] = True,
+) -> None:
+    """Draw the topological graph (rooms as nodes, doors as edges), like figure 4."""
+    from homebot.viz.topo_draw import draw_world_topology
+
+    draw_world_topology(_world(world), out_path, with_grid=grid)
+    out.print(f"wrote {out_path}")
+
+
+@world_app.command("import-map")
+def world_import_map(
+    map_txt: Annotated[Path, typer.Argument(help="map-editor text file")],
+    out_path: Annotated[Path, typer.Option("--out", help="world YAML to write")],
+    grid: Annotated[Path | None, typer.Option(help="map_server YAML of the 2D map")] = None,
+    facts: Annotated[Path | None, typer.Option(help="facts YAML: objects, people")] = None,
+) -> None:
+    """Build a homebot world from the map editor's text format (+ grid + facts)."""
+    from homebot.maps.import_world import import_map_to_file
+
+    import_map_to_file(map_txt, out_path, grid_yaml=grid, facts_yaml=facts)
+    out.print(f"wrote {out_path}")
+
+
+@world_app.command("export-map")
+def world_export_map(
+    world: Annotated[str, typer.Argument(help="world YAML or bundled name")],
+    map_txt: Annotated[Path, typer.Option("--map", help="map-editor text file to write")],
+    facts: Annotated[Path, typer.Option("--facts", help="facts YAML to write")],
+) -> None:
+    """Write a world as the map editor's text format plus a facts file."""
+    from homebot.maps.import_world import export_map
+
+    export_map(_world(world), map_txt, facts)
+    out.print(f"wrote {map_txt} and {facts}")
+
+
+@app.command()
+def edit(
+    grid: Annotated[Path | None, typer.Argument(help="map_server YAML of the 2D map")] = None,
+    semantic: Annotated[Path, typer.Option(help="map-editor text file to edit")] = Path(
+        "semantic.txt"
+    ),
+    facts: Annotated[Path | None, typer.Option(help="facts YAML for saving a world")] = None,
+    world_out: Annotated[Path | None, typer.Option(help="where 'save world' writes")] = None,
+    host: Annotated[str, typer.Option(help="address to listen on")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(help="port")] = 8000,
+) -> None:
+    """Serve the map editor in the browser (rooms, furniture, ways, doors)."""
+    from homebot.viz.editor.app import serve_editor
+
+    out.print(f"map editor on http://{host}:{port}/  (Ctrl-C to stop)")
+    serve_editor(grid, semantic, host, port, world_path=world_out, facts_path=facts)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -6,10 +6,11 @@ This is the library entry point behind ``homebot run`` and ``homebot demo``
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from homebot.errors import UnknownNameError
+from homebot.errors import InputError, UnknownNameError
 from homebot.executive.loop import Budget, Executive, RunResult
 from homebot.executive.trace import Trace
 from homebot.knowledge.policies import make_beliefs
@@ -33,9 +34,12 @@ def _symbolic(world: World, seed: int, faults: Faults) -> Backend:
 
 
 def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
-    from homebot.sim.kinematic import KinematicBackend
-
-    return KinematicBackend(world, seed=seed, faults=faults)  # type: ignore[no-any-return]
+    try:
+        module = importlib.import_module("homebot.sim.kinematic")
+    except ImportError as exc:
+        raise InputError("--backend", f"the kinematic backend is not available: {exc}") from None
+    backend: Backend = module.KinematicBackend(world, seed=seed, faults=faults)
+    return backend
 
 
 _BACKENDS: dict[str, BackendFactory] = {"symbolic": _symbolic, "kinematic": _kinematic}

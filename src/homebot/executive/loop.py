@@ -19,12 +19,12 @@ from dataclasses import dataclass
 from homebot.executive.trace import Trace
 from homebot.knowledge.beliefs import Beliefs
 from homebot.outcome import Outcome, Status
+from homebot.planning.atoms import Atom
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, Plan, validate_plan
 from homebot.planning.planner import Limits, Planner
 from homebot.planning.semantics import Model
 from homebot.sim.backend import ActionContext, Backend
-from homebot.planning.atoms import Atom
 from homebot.tasks.goals import Hypothesis, SubGoal, Task, next_location
 
 __all__ = ["Budget", "Executive", "RunResult"]
@@ -111,12 +111,15 @@ class Executive:
             if _satisfied(model, beliefs, sub):
                 return beliefs
             if self.backend.time > self.budget.max_sim_time:
-                raise _Fail(Status.TIMEOUT, f"sim time budget of {self.budget.max_sim_time:g} s used")
+                raise _Fail(
+                    Status.TIMEOUT, f"sim time budget of {self.budget.max_sim_time:g} s used"
+                )
             if not first:
                 self._replans += 1
                 if self._replans > self.budget.max_replans:
-                    raise _Fail(Status.EXECUTION_FAILED,
-                                f"gave up after {self.budget.max_replans} replans")
+                    raise _Fail(
+                        Status.EXECUTION_FAILED, f"gave up after {self.budget.max_replans} replans"
+                    )
             first = False
             plan = self._plan(beliefs, sub, trace)
             beliefs, ok, failed = self._execute(task, sub, plan, beliefs, model, trace)
@@ -124,20 +127,26 @@ class Executive:
                 continue
             failures = failures + 1 if failed else 0
             if failures >= self.budget.max_consecutive_failures:
-                raise _Fail(Status.EXECUTION_FAILED,
-                            f"{failures} consecutive action failures")
+                raise _Fail(Status.EXECUTION_FAILED, f"{failures} consecutive action failures")
 
     def _plan(self, beliefs: Beliefs, sub: SubGoal, trace: Trace) -> Plan:
         problem = beliefs.problem(sub.goal, sub.goal_not)
         result = self.planner.plan(self.domain, problem, self.budget.planning)
         self._planning_times.append(result.planning_time)
         if isinstance(result, NoPlan):
-            trace.add(self.backend.time, "no_plan", reason=str(result.reason),
-                      message=result.message)
+            trace.add(
+                self.backend.time, "no_plan", reason=str(result.reason), message=result.message
+            )
             raise _Fail(Status.UNREACHABLE, f"no plan for {sub.describe()}: {result.message}")
         trace.plans.append(result.actions)
-        trace.add(self.backend.time, "plan", index=len(trace.plans) - 1, actions=result.actions,
-                  planner=result.planner, planning_time=result.planning_time)
+        trace.add(
+            self.backend.time,
+            "plan",
+            index=len(trace.plans) - 1,
+            actions=result.actions,
+            planner=result.planner,
+            planning_time=result.planning_time,
+        )
         return result
 
     def _execute(
@@ -150,17 +159,28 @@ class Executive:
             check = validate_plan(model, beliefs.state, steps[i:], sub.goal, sub.goal_not)
             if not check.ok:
                 idx = (check.failed_step or 0) + i
-                trace.add(self.backend.time, "conflict", step=idx, action=str(steps[idx])
-                          if check.failed_step is not None else "", reason=check.describe(steps[i:]))
+                trace.add(
+                    self.backend.time,
+                    "conflict",
+                    step=idx,
+                    action=str(steps[idx]) if check.failed_step is not None else "",
+                    reason=check.describe(steps[i:]),
+                )
                 trace.add(self.backend.time, "replan", cause=check.describe(steps[i:]))
                 return beliefs, False, False
             ctx = ActionContext(dict(self._bindings), dict(self._kinds))
             t0 = self.backend.time
             trace.add(t0, "action_start", action=str(step))
             out = self.backend.execute(step, ctx)
-            trace.add(self.backend.time, "action_end", action=str(step), status=str(out.status),
-                      reason=out.reason, duration=round(out.duration, 3),
-                      **({"details": out.details} if out.details else {}))
+            trace.add(
+                self.backend.time,
+                "action_end",
+                action=str(step),
+                status=str(out.status),
+                reason=out.reason,
+                duration=round(out.duration, 3),
+                **({"details": out.details} if out.details else {}),
+            )
             before = beliefs
             if out.ok:
                 beliefs = self._succeeded(step, out, beliefs, model)
@@ -173,9 +193,12 @@ class Executive:
                 return beliefs, False, out.status is not Status.NOT_FOUND
         return beliefs, True, False
 
-    def _succeeded(self, step: GroundAction, out: Outcome, beliefs: Beliefs, model: Model) -> Beliefs:
-        beliefs = beliefs.after_state(model.apply(step.name, step.args, beliefs.state),
-                                      self.backend.time)
+    def _succeeded(
+        self, step: GroundAction, out: Outcome, beliefs: Beliefs, model: Model
+    ) -> Beliefs:
+        beliefs = beliefs.after_state(
+            model.apply(step.name, step.args, beliefs.state), self.backend.time
+        )
         bound = out.details.get("bound")
         if step.name == "findObj" and bound and bound != step.args[0]:
             hyp = step.args[0]
@@ -209,14 +232,25 @@ class Executive:
         loc = next_location(beliefs, hyp)
         if loc is None:
             where = f" in {hyp.source}" if hyp.source else ""
-            searched = sorted({place for place, cat in beliefs.searched
-                               if beliefs.static.categories.is_a(hyp.category, cat)
-                               or beliefs.static.categories.is_a(cat, hyp.category)})
-            raise _Fail(Status.NOT_FOUND,
-                        f"no {hyp.category} found{where} after searching " + ", ".join(searched))
+            searched = sorted(
+                {
+                    place
+                    for place, cat in beliefs.searched
+                    if beliefs.static.categories.is_a(hyp.category, cat)
+                    or beliefs.static.categories.is_a(cat, hyp.category)
+                }
+            )
+            raise _Fail(
+                Status.NOT_FOUND,
+                f"no {hyp.category} found{where} after searching " + ", ".join(searched),
+            )
         beliefs = beliefs.assume(hyp.name, hyp.category, loc, self.backend.time)
-        trace.add(self.backend.time, "assumption", change="made",
-                  atom=f"assume(isPlaced({hyp.name},{loc}))")
+        trace.add(
+            self.backend.time,
+            "assumption",
+            change="made",
+            atom=f"assume(isPlaced({hyp.name},{loc}))",
+        )
         return beliefs
 
 

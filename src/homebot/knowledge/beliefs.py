@@ -145,9 +145,7 @@ class Beliefs:
         return self.hypotheses.get(obj) or self.objects.get(obj)
 
     # ---- export -----------------------------------------------------------------
-    def problem(
-        self, goal: Iterable[Atom], goal_not: Iterable[Atom] = ()
-    ) -> Problem:
+    def problem(self, goal: Iterable[Atom], goal_not: Iterable[Atom] = ()) -> Problem:
         """The planning problem these beliefs pose for ``goal``."""
         s = self.static
         statics: set[Atom] = {Atom("gripper", (GRIPPER,))}
@@ -232,8 +230,11 @@ class Beliefs:
             add = [Atom("inRoom", (obs.person, obs.room))]
             return self.with_fluents(add, old, Provenance.OBSERVED, t)
         if isinstance(obs, PersonAbsent):
-            gone = [a for a in self.fluents
-                    if a.pred == "isNear" and a.args == (obs.person, obs.location)]
+            gone = [
+                a
+                for a in self.fluents
+                if a.pred == "isNear" and a.args == (obs.person, obs.location)
+            ]
             return self.with_fluents((), gone, Provenance.OBSERVED, t)
         if isinstance(obs, DoorObserved):
             a = Atom("open", (obs.door,))
@@ -244,8 +245,11 @@ class Beliefs:
                 return self.with_fluents([lock], [a], Provenance.OBSERVED, t)
             return self.with_fluents((), [a, lock], Provenance.OBSERVED, t)
         if isinstance(obs, RobotAt):
-            old = [x for x in self.fluents if x.args and x.args[0] == ROBOT
-                   and x.pred in ("inRoom", "isNear")]
+            old = [
+                x
+                for x in self.fluents
+                if x.args and x.args[0] == ROBOT and x.pred in ("inRoom", "isNear")
+            ]
             add = [Atom("inRoom", (ROBOT, obs.room))]
             if obs.near:
                 add.append(Atom("isNear", (ROBOT, obs.near)))
@@ -269,8 +273,13 @@ class Beliefs:
         objs[obj] = category
         b = replace(self, objects=MappingProxyType(objs))
         room = self.static.locations.get(location)
-        old = [a for a in b.fluents if a.args and a.args[0] == b._alias(obj)
-               and a.pred in ("isPlaced", "inRoom", "isHeld", "inHand")]
+        old = [
+            a
+            for a in b.fluents
+            if a.args
+            and a.args[0] == b._alias(obj)
+            and a.pred in ("isPlaced", "inRoom", "isHeld", "inHand")
+        ]
         add = [Atom("isPlaced", (obj, location))]
         if room:
             add.append(Atom("inRoom", (obj, room)))
@@ -284,23 +293,32 @@ class Beliefs:
         for o in b.objects_at(obs.location):
             real = b.bindings.get(o, o)
             if real not in obs.seen and o not in b.hypotheses:
-                gone = [a for a in b.fluents if a.args and a.args[0] == real
-                        and a.pred in ("isPlaced", "inRoom")]
+                gone = [
+                    a
+                    for a in b.fluents
+                    if a.args and a.args[0] == real and a.pred in ("isPlaced", "inRoom")
+                ]
                 b = b.with_fluents((), gone, Provenance.OBSERVED, t)
         cat = b.category_of(obs.looked_for) if obs.looked_for else None
         if obs.looked_for and cat is None and obs.looked_for in b.static.categories:
             cat = obs.looked_for
         if cat is not None:
-            found = [o for o in obs.seen
-                     if o in b.objects and b.static.categories.is_a(b.objects[o], cat)]
+            found = [
+                o
+                for o in obs.seen
+                if o in b.objects and b.static.categories.is_a(b.objects[o], cat)
+            ]
             if not found:
                 b = replace(b, searched=b.searched | {(obs.location, cat)})
         return b
 
     def _held(self, obs: ObjectHeld, t: float) -> Beliefs:
         obj = obs.obj
-        old = [a for a in self.fluents if a.args and a.args[0] == obj
-               and a.pred in ("isPlaced", "inRoom", "isHeld", "inHand")]
+        old = [
+            a
+            for a in self.fluents
+            if a.args and a.args[0] == obj and a.pred in ("isPlaced", "inRoom", "isHeld", "inHand")
+        ]
         add = [Atom("isHeld", (obj, obs.holder))]
         if obs.holder == ROBOT:
             add.append(Atom("inHand", (obj, obs.gripper)))

@@ -9,6 +9,7 @@ from beliefs; they are never given the world.
 
 from __future__ import annotations
 
+import importlib
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable
@@ -60,7 +61,9 @@ class Planner(ABC):
         model = Model(domain, problem.statics)
         val = validate_plan(model, problem.init, result, problem.goal, problem.goal_not)
         if not val.ok:
-            raise PlannerBug(f"planner {self.name!r} returned an invalid plan: {val.describe(result)}")
+            raise PlannerBug(
+                f"planner {self.name!r} returned an invalid plan: {val.describe(result)}"
+            )
         return Plan(result, val.states, self.name, elapsed, self._horizon(result))
 
     def _horizon(self, steps: tuple[GroundAction, ...]) -> int:
@@ -89,10 +92,11 @@ def _load_builtin() -> None:
     # Importing registers them; optional planners register only when their library imports.
     from homebot.planning import clingo_planner  # noqa: F401
 
-    try:
-        from homebot.planning import up_planner  # noqa: F401
-    except ImportError:
-        pass
+    for optional in ("homebot.planning.up_planner",):
+        try:
+            importlib.import_module(optional)
+        except ImportError:
+            pass
 
 
 def planner_names() -> list[str]:

@@ -160,14 +160,17 @@ class SymbolicBackend:
             p = w.person(target)
             if p.room != room:
                 obs = (PersonAbsent(self._t(), target, room),) + tuple(self._people_in_view(0.0))
-                return Outcome(Status.NOT_FOUND, f"{target} is not in {room}", obs,
-                               self.durations.turn)
+                return Outcome(
+                    Status.NOT_FOUND, f"{target} is not in {room}", obs, self.durations.turn
+                )
             # stand about 1.2 m in front of the person, facing them
-            dt = self._drive(p.pose.x + 1.2 * math.cos(p.pose.yaw),
-                             p.pose.y + 1.2 * math.sin(p.pose.yaw))
+            dt = self._drive(
+                p.pose.x + 1.2 * math.cos(p.pose.yaw), p.pose.y + 1.2 * math.sin(p.pose.yaw)
+            )
             self.near = target
-            return Outcome(Status.SUCCESS, "", (self._robot_at(dt),
-                                                PersonSeen(self._t(dt), target, room)), dt)
+            return Outcome(
+                Status.SUCCESS, "", (self._robot_at(dt), PersonSeen(self._t(dt), target, room)), dt
+            )
         loc = w.location(target)
         if loc.room != room:
             return Outcome(Status.PRECONDITION_FAILED, f"{target} is not in {room}")
@@ -183,17 +186,16 @@ class SymbolicBackend:
             return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {loc}", (), dt)
         truly = [o for o in w.objects_on(loc)]
         seen = [o for o in truly if not self.faults.misses(self.rng)]
-        obs: list[Observation] = [
-            ObjectSeen(self._t(dt), o.name, o.category, loc) for o in seen
-        ]
+        obs: list[Observation] = [ObjectSeen(self._t(dt), o.name, o.category, loc) for o in seen]
         obs.append(LocationSearched(self._t(dt), loc, tuple(o.name for o in seen), obj))
         target = context.resolve(obj)
         kind = context.kinds.get(obj)
         taken = set(context.bindings.values())
         match = ""
         if kind is not None and obj not in context.bindings:
-            cands = [o.name for o in seen
-                     if w.categories.is_a(o.category, kind) and o.name not in taken]
+            cands = [
+                o.name for o in seen if w.categories.is_a(o.category, kind) and o.name not in taken
+            ]
             match = cands[0] if cands else ""
         elif any(o.name == target for o in seen):
             match = target
@@ -209,8 +211,12 @@ class SymbolicBackend:
         lx, ly = w.location(loc).rect.center
         if p.room == self.room and math.hypot(p.pose.x - lx, p.pose.y - ly) < 2.5:
             return Outcome(Status.SUCCESS, "", (PersonSeen(self._t(dt), person, p.room, loc),), dt)
-        return Outcome(Status.NOT_FOUND, f"{person} is not near {loc}",
-                       (PersonAbsent(self._t(dt), person, loc),), dt)
+        return Outcome(
+            Status.NOT_FOUND,
+            f"{person} is not near {loc}",
+            (PersonAbsent(self._t(dt), person, loc),),
+            dt,
+        )
 
     def _do_pickup(self, obj: str, loc: str, gripper: str, *, context: ActionContext) -> Outcome:
         w = self._world
@@ -229,8 +235,12 @@ class SymbolicBackend:
         if not w.categories.graspable(o.category):
             return Outcome(Status.EXECUTION_FAILED, f"{real} cannot be grasped", (), dt)
         if min(o.size[0], o.size[1]) > GRIPPER_OPENING:
-            return Outcome(Status.EXECUTION_FAILED,
-                           f"{real} is wider than the gripper opens ({GRIPPER_OPENING} m)", (), dt)
+            return Outcome(
+                Status.EXECUTION_FAILED,
+                f"{real} is wider than the gripper opens ({GRIPPER_OPENING} m)",
+                (),
+                dt,
+            )
         self._world = w.without_object(real)
         self.holders[real] = "robot"
         self._held_objects[real] = o
@@ -247,8 +257,10 @@ class SymbolicBackend:
         if not location.placement:
             return Outcome(Status.PRECONDITION_FAILED, f"nothing can be put on {loc}", (), dt)
         o = self._held_objects.pop(real)
-        self._world = replace(self._world, objects=self._world.objects
-                              + (replace(o, location=loc, offset=(0.0, 0.0)),))
+        self._world = replace(
+            self._world,
+            objects=self._world.objects + (replace(o, location=loc, offset=(0.0, 0.0)),),
+        )
         del self.holders[real]
         return Outcome(Status.SUCCESS, "", (ObjectPlaced(self._t(dt), real, loc),), dt)
 
@@ -268,14 +280,20 @@ class SymbolicBackend:
         if self.room not in d.rooms:
             return Outcome(Status.PRECONDITION_FAILED, f"the robot is not beside {door}", (), dt)
         if d.state is DoorState.LOCKED:
-            return Outcome(Status.EXECUTION_FAILED, f"door {door} is locked",
-                           (DoorObserved(self._t(dt), door, DoorState.LOCKED),), dt)
+            return Outcome(
+                Status.EXECUTION_FAILED,
+                f"door {door} is locked",
+                (DoorObserved(self._t(dt), door, DoorState.LOCKED),),
+                dt,
+            )
         cx, cy = d.rect.center
         dt += self._drive(cx, cy)
         self._world = self._world.with_door_state(door, DoorState.OPEN)
         return Outcome(Status.SUCCESS, "", (DoorObserved(self._t(dt), door, DoorState.OPEN),), dt)
 
     def _people_in_view(self, dt: float) -> list[Observation]:
-        return [PersonSeen(self._t(dt), p.name, p.room) for p in self._world.people
-                if p.room == self.room]
-
+        return [
+            PersonSeen(self._t(dt), p.name, p.room)
+            for p in self._world.people
+            if p.room == self.room
+        ]

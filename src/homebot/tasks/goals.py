@@ -92,8 +92,12 @@ def _merge_finds(frames: list[Frame]) -> list[Frame]:
     merged: list[Frame] = []
     for i, f in enumerate(out):
         nxt = out[i + 1] if i + 1 < len(out) else None
-        if (f.action is FrameAction.FIND and not f.object_is_person and nxt is not None
-                and nxt.object == f.object):
+        if (
+            f.action is FrameAction.FIND
+            and not f.object_is_person
+            and nxt is not None
+            and nxt.object == f.object
+        ):
             continue
         merged.append(f)
     return merged
@@ -121,8 +125,11 @@ class _Builder:
                 "name its category instead (e.g. 'a beer') so it can look for one",
             )
         known = [
-            o for o, c in sorted(b.objects.items())
-            if cats.is_a(c, f.object) and o not in self.used and self._at_source(o, f.source)
+            o
+            for o, c in sorted(b.objects.items())
+            if cats.is_a(c, f.object)
+            and o not in self.used
+            and self._at_source(o, f.source)
             and o not in b.bindings.values()
         ]
         out: list[str] = []
@@ -162,12 +169,15 @@ class _Builder:
                 raise InputError("command", f"'get' needs a person to bring it to, not {person!r}")
             return SubGoal(f, frozenset(Atom("isHeld", (o, person)) for o in self._things(f)))
         if f.action is FrameAction.PUT:
-            target = f.goal
+            target = f.goal or ""
             objs = self._things(f)
             if target in s.locations:
                 if not s.placement[target]:
-                    raise InputError("command", f"nothing can be put on {target}",
-                                     "choose a table, shelf or cupboard")
+                    raise InputError(
+                        "command",
+                        f"nothing can be put on {target}",
+                        "choose a table, shelf or cupboard",
+                    )
                 return SubGoal(f, frozenset(Atom("isPlaced", (o, target)) for o in objs))
             if target in s.rooms:
                 return SubGoal(
@@ -181,19 +191,23 @@ class _Builder:
                 return self._person(f, f.object)
             objs = self._things(f)
             goal: set[Atom] = set()
+            src = f.source or ""
             for o in objs:
-                if f.source in s.rooms:
-                    goal.add(Atom("inRoom", (o, f.source)))
-                elif f.source in s.locations:
-                    goal.add(Atom("isPlaced", (o, f.source)))
+                loc = self.beliefs.where_is(o)
+                if src in s.rooms:
+                    goal.add(Atom("inRoom", (o, src)))
+                elif src in s.locations:
+                    goal.add(Atom("isPlaced", (o, src)))
+                elif loc is not None:
+                    goal.add(Atom("isNear", (ROBOT, loc)))
                 else:
-                    loc = self.beliefs.where_is(o)
-                    goal.add(Atom("isNear", (ROBOT, loc)) if loc else Atom("isPlaced", (o, "?")))
+                    raise InputError("command", f"say where to look for the {f.object}",
+                                     f"e.g. 'find a {f.object} in the kitchen'")
             return SubGoal(f, frozenset(goal))
         if f.action is FrameAction.GO:
             if f.object is not None and f.object in s.people:
                 return self._person(f, f.object)
-            target = f.goal
+            target = f.goal or ""
             if target in s.rooms:
                 return SubGoal(f, frozenset([Atom("inRoom", (ROBOT, target))]))
             if target in s.locations:
@@ -224,7 +238,8 @@ def next_location(beliefs: Beliefs, hyp: Hypothesis) -> str | None:
     """
     s = beliefs.static
     cats = s.categories
-    if hyp.source in s.locations:
+    candidates: list[str]
+    if hyp.source is not None and hyp.source in s.locations:
         candidates = [hyp.source]
     else:
         priors = list(cats.priors(hyp.category))

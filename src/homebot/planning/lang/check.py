@@ -24,7 +24,9 @@ def checked(domain: Domain) -> Domain:
     if problems:
         first = problems[0]
         if len(problems) > 1:
-            raise InputError(first.where, first.problem + f" (and {len(problems) - 1} more)", first.hint)
+            raise InputError(
+                first.where, first.problem + f" (and {len(problems) - 1} more)", first.hint
+            )
         raise first
     return replace(domain, var_types=var_types)
 
@@ -76,9 +78,10 @@ class _Checker:
             if t.name in seen:
                 self.err(t.pos, f"type {t.name!r} is declared twice (first at {seen[t.name]})")
             seen[t.name] = t.pos
-            for p in t.parents:
-                if p not in self.types:
-                    self.err(t.pos, f"unknown parent type {p!r}", did_you_mean(p, self.types))
+            for parent in t.parents:
+                if parent not in self.types:
+                    self.err(t.pos, f"unknown parent type {parent!r}",
+                             did_you_mean(parent, self.types))
         for c in self.d.constants:
             if c.type not in self.types:
                 self.err(c.pos, f"unknown type {c.type!r}", did_you_mean(c.type, self.types))
@@ -89,9 +92,10 @@ class _Checker:
             elif p.name in self.types and len(p.arg_types) == 1:
                 self.err(p.pos, f"predicate {p.name!r}/1 clashes with the type test {p.name}(X)")
             names[p.name] = p.pos
-            for t in p.arg_types:
-                if t not in self.types:
-                    self.err(p.pos, f"unknown type {t!r}", did_you_mean(t, self.types))
+            for arg_type in p.arg_types:
+                if arg_type not in self.types:
+                    self.err(p.pos, f"unknown type {arg_type!r}",
+                             did_you_mean(arg_type, self.types))
         for name in self.d.assumable:
             decl = self.d.predicate(name)
             if decl is None or not decl.fluent:
@@ -126,8 +130,6 @@ class _Checker:
             for lit in e.condition:
                 self._literal(a, lit, local, bind=True)
             self._atom(a, e.atom, e.pos, local, bind=False, effect=True)
-            for lit in e.condition:
-                local.update({k: v for k, v in local.items() if k not in env})
         for name, typ in env.items():
             self.var_types[(a.name, name)] = typ
         for e in a.effects:
@@ -187,13 +189,15 @@ class _Checker:
             self.err(pos, f"unknown predicate {atom.pred!r}", did_you_mean(atom.pred, known))
             return
         if effect and not decl.fluent:
-            self.err(pos, f"{atom.pred!r} is static: an action cannot change it",
-                     "declare it 'fluent' if it changes")
+            self.err(
+                pos,
+                f"{atom.pred!r} is static: an action cannot change it",
+                "declare it 'fluent' if it changes",
+            )
         if len(atom.args) != len(decl.arg_types):
             self.err(
                 pos,
-                f"{atom.pred} takes {len(decl.arg_types)} argument(s), "
-                f"got {len(atom.args)}",
+                f"{atom.pred} takes {len(decl.arg_types)} argument(s), got {len(atom.args)}",
                 f"declared as {atom.pred}({', '.join(decl.arg_types)})",
             )
             return
@@ -229,8 +233,12 @@ class _Checker:
                 self.err(pos, f"{arg} has type {have!r} but {pred} expects {typ!r} here")
             return
         if arg not in self.consts:
-            self.err(pos, f"unknown constant {arg!r}", did_you_mean(arg, self.consts) or
-                     "declare it with 'constant NAME : TYPE' or use a variable (upper case)")
+            self.err(
+                pos,
+                f"unknown constant {arg!r}",
+                did_you_mean(arg, self.consts)
+                or "declare it with 'constant NAME : TYPE' or use a variable (upper case)",
+            )
             return
         if not self.d.is_subtype(self.consts[arg], typ):
             self.err(pos, f"constant {arg!r} has type {self.consts[arg]!r}, {pred} expects {typ!r}")
@@ -243,14 +251,26 @@ class _Checker:
             if v not in names:
                 self.err(r.pos, f"@route names {v!r}, which is not a parameter of {a.name}")
                 return
-        at = [lit for lit in a.pre if lit.positive and r.source in lit.atom.names
-              and (decl := self.d.predicate(lit.atom.pred)) is not None and decl.fluent]
+        at = [
+            lit
+            for lit in a.pre
+            if lit.positive
+            and r.source in lit.atom.names
+            and (decl := self.d.predicate(lit.atom.pred)) is not None
+            and decl.fluent
+        ]
         if len(at) != 1:
-            self.err(r.pos, f"@route needs exactly one fluent precondition on {r.source} "
-                     f"(the position, e.g. inRoom(robot, {r.source}))")
+            self.err(
+                r.pos,
+                f"@route needs exactly one fluent precondition on {r.source} "
+                f"(the position, e.g. inRoom(robot, {r.source}))",
+            )
             return
         others = set(names) - {r.source, r.target}
         for e in a.effects:
             if others & set(e.atom.names):
-                self.err(e.pos, f"@route: the effects of {a.name} may only use {r.source} and "
-                         f"{r.target}, not {sorted(others & set(e.atom.names))}")
+                self.err(
+                    e.pos,
+                    f"@route: the effects of {a.name} may only use {r.source} and "
+                    f"{r.target}, not {sorted(others & set(e.atom.names))}",
+                )

@@ -85,7 +85,8 @@ def _syntax_error(exc: UnexpectedInput, text: str, file: str) -> InputError:
         expected = sorted({_KEYWORDS.get(t, repr(t.lower())) for t in exc.expected})
         problem = f"syntax error: found {found}, expected {', '.join(expected)}"
     elif isinstance(exc, UnexpectedCharacters):
-        ch = text[exc.pos_in_stream] if exc.pos_in_stream < len(text) else "?"
+        at = exc.pos_in_stream or 0
+        ch = text[at] if at < len(text) else "?"
         problem = f"syntax error: unexpected character {ch!r}"
     elif isinstance(exc, UnexpectedEOF):
         problem = "syntax error: unexpected end of file (is an 'end' missing?)"
@@ -159,7 +160,9 @@ class _Builder(Transformer[Token, Any]):
 
     def pred_decl(self, items: list[Token]) -> PredDecl:
         kind, name, *args = items
-        return PredDecl(str(name), tuple(str(a) for a in args), str(kind) == "fluent", self._tpos(name))
+        return PredDecl(
+            str(name), tuple(str(a) for a in args), str(kind) == "fluent", self._tpos(name)
+        )
 
     def assumable_decl(self, items: list[Token]) -> tuple[str, ...]:
         return tuple(str(t) for t in items)
