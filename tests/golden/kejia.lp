@@ -63,8 +63,9 @@ del(isNear(robot,L1),t) :- moveTo__(t), holds(isNear(robot,L1),t-1).
 % open  (kejia.hbd:95:8)
 possible(open(D),t) :- door(D), door(D,R1,R2), holds(inRoom(robot,R1),t-1), not holds(open(D),t-1), not holds(locked(D),t-1).
 add(open(D),t) :- occ(open(D),t).
-% one action per step
-1 { occ(A,t) : possible(A,t) } 1.
+% one action per step while the step is active (the horizon reaches it)
+#external active(t).
+1 { occ(A,t) : possible(A,t) } 1 :- active(t).
 % effects and inertia
 holds(F,t) :- add(F,t).
 holds(F,t) :- holds(F,t-1), not del(F,t).

@@ -50,12 +50,13 @@ del(assume(isNear(H,L)),t) :- occ(findPerson(H,L),t).
 findPerson__H(H,t) :- occ(findPerson(H,L),t).
 add(inRoom(H,R),t) :- findPerson__H(H,t), holds(inRoom(robot,R),t-1).
 % moveIn, compressed into routes from R1 to R2  (kejia.hbd:82:8)
-possible(moveIn_route(R2,R1),t) :- holds(inRoom(robot,R1),t-1), reach(moveIn,R1,R2,_).
-add(inRoom(robot,R2),t) :- occ(moveIn_route(R2,R1),t).
-del(inRoom(robot,R1),t) :- occ(moveIn_route(R2,R1),t).
-moveIn_route__(t) :- occ(moveIn_route(R2,R1),t).
+possible(moveIn_route(R2),t) :- holds(inRoom(robot,R1),t-1), reach(moveIn,R1,R2,_).
+add(inRoom(robot,R2),t) :- occ(moveIn_route(R2),t).
+moveIn_route__(t) :- occ(moveIn_route(R2),t).
+del(inRoom(robot,R1),t) :- moveIn_route__(t), holds(inRoom(robot,R1),t-1).
 del(isNear(robot,L),t) :- moveIn_route__(t), holds(isNear(robot,L),t-1).
-#minimize { C-1,t : occ(moveIn_route(R2,R1),t), reach(moveIn,R1,R2,C) }.
+route(moveIn,R1,R2,t) :- occ(moveIn_route(R2),t), holds(inRoom(robot,R1),t-1).
+#minimize { C-1,t : route(moveIn,R1,R2,t), reach(moveIn,R1,R2,C) }.
 % moveTo  (kejia.hbd:89:8)
 possible(moveTo(L,R),t) :- place(L), room(R), holds(inRoom(robot,R),t-1), holds(inRoom(L,R),t-1), not holds(isNear(robot,L),t-1).
 add(isNear(robot,L),t) :- occ(moveTo(L,R),t).
@@ -64,8 +65,9 @@ del(isNear(robot,L1),t) :- moveTo__(t), holds(isNear(robot,L1),t-1).
 % open  (kejia.hbd:95:8)
 possible(open(D),t) :- door(D), door(D,R1,R2), holds(inRoom(robot,R1),t-1), not holds(open(D),t-1), not holds(locked(D),t-1).
 add(open(D),t) :- occ(open(D),t).
-% one action per step
-1 { occ(A,t) : possible(A,t) } 1.
+% one action per step while the step is active (the horizon reaches it)
+#external active(t).
+1 { occ(A,t) : possible(A,t) } 1 :- active(t).
 % effects and inertia
 holds(F,t) :- add(F,t).
 holds(F,t) :- holds(F,t-1), not del(F,t).

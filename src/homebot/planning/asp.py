@@ -4,13 +4,20 @@ The program has three parts, in the form of clingo's incremental examples:
 
 * ``#program base.``  type hierarchy, constants, ``holds(F,0) :- init(F).``
 * ``#program step(t).``  for every action a ``possible/2`` rule (its typed
-  parameters and preconditions at ``t-1``), exactly one ``occ/2`` per step,
-  ``add/2``/``del/2`` effects (conditional ones test ``t-1``), inertia.
+  parameters and preconditions at ``t-1``), exactly one ``occ/2`` per step
+  while ``#external active(t)`` is true, ``add/2``/``del/2`` effects
+  (conditional ones test ``t-1``; an effect that needs only some of the
+  action's parameters joins on a projection ``ACTION__PARAMS/n``), inertia.
+  ``active/1`` lets the planner ground several steps in one call and still
+  solve for any horizon up to them (later steps stay inactive: no action,
+  the state carries over).
 * ``#program check(t).``  ``#external query(t).`` and the goal test.
 
 A route action (``@route(from: R1, to: R2)``) may be *compressed*: the solver
-then sees one ``NAME_route(R2,R1)`` step over ``reach/4`` facts computed
-outside it, at the cost (#minimize) of the number of real steps.
+then sees one ``NAME_route(R2)`` step to any place the ``reach/4`` facts
+(computed outside it) join to the robot's position; ``route(NAME,R1,R2,t)``
+names the pair, and ``#minimize`` the real steps beyond one per route step
+(``C-1``): at a fixed horizon that is the real length of the plan.
 """
 
 from __future__ import annotations
@@ -64,8 +71,9 @@ def translate_domain(domain: Domain, *, compress_routes: bool = False) -> AspPro
             step.extend(_route_rules(domain, a, fluents))
         else:
             step.extend(_action_rules(domain, a, fluents))
-    step.append("% one action per step")
-    step.append("1 { occ(A,t) : possible(A,t) } 1.")
+    step.append("% one action per step while the step is active (the horizon reaches it)")
+    step.append("#external active(t).")
+    step.append("1 { occ(A,t) : possible(A,t) } 1 :- active(t).")
     step.append("% effects and inertia")
     step.append("holds(F,t) :- add(F,t).")
     step.append("holds(F,t) :- holds(F,t-1), not del(F,t).")
@@ -78,7 +86,9 @@ def translate_domain(domain: Domain, *, compress_routes: bool = False) -> AspPro
     return AspProgram("\n".join(base) + "\n", "\n".join(step) + "\n", "\n".join(check) + "\n")
 
 
-def facts_to_asp(problem: Problem, reach: dict[str, dict[tuple[str, str], int]] | None = None) -> str:
+def facts_to_asp(
+    problem: Problem, reach: dict[str, dict[tuple[str, str], int]] | None = None
+) -> str:
     """The problem as ASP facts: statics, ``init/1``, ``goal/1``, ``goal_not/1``, ``reach/4``."""
     lines = [f"{a}." for a in sorted(problem.statics)]
     lines += [f"init({a})." for a in sorted(problem.init)]
@@ -164,20 +174,34 @@ def _self_delete(e: Effect) -> bool:
 
 
 def _route_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]:
+    """One solver step to any place the route action reaches from the robot's position.
+
+    The step names only its target (``moveIn_route(R2)``): the source is the
+    position the robot holds, so a step grounds once per target, not once per
+    pair of places. ``route(moveIn,R1,R2,t)`` records the pair for the cost
+    and for decoding.
+    """
     r = a.route
     assert r is not None
     src, dst = r.source, r.target
-    term = f"{route_term(a.name)}({dst},{src})"
+    term = f"{route_term(a.name)}({dst})"
     at = next(
         lit for lit in a.pre
         if lit.positive and src in lit.atom.names and lit.atom.pred in fluents
     )
+    here = _atom(at.atom, fluents)
     out = [f"% {a.name}, compressed into routes from {src} to {dst}  ({a.pos})"]
-    out.append(
-        f"possible({term},t) :- {_atom(at.atom, fluents)}, reach({a.name},{src},{dst},_)."
+    out.append(f"possible({term},t) :- {here}, reach({a.name},{src},{dst},_).")
+    effects = tuple(
+        e if src not in set(e.atom.names) | {n for c in e.condition for n in c.atom.names}
+        else Effect(e.atom, e.add, (at, *e.condition), e.pos)
+        for e in a.effects
     )
-    out.extend(_effect_rules(a.effects, f"occ({term},t)", (dst, src), fluents, route_term(a.name)))
-    out.append(f"#minimize {{ C-1,t : occ({term},t), reach({a.name},{src},{dst},C) }}.")
+    occ = f"occ({term},t)"
+    out.extend(_effect_rules(effects, occ, (dst,), fluents, route_term(a.name)))
+    out.append(f"route({a.name},{src},{dst},t) :- occ({term},t), {here}.")
+    pair = f"{a.name},{src},{dst}"
+    out.append(f"#minimize {{ C-1,t : route({pair},t), reach({pair},C) }}.")
     return out
 
 

@@ -35,30 +35,39 @@ def _program(domain: Domain, compress: bool) -> AspProgram:
 def decode_answer(
     symbols: Iterable[str], routes: dict[str, RouteTable] | None = None
 ) -> tuple[GroundAction, ...]:
-    """Answer set (the shown ``occ(A,T)`` atoms, as text) → the plan's steps.
+    """Answer set (the shown ``occ/2`` and ``route/4`` atoms, as text) → the plan's steps.
 
-    Route steps ``moveIn_route(R2,R1)`` are expanded through ``routes``.
+    A route step ``occ(moveIn_route(R2),T)`` comes with ``route(moveIn,R1,R2,T)``
+    naming where it starts; it is expanded through ``routes`` into the real
+    ``moveIn`` steps.
 
-    >>> decode_answer(["occ(moveTo(cupboard,kitchen),1)", "occ(findObj(o1,cupboard),2)"])
-    (GroundAction(name='moveTo', args=('cupboard', 'kitchen')), GroundAction(name='findObj', args=('o1', 'cupboard')))
+    >>> steps = decode_answer(["occ(moveTo(cupboard,kitchen),1)", "occ(findObj(o1,cupboard),2)"])
+    >>> [str(s) for s in steps]
+    ['moveTo(cupboard,kitchen)', 'findObj(o1,cupboard)']
     """
     timed: list[tuple[int, Atom]] = []
+    sources: dict[tuple[str, str, int], str] = {}
     for s in symbols:
         atom = parse_atom(s)
+        if atom.pred == "route" and len(atom.args) == 4:
+            name, src, dst, when = (str(x) for x in atom.args)
+            sources[(name, dst, int(when))] = src
+            continue
         if atom.pred != "occ" or len(atom.args) != 2:
             continue
-        act, t = atom.args
-        assert isinstance(t, str)
-        timed.append((int(t), act if isinstance(act, Atom) else Atom(act)))
+        act, step = atom.args
+        assert isinstance(step, str)
+        timed.append((int(step), act if isinstance(act, Atom) else Atom(act)))
     timed.sort(key=lambda x: x[0])
-    by_route = {route_term(name): table for name, table in (routes or {}).items()}
+    by_route = {route_term(name): (name, table) for name, table in (routes or {}).items()}
     steps: list[GroundAction] = []
-    for _, act in timed:
+    for t, act in timed:
         args = tuple(str(a) for a in act.args)
-        table = by_route.get(act.pred)
-        if table is not None:
-            dst, src = args
-            steps.extend(table.expand(src, dst))
+        entry = by_route.get(act.pred)
+        if entry is not None:
+            route_name, table = entry
+            (target,) = args
+            steps.extend(table.expand(sources[(route_name, target, t)], target))
         else:
             steps.append(GroundAction(act.pred, args))
     return tuple(steps)
@@ -123,6 +132,13 @@ class ClingoPlanner(Planner):
         return _solve(domain, problem, limits.max_horizon, deadline, None)
 
 
+#: Steps grounded by the first ground call, and by each later one. One call
+#: for several steps costs far less than one call a step (clingo's fixed cost
+#: per call dominates small problems); steps past the horizon stay inactive.
+FIRST_CHUNK = 8
+CHUNK = 4
+
+
 def _solve(
     domain: Domain,
     problem: Problem,
@@ -132,24 +148,32 @@ def _solve(
 ) -> tuple[GroundAction, ...] | NoPlan:
     prog = _program(domain, routes is not None)
     reach = {name: t.costs() for name, t in (routes or {}).items()}
-    args = ["--warn=none", "--opt-mode=opt" if routes else "--opt-mode=ignore"]
+    costly = any(c > 1 for table in reach.values() for c in table.values())
+    args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore"]
     ctl = clingo.Control(args)
-    ctl.add("base", [], prog.base + facts_to_asp(problem, reach) + "#show occ/2.\n")
+    ctl.add("base", [], prog.base + facts_to_asp(problem, reach) + "#show occ/2.\n#show route/4.\n")
     ctl.add("step", ["t"], prog.step)
     ctl.add("check", ["t"], prog.check)
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
-    for t in range(0, max_horizon + 1):
-        if t > 0:
-            ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
-            ctl.ground([("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])])
-        ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
+    goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
+    horizons = _Horizons(ctl, goal)
+    h = 0
+    while h <= max_horizon:
+        if h > horizons.grounded:
+            horizons.ground(min(max_horizon, horizons.grounded + (
+                FIRST_CHUNK if horizons.grounded == 0 else CHUNK)))
+        # no plan is shorter than the first step at which the grounder can derive the goal
+        h = horizons.first_reachable(h)
+        if h > horizons.grounded:
+            continue
+        horizons.select(h)
         found = _solve_once(ctl, deadline)
         if found is None:
-            return NoPlan(NoPlanReason.TIMEOUT,
-                          f"planning timed out at horizon {t}", "asp", 0.0)
+            return NoPlan(NoPlanReason.TIMEOUT, f"planning timed out at horizon {h}", "asp", 0.0)
         sat, atoms = found
         if sat:
             return decode_answer(atoms, routes)
+        h += 1
     return NoPlan(
         NoPlanReason.HORIZON,
         f"no plan of at most {max_horizon} steps"
@@ -157,6 +181,44 @@ def _solve(
         "asp",
         0.0,
     )
+
+
+class _Horizons:
+    """The grounded steps of one control and the externals that pick a horizon."""
+
+    def __init__(self, ctl: clingo.Control, goal: list[clingo.Symbol]) -> None:
+        self.ctl = ctl
+        self.goal = goal
+        self.grounded = 0
+        self.horizon: int | None = None
+
+    def ground(self, upto: int) -> None:
+        parts: list[tuple[str, Sequence[clingo.Symbol]]] = []
+        for t in range(self.grounded + 1, upto + 1):
+            parts += [("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])]
+        self.ctl.ground(parts)  # new externals start false: inactive, not queried
+        self.grounded = upto
+
+    def first_reachable(self, h: int) -> int:
+        """The first grounded step from ``h`` at which every goal fluent may hold."""
+        atoms = self.ctl.symbolic_atoms
+        while h <= self.grounded:
+            t = clingo.Number(h)
+            if all(atoms[clingo.Function("holds", [g, t])] is not None for g in self.goal):
+                return h
+            h += 1
+        return h
+
+    def select(self, h: int) -> None:
+        """Make steps ``1..h`` active and ask for the goal at ``h``."""
+        ctl = self.ctl
+        old = self.horizon if self.horizon is not None else 0
+        if self.horizon is not None:
+            ctl.assign_external(clingo.Function("query", [clingo.Number(self.horizon)]), False)
+        for t in range(old + 1, h + 1):
+            ctl.assign_external(clingo.Function("active", [clingo.Number(t)]), True)
+        ctl.assign_external(clingo.Function("query", [clingo.Number(h)]), True)
+        self.horizon = h
 
 
 def _solve_once(ctl: clingo.Control, deadline: float) -> tuple[bool, Sequence[str]] | None:

@@ -39,15 +39,22 @@ class Model:
     def __init__(self, domain: Domain, statics: Iterable[Atom]) -> None:
         self.domain = domain
         closed: set[Atom] = set()
+        types = set(domain.type_names)
+        sups: dict[str, tuple[str, ...]] = {}
         for a in statics:
             closed.add(a)
-            if len(a.args) == 1 and a.pred in domain.type_names:
-                for sup in domain.supertypes(a.pred):
+            if len(a.args) == 1 and a.pred in types:
+                if a.pred not in sups:
+                    sups[a.pred] = tuple(s for s in domain.supertypes(a.pred) if s != a.pred)
+                for sup in sups[a.pred]:
                     closed.add(Atom(sup, a.args))
         for c in domain.constants:
             for sup in domain.supertypes(c.type):
                 closed.add(Atom(sup, (c.name,)))
         self.statics = frozenset(closed)
+        self._static_index = _by_pred(self.statics)
+        # states met lately → their atoms by predicate (states are values, so this is safe)
+        self._state_index: dict[State, dict[str, list[Atom]]] = {}
         self._fluent = {p.name for p in domain.predicates if p.fluent} | {ASSUME}
 
     # ---- public API -----------------------------------------------------
@@ -95,7 +102,14 @@ class Model:
 
     # ---- matching ---------------------------------------------------------
     def _candidates(self, atom: Atom, state: State) -> Iterable[Atom]:
-        return state if atom.pred in self._fluent else self.statics
+        if atom.pred in self._fluent:
+            index = self._state_index.get(state)
+            if index is None:
+                if len(self._state_index) > 64:
+                    self._state_index.clear()
+                index = self._state_index[state] = _by_pred(state)
+            return index.get(atom.pred, ())
+        return self._static_index.get(atom.pred, ())
 
     def solutions(
         self, lits: tuple[Literal, ...], binding: dict[str, str], state: State
@@ -126,12 +140,21 @@ class Model:
             return atom in state
         return atom in self.statics
 
-    def _explain(self, lits: tuple[Literal, ...], binding: dict[str, str], state: State) -> list[str]:
+    def _explain(
+        self, lits: tuple[Literal, ...], binding: dict[str, str], state: State
+    ) -> list[str]:
         out: list[str] = []
         for lit in lits:
             if not any(True for _ in self.solutions((lit,), binding, state)):
                 out.append(str(Literal(lit.atom.substitute(binding), lit.positive, lit.pos)))
         return out or ["the preconditions cannot hold together"]
+
+
+def _by_pred(atoms: Iterable[Atom]) -> dict[str, list[Atom]]:
+    out: dict[str, list[Atom]] = {}
+    for a in atoms:
+        out.setdefault(a.pred, []).append(a)
+    return out
 
 
 def unify(pattern: Atom, ground: Atom, b: dict[str, str]) -> dict[str, str] | None:
