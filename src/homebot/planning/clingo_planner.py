@@ -1,10 +1,40 @@
 """The ASP planner: the domain translated to ASP, solved with clingo's multi-shot API.
 
-The horizon grows one step at a time (``#program step(t)``, ``#external
-query(t)``), so the first plan found is a shortest one. With route
-compression (the default) a chain of ``moveIn`` steps is one solver step
-whose real length is minimised by ``#minimize``; if that finds nothing the
-planner falls back to the plain encoding, which may also open doors.
+Search. Steps are grounded in chunks (``FIRST_CHUNK`` then ``CHUNK`` steps a
+ground call, far cheaper than one call a step); ``#external active(t)``
+keeps steps past the horizon empty and ``#external query(t)`` asks for the
+goal at one horizon. Solving starts at the first step whose ground program
+contains every goal fluent (the grounder derives only what the delete
+relaxation can reach, so no plan is shorter: an admissible bound for free)
+and grows one step at a time, so the first horizon with a model is the
+fewest solver steps. Every solve runs asynchronously and is cancelled at
+the deadline (``NoPlan`` ``timeout``); ``max_horizon`` gives ``horizon``.
+
+Route compression (the default). A chain of ``moveIn`` steps is one solver
+step to any room the door graph joins to the robot's room (routes are
+computed outside the solver, :mod:`homebot.planning.routes`, and expanded
+back into ``moveIn`` steps). At a fixed horizon ``#minimize`` counts the
+real steps beyond one per route step, which is the real plan length minus
+the horizon, so among plans with the fewest solver steps the planner returns
+one with the fewest real steps. What this is, honestly:
+
+* Real length = non-move actions + the routes' lengths; solver steps =
+  non-move actions + route steps. The planner minimises solver steps first,
+  real length second. That is the real shortest plan when no shorter real
+  plan has more solver steps, i.e. needs more non-move actions or more
+  separate trips. For fetch-and-deliver goals (the paper's Tables 3 and 4,
+  the benchmark's homes) every plan needs the same non-move actions and,
+  by the triangle inequality of shortest routes, an extra trip never
+  shortens the walk, so the plans are real shortest. In general it is not a
+  theorem: a plan with an extra action that saves a long detour has more
+  solver steps and is not found. The plain encoding
+  (``compress_routes=False``) is exact, at a higher cost.
+* Routes use doors believed open only: a plan must not need ``open`` in
+  route mode. If route mode finds no plan the planner falls back to the plain
+  encoding, which may open doors; if it finds a plan through open doors
+  while opening a closed one would be shorter, the longer plan is returned.
+* With several shortest plans the one returned is whichever clingo finds
+  first; the tests pin the paper's exact plans.
 """
 
 from __future__ import annotations
@@ -137,6 +167,8 @@ class ClingoPlanner(Planner):
 #: per call dominates small problems); steps past the horizon stay inactive.
 FIRST_CHUNK = 8
 CHUNK = 4
+#: Extra clingo options (measured in benchmarks/planning.py).
+SOLVER_OPTIONS: tuple[str, ...] = ()
 
 
 def _solve(
@@ -149,7 +181,7 @@ def _solve(
     prog = _program(domain, routes is not None)
     reach = {name: t.costs() for name, t in (routes or {}).items()}
     costly = any(c > 1 for table in reach.values() for c in table.values())
-    args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore"]
+    args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore", *SOLVER_OPTIONS]
     ctl = clingo.Control(args)
     ctl.add("base", [], prog.base + facts_to_asp(problem, reach) + "#show occ/2.\n#show route/4.\n")
     ctl.add("step", ["t"], prog.step)

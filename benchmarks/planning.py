@@ -1,0 +1,163 @@
+"""Planning latency of the clingo planner: the paper's plans and generated homes.
+
+Prints one JSON object (times in milliseconds) and writes nothing else::
+
+    python benchmarks/planning.py            # the figures in docs/benchmarks.md
+    python benchmarks/planning.py --quick    # fewer repetitions, smaller homes
+
+* ``table3`` / ``table4``: the paper's Table 3 and Table 4 plans from the
+  demo's beliefs (``map_and_people``), in process, median of ``--repeat``
+  calls after one warm-up call.
+* ``homes``: ``generate_home(rooms, objects, seed)`` with omniscient beliefs
+  (every object known, so the planner's pruning meets all of them) and one
+  or two hypothetical beers assumed on the placement furniture farthest
+  from the robot (two different rooms for two), each to be handed to the
+  speaker. Median of ``--home-repeat`` calls.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import time
+from collections import deque
+from collections.abc import Callable
+
+import clingo
+
+from homebot.eval.homes import generate_home
+from homebot.knowledge.observations import RobotAt
+from homebot.knowledge.policies import make_beliefs
+from homebot.planning.atoms import Atom
+from homebot.planning.clingo_planner import ClingoPlanner
+from homebot.planning.domain import load_domain
+from homebot.planning.lang.ast import Domain
+from homebot.planning.plan import Plan
+from homebot.planning.problem import Problem
+from homebot.world.io import load_world
+from homebot.world.model import World
+
+SIZES = ((7, 20), (15, 100), (30, 400), (50, 1000))
+QUICK_SIZES = ((7, 20), (20, 200))
+GOAL = Atom("isHeld", ("o_a3_1", "jamie"))
+
+
+def _time(planner: ClingoPlanner, domain: Domain, problem: Problem, n: int) -> dict[str, object]:
+    first = planner.plan(domain, problem)
+    if not isinstance(first, Plan):
+        return {"error": first.message}
+    times: list[float] = []
+    for _ in range(n):
+        t = time.perf_counter()
+        planner.plan(domain, problem)
+        times.append((time.perf_counter() - t) * 1000.0)
+    return {
+        "median_ms": round(statistics.median(times), 2),
+        "min_ms": round(min(times), 2),
+        "max_ms": round(max(times), 2),
+        "n": n,
+        "steps": len(first.steps),
+    }
+
+
+def _room_distances(world: World) -> dict[str, int]:
+    adj: dict[str, list[str]] = {}
+    for d in world.doors:
+        a, b = d.rooms
+        adj.setdefault(a, []).append(b)
+        adj.setdefault(b, []).append(a)
+    dist = {world.robot_room: 0}
+    queue = deque([world.robot_room])
+    while queue:
+        cur = queue.popleft()
+        for nxt in adj.get(cur, ()):
+            if nxt not in dist:
+                dist[nxt] = dist[cur] + 1
+                queue.append(nxt)
+    return dist
+
+
+def home_problem(rooms: int, objects: int, n_goals: int, seed: int = 1) -> Problem:
+    """The benchmark problem on a generated home: ``n_goals`` far beers to the speaker."""
+    world = generate_home(rooms, objects, seed)
+    dist = _room_distances(world)
+    far = sorted((loc for loc in world.locations if loc.placement),
+                 key=lambda loc: (-dist.get(loc.room, -1), loc.name))
+    chosen: list[str] = []
+    used_rooms: set[str] = set()
+    for loc in far:
+        if loc.room not in used_rooms:
+            chosen.append(loc.name)
+            used_rooms.add(loc.room)
+        if len(chosen) == n_goals:
+            break
+    beliefs = make_beliefs(world, "omniscient")
+    goal = []
+    for i, loc_name in enumerate(chosen):
+        beliefs = beliefs.assume(f"h_beer{i + 1}", "beer", loc_name)
+        goal.append(Atom("isHeld", (f"h_beer{i + 1}", world.speaker)))
+    return beliefs.problem(goal)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the benchmark and print its JSON figures."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=21, help="calls per paper plan (median)")
+    ap.add_argument("--home-repeat", type=int, default=7, help="calls per generated home")
+    ap.add_argument("--quick", action="store_true", help="fewer calls, small homes only")
+    args = ap.parse_args(argv)
+    repeat, home_repeat = (5, 3) if args.quick else (args.repeat, args.home_repeat)
+    domain = load_domain("kejia")
+    world = load_world("kejia_home")
+    planner = ClingoPlanner()
+    base = make_beliefs(world, "map_and_people")
+    t3 = base.assume("o_a3_1", "beer", "kitchen_table").problem([GOAL])
+    t4 = (base.observe(RobotAt(5.0, "kitchen", "kitchen_table"))
+          .assume("o_a3_1", "beer", "cupboard").problem([GOAL]))
+    out: dict[str, object] = {
+        "cpu_count": os.cpu_count(),
+        "python": platform.python_version(),
+        "clingo": clingo.__version__,
+        "table3": _time(planner, domain, t3, repeat),
+        "table4": _time(planner, domain, t4, repeat),
+        "table3_plain": _time(ClingoPlanner(compress_routes=False), domain, t3, repeat),
+    }
+    homes: list[dict[str, object]] = []
+    for rooms, objects in QUICK_SIZES if args.quick else SIZES:
+        for n_goals in (1, 2):
+            problem = home_problem(rooms, objects, n_goals)
+            row: dict[str, object] = {"rooms": rooms, "objects": objects, "goals": n_goals}
+            row.update(_time(planner, domain, problem, home_repeat))
+            homes.append(row)
+    out["homes"] = homes
+    out["targets"] = _targets(out)
+    print(json.dumps(out, indent=1))
+    return 0
+
+
+def _targets(out: dict[str, object]) -> dict[str, object]:
+    """The issue's targets: Table 3 ≤ 20 ms; 50 rooms one object ≤ 0.5 s, two ≤ 1 s."""
+    def median(pick: Callable[[dict[str, object]], bool]) -> float | None:
+        for row in out["homes"]:  # type: ignore[attr-defined]
+            if pick(row):
+                value = row.get("median_ms")
+                return float(value) if value is not None else None
+        return None
+
+    t3 = out["table3"]
+    assert isinstance(t3, dict)
+    one = median(lambda r: r["rooms"] == 50 and r["goals"] == 1)
+    two = median(lambda r: r["rooms"] == 50 and r["goals"] == 2)
+    return {
+        "table3_le_20ms": t3.get("median_ms", 1e9) <= 20.0,
+        "rooms50_one_object_le_500ms": None if one is None else one <= 500.0,
+        "rooms50_two_objects_le_1000ms": None if two is None else two <= 1000.0,
+    }
+
+
+if __name__ == "__main__":
+    sys.exit(main())
