@@ -1,4 +1,4 @@
-"""Guards for the clingo planner's fast encoding: what makes it fast, and that plans stay shortest."""
+"""Guards for the fast clingo encoding: what makes it fast, and that plans stay shortest."""
 
 from __future__ import annotations
 
