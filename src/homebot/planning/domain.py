@@ -19,8 +19,9 @@ DOMAIN_SUFFIX = ".hbd"
 def bundled_domains() -> list[str]:
     """Names of the domains shipped with homebot."""
     folder = resources.files("homebot") / "data" / "domains"
-    return sorted(p.name[: -len(DOMAIN_SUFFIX)] for p in folder.iterdir()
-                  if p.name.endswith(DOMAIN_SUFFIX))
+    return sorted(
+        p.name[: -len(DOMAIN_SUFFIX)] for p in folder.iterdir() if p.name.endswith(DOMAIN_SUFFIX)
+    )
 
 
 def load_domain(name_or_path: str | Path = "kejia") -> Domain:

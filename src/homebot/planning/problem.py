@@ -51,7 +51,8 @@ class Problem:
             for n in a.names:
                 if not _NAME.match(n):
                     raise InputError(
-                        f"fact {a}", f"the name {n!r} is not a plain lower-case identifier",
+                        f"fact {a}",
+                        f"the name {n!r} is not a plain lower-case identifier",
                         "use letters, digits and '_' and start with a lower-case letter",
                     )
         from homebot.errors import did_you_mean
