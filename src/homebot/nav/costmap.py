@@ -9,7 +9,7 @@ Layers, as in ROS move_base:
   a closed door it believed open), within ``obstacle_range`` of the laser. A
   mark is cleared when a later beam passes through its cell.
 
-Inflation is by the footprint's circumscribed radius plus one cell: a robot
+Inflation is by the footprint's circumscribed radius plus half a cell: a robot
 centre closer than :attr:`Costmap.inflation` to an obstacle could touch it, so
 those cells are *lethal*. The static distance field (metres to the nearest
 static obstacle) is an EDT computed once per change of the static layer; the
@@ -41,6 +41,8 @@ class Costmap:
         plan_resolution: cell size of the planning grid (a multiple of the map's).
         obstacle_range: laser hits farther than this are not marked.
         wall_bias: extra planning cost near obstacles (keeps paths off the walls).
+        inflation_margin: added to the circumscribed radius (default half a cell, for
+            the distance field's cell-centre discretisation).
     """
 
     def __init__(
@@ -48,13 +50,15 @@ class Costmap:
         grid: OccupancyGrid,
         base: BaseSpec,
         *,
-        plan_resolution: float = 0.1,
+        plan_resolution: float = 0.05,
         obstacle_range: float = 3.0,
-        wall_bias: float = 4.0,
+        wall_bias: float = 8.0,
+        inflation_margin: float | None = None,
     ) -> None:
         self.grid = grid
         self.base = base
-        self.inflation = base.circumscribed_radius + grid.resolution
+        margin = grid.resolution / 2.0 if inflation_margin is None else inflation_margin
+        self.inflation = base.circumscribed_radius + margin
         self.factor = max(1, round(plan_resolution / grid.resolution))
         self.obstacle_range = obstacle_range
         self.wall_bias = wall_bias
@@ -198,7 +202,7 @@ class Costmap:
 
     # ---- planning grid -----------------------------------------------------------
     def plan_costs(self) -> np.ndarray:
-        """The planning cost grid (``inf`` = lethal), coarsened by ``factor`` (max-pooled)."""
+        """The planning cost grid (``inf`` = lethal), coarsened by ``factor`` (min-pooled)."""
         if self._plan_costs is not None and self._plan_version == self.version:
             return self._plan_costs
         res = self.grid.resolution
@@ -209,14 +213,17 @@ class Costmap:
         cost = np.where(
             dist < self.inflation,
             np.inf,
-            1.0 + self.wall_bias * np.exp(-(dist - self.inflation) / 0.25),
+            1.0 + self.wall_bias * np.exp(-(dist - self.inflation) / 0.3),
         )
         f = self.factor
         if f > 1:
             rows, cols = cost.shape
             pr, pc = (-rows) % f, (-cols) % f
             cost = np.pad(cost, ((0, pr), (0, pc)), constant_values=np.inf)
-            cost = cost.reshape(cost.shape[0] // f, f, cost.shape[1] // f, f).max(axis=(1, 3))
+            # min-pooled: a planning cell is passable when any of its cells is; safe because
+            # lethal cells already keep the inflation radius (>> one planning cell) from
+            # every obstacle, and the DWA checks the fine grid
+            cost = cost.reshape(cost.shape[0] // f, f, cost.shape[1] // f, f).min(axis=(1, 3))
         self._plan_costs = cost
         self._plan_version = self.version
         return cost

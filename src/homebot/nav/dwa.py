@@ -36,8 +36,8 @@ class DWAConfig:
         lookahead: distance (m) of the carrot ahead on the path.
         w_carrot: weight of the distance from the rollout to the carrot.
         w_heading: weight of the heading error at the rollout's end.
-        w_path: weight of the end point's distance from the path.
-        w_clearance: weight of ``1 / clearance``.
+        w_path: weight of the rollout end's distance from the path.
+        w_clearance: weight of ``exp(-(clearance - inflation) / 0.1 m)``.
         w_speed: reward for speed.
     """
 
@@ -47,9 +47,9 @@ class DWAConfig:
     steps: int = 8
     lookahead: float = 0.9
     w_carrot: float = 2.0
-    w_heading: float = 0.6
+    w_heading: float = 0.5
     w_path: float = 1.0
-    w_clearance: float = 0.05
+    w_clearance: float = 0.5
     w_speed: float = 0.5
 
 
@@ -86,6 +86,31 @@ class DWA:
         self._fv = fv.ravel()
         self._fw = fw.ravel()
         self._w_step = 1.0 / max(1, cfg.w_samples - 1)
+        hx, hy = base.length / 2.0, base.width / 2.0
+        k = np.linspace(-1.0, 1.0, 5)
+        self._outline = np.unique(
+            np.concatenate(
+                [
+                    np.column_stack((k * hx, np.full(5, hy))),
+                    np.column_stack((k * hx, np.full(5, -hy))),
+                    np.column_stack((np.full(5, hx), k * hy)),
+                    np.column_stack((np.full(5, -hx), k * hy)),
+                ]
+            ),
+            axis=0,
+        )
+        self._dt = -1.0
+        self._tick_times = self._times
+
+    def _outline_hits(self, xs: np.ndarray, ys: np.ndarray, th: np.ndarray) -> np.ndarray:
+        """True for poses whose footprint outline comes within 1.5 cells of an obstacle."""
+        ox, oy = self._outline[:, 0], self._outline[:, 1]
+        c, s = np.cos(th)[:, None], np.sin(th)[:, None]
+        px = xs[:, None] + c * ox[None, :] - s * oy[None, :]
+        py = ys[:, None] + s * ox[None, :] + c * oy[None, :]
+        d = self.costmap.clearance(px.ravel(), py.ravel()).reshape(px.shape)
+        out: np.ndarray = (d < 1.5 * self.costmap.grid.resolution).any(axis=1)
+        return out
 
     def window(self, v: float, w: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """The sampled commands ``(vs, ws)``, flat, reachable within ``dt``."""
@@ -116,7 +141,8 @@ class DWA:
             pose: the robot's pose.
             v: current linear speed.
             w: current yaw rate.
-            path: the remaining global path ``(n, 2)`` (nearest part first).
+            path: the remaining global path ``(n, 2)``, nearest part first (the first
+                40 points are used for the path-distance term).
             carrot: the point to head for (on the path, ``lookahead`` ahead).
             goal_dist: remaining distance to the goal along the path.
             dt: the control period.
@@ -124,8 +150,16 @@ class DWA:
         cfg = self.config
         cm = self.costmap
         vs, ws = self.window(v, w, dt)
-        xs, ys, th = rollout(pose.x, pose.y, pose.yaw, vs, ws, self._times)
-        clear = cm.clearance(xs.ravel(), ys.ravel()).reshape(xs.shape).min(axis=1)
+        # the first sample is the pose after this tick: the one the robot really takes
+        if self._dt != dt:
+            # every tick up to the longest stop (so that admissibility is checked at the
+            # resolution the robot moves), then the coarser horizon samples
+            self._dt = dt
+            t_stop = self.base.max_linear_speed / self.base.max_linear_accel + dt
+            fine = dt * np.arange(1, math.ceil(t_stop / dt) + 1)
+            self._tick_times = np.concatenate((fine, self._times[self._times > fine[-1] + 1e-9]))
+        xs, ys, th = rollout(pose.x, pose.y, pose.yaw, vs, ws, self._tick_times)
+        clear_k = cm.clearance(xs.ravel(), ys.ravel()).reshape(xs.shape)
         marks = cm.mark_points
         if marks.shape[0]:
             reach = self.base.max_linear_speed * cfg.horizon + cm.inflation + 0.3
@@ -133,12 +167,26 @@ class DWA:
             if near.shape[0]:
                 dx = xs[:, :, None] - near[None, None, :, 0]
                 dy = ys[:, :, None] - near[None, None, :, 1]
-                dm = np.sqrt((dx * dx + dy * dy).min(axis=2)).min(axis=1)
-                clear = np.minimum(clear, dm)
+                clear_k = np.minimum(clear_k, np.sqrt((dx * dx + dy * dy).min(axis=2)))
         here = cm.clearance_at(pose.x, pose.y)
-        # from inside the inflated zone (parked close), allow moves that do not get closer
-        need = min(cm.inflation, max(here - 0.01, self.base.inscribed_radius + cm.grid.resolution))
-        ok = clear >= need
+        # from inside the inflated zone (parked close), allow moves that get no closer
+        need = cm.inflation
+        if here < need:
+            need = max(here, self.base.inscribed_radius + cm.grid.resolution)
+        # admissible (Fox et al.): the robot can stop before the first sample that is too
+        # close, braking at full deceleration after this tick
+        bad = clear_k < need
+        # between the inflation and the circumscribed radius plus two cells, the corners
+        # of the rectangle may or may not touch: check the footprint's outline there
+        amb = ~bad & (clear_k < self.base.circumscribed_radius + 2.0 * cm.grid.resolution)
+        if amb.any():
+            bad[amb] = self._outline_hits(xs[amb], ys[amb], th[amb])
+        times = self._tick_times
+        # the last sample before the first bad one: the robot must stop by then
+        k_bad = bad.argmax(axis=1)
+        t_safe = np.where(bad.any(axis=1), times[np.maximum(k_bad - 1, 0)], np.inf)
+        ok = (vs / (2.0 * self.base.max_linear_accel) + dt <= t_safe + 1e-9) & ~bad[:, 0]
+        clear = np.where(ok, np.where(bad, np.inf, clear_k).min(axis=1), 0.0)
         if not ok.any():
             b = self.base
             v_brake = max(0.0, v - b.max_linear_accel * dt)
@@ -154,10 +202,10 @@ class DWA:
         head = np.arctan2(cy - ey, cx - ex) - eth
         head = np.abs((head + math.pi) % (2.0 * math.pi) - math.pi)
         if path.shape[0]:
-            seg = path[: min(path.shape[0], 40)]
-            d_path = np.hypot(ex[:, None] - seg[None, :, 0], ey[:, None] - seg[None, :, 1]).min(
-                axis=1
-            )
+            seg = path[:40]
+            dx = ex[:, None] - seg[None, :, 0]
+            dy = ey[:, None] - seg[None, :, 1]
+            d_path = np.sqrt((dx * dx + dy * dy).min(axis=1))
         else:
             d_path = np.zeros_like(ex)
         speed_gain = cfg.w_speed * min(1.0, goal_dist / max(cfg.lookahead, 1e-6))
@@ -165,7 +213,7 @@ class DWA:
             cfg.w_carrot * d_carrot
             + cfg.w_heading * head * (0.0 if final and goal_dist < 0.15 else 1.0)
             + cfg.w_path * d_path
-            + cfg.w_clearance / np.maximum(clear, 1e-3)
+            + cfg.w_clearance * np.exp(-(clear - cm.inflation) / 0.1)
             - speed_gain * vs
         )
         score = np.where(ok, score, np.inf)

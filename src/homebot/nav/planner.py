@@ -1,8 +1,9 @@
 """The global planner: Dijkstra's algorithm on the costmap's planning grid.
 
 Dijkstra runs in compiled code (``skimage.graph.MCP_Geometric``, 8-connected,
-edge cost = mean cell cost × step length) on the costmap's coarse planning grid
-(0.1 m by default), stopping as soon as the goal cell is settled. A start or
+edge cost = mean cell cost × step length) on the costmap's planning grid (the
+map's own cells by default), stopping as soon as the goal cell is settled; the
+graph is built once per costmap version and reused across queries. A start or
 goal inside the inflated zone (the robot parked close to furniture) is snapped
 to the nearest passable planning cell within ``snap`` metres; the returned path
 still begins at the exact start and ends at the exact goal.
@@ -50,6 +51,8 @@ class GlobalPlanner:
     def __init__(self, costmap: Costmap, *, snap: float = 0.35) -> None:
         self.costmap = costmap
         self.snap = snap
+        self._mcp: MCP_Geometric | None = None
+        self._mcp_version = -1
 
     def _snap(self, costs: np.ndarray, cell: tuple[int, int]) -> tuple[int, int] | None:
         r, c = cell
@@ -80,7 +83,11 @@ class GlobalPlanner:
             return None
         if s == g:
             return PlannedPath(np.array([start, goal], dtype=np.float64), 0.0)
-        mcp = MCP_Geometric(costs, fully_connected=True)
+        if self._mcp is None or self._mcp_version != cm.version:
+            # one graph per costmap version: building it costs about as much as a query
+            self._mcp = MCP_Geometric(costs, fully_connected=True)
+            self._mcp_version = cm.version
+        mcp = self._mcp
         cum, _ = mcp.find_costs([s], [g], find_all_ends=True)
         total = float(cum[g])
         if not np.isfinite(total):

@@ -28,7 +28,9 @@ def furniture_standoff(costmap: Costmap, location: Location) -> Pose | None:
     Candidates lie on lines parallel to each side at ``inflation + STANDOFF_MARGIN``
     from it, at the side's middle and at a quarter and three quarters of it. A
     candidate is usable when its costmap cell is not lethal; among usable ones the
-    one with the largest clearance wins (ties: the middle of a longer side first).
+    one with the most room wins — clearance at the spot plus clearance 0.35 m further
+    out, so a side with space to manoeuvre beats a narrow gap (ties: the middle of a
+    longer side first).
     """
     r = location.rect
     d = costmap.inflation + STANDOFF_MARGIN
@@ -42,7 +44,12 @@ def furniture_standoff(costmap: Costmap, location: Location) -> Pose | None:
         cands.append((r.x1 - d, ys, 0.0, pref + r.depth))  # left, facing +x
         cands.append((r.x2 + d, ys, math.pi, pref + r.depth))  # right, facing -x
     arr = np.array(cands)
-    clear = costmap.clearance(arr[:, 0], arr[:, 1])
+    # room to stand and to manoeuvre: the clearance there and 0.35 m further out
+    out_x = arr[:, 0] - 0.35 * np.cos(arr[:, 2])
+    out_y = arr[:, 1] - 0.35 * np.sin(arr[:, 2])
+    clear = np.minimum(
+        costmap.clearance(arr[:, 0], arr[:, 1]) + costmap.clearance(out_x, out_y), 2.0
+    )
     best: tuple[float, float, int] | None = None  # (clearance, preference, -index)
     for i, (x, y, _yaw, pref) in enumerate(cands):
         if costmap.is_lethal(x, y):

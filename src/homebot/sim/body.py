@@ -43,6 +43,9 @@ __all__ = ["KinematicBody", "NavConfig", "PERSON_RADIUS"]
 PERSON_RADIUS = 0.25
 """Radius of the circle a person occupies."""
 
+_ROTATE_FIRST = 0.9
+"""Heading error (rad) to the carrot beyond which the robot turns on the spot first."""
+
 
 @dataclass(frozen=True)
 class NavConfig:
@@ -264,7 +267,9 @@ class KinematicBody:
             cx, cy = door.rect.center
             if math.hypot(cx - lp.x, cy - lp.y) > self.costmap.obstacle_range + 0.6:
                 continue
-            leaf = door_opening(door, thick, margin=self.resolution)
+            o = door_opening(door, thick, margin=0.0)
+            pad = 2.0 * self.resolution  # hits lie on the leaf's face, give or take noise
+            leaf = Rect(o.x1 - pad, o.y1 - pad, o.x2 + pad, o.y2 + pad)
             inside = (
                 (hits[:, 0] >= leaf.x1)
                 & (hits[:, 0] <= leaf.x2)
@@ -366,7 +371,7 @@ class KinematicBody:
             return replace(
                 merged, status=Status.EXECUTION_FAILED, reason=f"not in {to_room} after {door}"
             )
-        if merged.ok and self.doors_seen.get(door) is not DoorState.OPEN:
+        if merged.ok:  # driving through it is an observation that it is open
             self.doors_seen[door] = DoorState.OPEN
             merged = replace(merged, doors=merged.doors + ((self.t, door, DoorState.OPEN),))
         return merged
@@ -481,6 +486,7 @@ class _Drive:
         dt = b.clock.dt
         stuck = 0.0
         last_replan = b.t
+        best, t_best = math.inf, b.t
         version = cm.version
         while True:
             b._run_events()
@@ -509,19 +515,37 @@ class _Drive:
                     ),
                 )
             else:
-                path, carrot, remaining = self._carrot()
-                cmd = b.dwa.command(b.pose, b.v, b.w, path, carrot, remaining, dt)
-                v_cmd, w_cmd = cmd.v, cmd.w
-                if cmd.ok:
+                # in tight places look less far ahead, so the robot does not cut corners
+                here = cm.clearance_at(b.pose.x, b.pose.y)
+                room = here - b.spec.base.inscribed_radius
+                lookahead = min(b.dwa.config.lookahead, max(0.3, 3.0 * room))
+                rest, carrot, remaining = self._carrot(lookahead)
+                if remaining < best - 0.05:
+                    best, t_best = remaining, b.t
+                heading = math.atan2(carrot[1] - b.pose.y, carrot[0] - b.pose.x)
+                err = normalize_angle(heading - b.pose.yaw)
+                cmd = b.dwa.command(b.pose, b.v, b.w, rest, carrot, remaining, dt)
+                turn_first = _ROTATE_FIRST if room > 0.3 else _ROTATE_FIRST / 2.0
+                # the circumscribed circle is clear: turning on the spot cannot touch
+                spin_ok = here >= cm.inflation
+                if spin_ok and abs(err) > turn_first and abs(b.v) < 0.1:
+                    # facing well away from the path: turn on the spot first
+                    base = b.spec.base
+                    v_cmd = 0.0
+                    w_cmd = _turn_rate(err, b.w, base.max_angular_accel, base.max_angular_speed)
+                else:
+                    v_cmd, w_cmd = cmd.v, cmd.w
+                stalled = b.t - t_best
+                if cmd.ok and stalled < b.config.replan_after * 3:
                     stuck = 0.0
                 else:
                     stuck += dt
-                    if stuck >= b.config.blocked_time:
+                    if stuck >= b.config.blocked_time or stalled >= 2 * b.config.blocked_time:
                         reason, door = self._blocked_reason()
                         if not door:
                             reason = "blocked: no safe way forward"
                         return self._end(Status.BLOCKED, reason, door)
-                    if b.t - last_replan >= b.config.replan_after:
+                    if b.t - last_replan >= b.config.replan_after * (1 if not cmd.ok else 3):
                         self.replans += 1
                         last_replan = b.t
                         if self._plan() is None:
@@ -564,7 +588,7 @@ class _Drive:
         d = np.hypot(pts[:, None, 0] - near[None, :, 0], pts[:, None, 1] - near[None, :, 1])
         return bool((d.min(axis=1) < self.b.costmap.inflation).any())
 
-    def _carrot(self) -> tuple[np.ndarray, np.ndarray, float]:
+    def _carrot(self, lookahead: float) -> tuple[np.ndarray, np.ndarray, float]:
         assert self.path is not None
         pts = self.path.points
         b = self.b
@@ -576,8 +600,7 @@ class _Drive:
         steps = np.hypot(np.diff(rest[:, 0]), np.diff(rest[:, 1]))
         cum = np.concatenate(([0.0], np.cumsum(steps)))
         remaining = float(cum[-1]) + float(d.min())
-        la = b.dwa.config.lookahead
-        k = int(np.searchsorted(cum, la))
+        k = int(np.searchsorted(cum, lookahead))
         carrot = rest[min(k, rest.shape[0] - 1)]
         return rest, carrot, remaining
 

@@ -1,0 +1,224 @@
+"""Navigation on kejia_home and small worlds: standoffs, doors, closed doors, people, seeds."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from homebot.errors import InputError, UnknownNameError
+from homebot.maps.grid import rasterise
+from homebot.nav.costmap import Costmap
+from homebot.nav.planner import GlobalPlanner
+from homebot.nav.result import NavResult
+from homebot.outcome import Status
+from homebot.robot.spec import DEFAULT_SPEC
+from homebot.sim.body import PERSON_RADIUS, KinematicBody
+from homebot.world.io import load_world
+from homebot.world.model import (
+    Category,
+    CategoryTree,
+    DoorState,
+    Pose,
+    Rect,
+    Room,
+    World,
+)
+
+R_CIRC = DEFAULT_SPEC.base.circumscribed_radius
+
+
+@pytest.fixture(scope="module")
+def home() -> World:
+    return load_world("kejia_home")
+
+
+def body(world: World, seed: int = 0) -> KinematicBody:
+    return KinematicBody(world, np.random.default_rng(seed))
+
+
+def assert_outside_inflation(b: KinematicBody, r: NavResult) -> None:
+    """No trajectory point lies in an inflated cell of the robot's static costmap."""
+    traj = np.array(r.trajectory)
+    clear = b.costmap.clearance(traj[:, 1], traj[:, 2])
+    assert clear.min() >= b.costmap.inflation, (clear.min(), traj[np.argmin(clear)])
+
+
+def test_every_furniture_and_person_standoff_is_reached(home: World) -> None:
+    b = body(home)
+    names = [loc.name for loc in home.locations] + [p.name for p in home.people]
+    for name in names:
+        goal = b.standoff(name)
+        r = b.go_to(goal)
+        assert r.status is Status.SUCCESS, (name, r.reason)
+        assert b.pose.distance(goal) <= 0.1
+        assert abs(math.remainder(b.pose.yaw - goal.yaw, 2 * math.pi)) <= 0.1
+        assert_outside_inflation(b, r)
+        assert r.distance > 0 and r.duration > 0
+        assert [t for t, *_ in r.trajectory] == sorted(t for t, *_ in r.trajectory)
+
+
+def test_standoffs_face_their_furniture_from_free_space(home: World) -> None:
+    b = body(home)
+    for loc in home.locations:
+        p = b.standoff(loc.name)
+        assert not b.costmap.is_lethal(p.x, p.y)
+        # a step ahead along the heading gets closer to the furniture's rectangle
+        def gap(x: float, y: float, r: Rect = loc.rect) -> float:
+            return math.hypot(max(r.x1 - x, 0, x - r.x2), max(r.y1 - y, 0, y - r.y2))
+
+        ahead = gap(p.x + 0.1 * math.cos(p.yaw), p.y + 0.1 * math.sin(p.yaw))
+        assert ahead < gap(p.x, p.y) - 0.09, loc.name
+        assert gap(p.x, p.y) < b.costmap.inflation + 0.15
+    jamie = home.person("jamie").pose
+    p = b.standoff("jamie")
+    assert math.hypot(p.x - jamie.x, p.y - jamie.y) == pytest.approx(1.2, abs=0.4)
+    facing = math.atan2(jamie.y - p.y, jamie.x - p.x)
+    assert abs(math.remainder(p.yaw - facing, 2 * math.pi)) < 1e-9
+    with pytest.raises(UnknownNameError):
+        b.standoff("kitchen_tabel")
+
+
+def test_every_door_is_passed_in_the_papers_two_parts(home: World) -> None:
+    b = body(home)
+    route = [
+        ("study_corridor1", "study", "corridor1"),
+        ("bedroom_corridor1", "corridor1", "bedroom"),
+        ("bedroom_corridor1", "bedroom", "corridor1"),
+        ("dining_room_corridor1", "corridor1", "dining_room"),
+        ("bathroom_dining_room", "dining_room", "bathroom"),
+        ("bathroom_dining_room", "bathroom", "dining_room"),
+        ("living_room_dining_room", "dining_room", "living_room"),
+        ("living_room_kitchen", "living_room", "kitchen"),
+        ("living_room_kitchen", "kitchen", "living_room"),
+        ("living_room_corridor1", "living_room", "corridor1"),
+        ("study_corridor1", "corridor1", "study"),
+    ]
+    assert {d for d, _, _ in route} == {d.name for d in home.doors}
+    for door, src, dst in route:
+        r = b.move_in(door, src, dst)
+        assert r.status is Status.SUCCESS, (door, r.reason)
+        assert home.room_at(b.pose.x, b.pose.y) == dst
+        assert (door, DoorState.OPEN) in [(n, s) for _, n, s in r.doors]
+        # the robot crossed the door's centre line within the opening
+        d = home.door(door)
+        traj = np.array(r.trajectory)
+        cx, cy = d.rect.center
+        across = traj[:, 1] if d.rect.width < d.rect.depth else traj[:, 2]
+        along = traj[:, 2] if d.rect.width < d.rect.depth else traj[:, 1]
+        line = cx if d.rect.width < d.rect.depth else cy
+        k = int(np.argmin(np.abs(across - line)))
+        lo, hi = (d.rect.y1, d.rect.y2) if d.rect.width < d.rect.depth else (d.rect.x1, d.rect.x2)
+        assert lo + 0.3 < along[k] < hi - 0.3
+        assert_outside_inflation(b, r)
+
+
+def test_move_in_rejects_wrong_rooms_and_names(home: World) -> None:
+    b = body(home)
+    with pytest.raises(InputError, match="joins"):
+        b.move_in("study_corridor1", "study", "kitchen")
+    with pytest.raises(UnknownNameError):
+        b.move_in("study_corridor2", "study", "corridor1")
+
+
+def test_door_closed_on_the_way_is_seen_by_the_laser_and_blocks(home: World) -> None:
+    b = body(home)
+    goal = b.standoff("kitchen_table")
+    b.schedule(5.0, lambda bb: bb.set_door("living_room_kitchen", DoorState.CLOSED))
+    r = b.go_to(goal)
+    assert r.status is Status.BLOCKED
+    assert r.door == "living_room_kitchen"
+    assert "living_room_kitchen" in r.reason
+    seen = [(t, n, s) for t, n, s in r.doors if n == "living_room_kitchen"]
+    assert seen and seen[0][2] is DoorState.CLOSED and seen[0][0] > 5.0
+    assert r.door_observations()[0].door == "living_room_kitchen"
+    # it was seen from the living room, not by bumping into it
+    assert home.room_at(b.pose.x, b.pose.y) == "living_room"
+    assert_outside_inflation(b, r)
+    # the robot's map still has the door open: only the costmap learned it
+    d = home.door("living_room_kitchen")
+    assert b.map_grid.is_free(*d.rect.center)
+
+
+def test_move_in_through_a_door_closed_from_the_start_is_blocked(home: World) -> None:
+    b = body(home)
+    b.set_door("study_corridor1", DoorState.CLOSED)
+    r = b.move_in("study_corridor1", "study", "corridor1")
+    assert r.status is Status.BLOCKED and r.door == "study_corridor1"
+    assert home.room_at(b.pose.x, b.pose.y) == "study"
+
+
+def corridor_world() -> World:
+    cats = CategoryTree((Category("object", None),))
+    return World(
+        "corridor", (Room("corridor", Rect(0.0, 0.0, 8.0, 3.0)),), (), (), (), (), "corridor",
+        Pose(0.8, 1.5, 0.0), cats,
+    )
+
+
+def test_person_in_a_corridor_is_avoided() -> None:
+    b = body(corridor_world())
+    b.set_person("sam", 4.0, 1.5)
+    r = b.go_to(Pose(7.2, 1.5, 0.0))
+    assert r.status is Status.SUCCESS, r.reason
+    traj = np.array(r.trajectory)
+    gap = np.hypot(traj[:, 1] - 4.0, traj[:, 2] - 1.5)
+    assert gap.min() >= PERSON_RADIUS + R_CIRC
+    # the static plan went straight through the person: the robot swerved round them
+    assert np.abs(traj[:, 2] - 1.5).max() > 0.5
+
+
+def test_same_seed_same_trajectory_with_noise_in_play() -> None:
+    runs = []
+    for _ in range(2):
+        b = body(corridor_world(), seed=42)
+        b.set_person("sam", 4.0, 1.4)
+        runs.append(b.go_to(Pose(7.2, 1.5, 0.0)))
+    assert runs[0].status is Status.SUCCESS
+    assert runs[0].trajectory == runs[1].trajectory
+
+
+def test_goal_inside_an_obstacle_is_unreachable_at_once(home: World) -> None:
+    b = body(home)
+    table = home.location("kitchen_table").rect
+    r = b.go_to(Pose(*table.center))
+    assert r.status is Status.UNREACHABLE and "obstacle" in r.reason
+    assert r.duration == 0.0 and len(r.trajectory) == 1
+    r = b.go_to(Pose(40.0, 40.0))
+    assert r.status is Status.UNREACHABLE
+
+
+def test_goal_in_a_closed_off_room_has_no_path() -> None:
+    cats = CategoryTree((Category("object", None),))
+    w = World(
+        "two", (Room("a", Rect(0, 0, 3, 3)), Room("b", Rect(3, 0, 6, 3))), (), (), (), (), "a",
+        Pose(1.5, 1.5), cats,
+    )
+    r = body(w).go_to(Pose(4.5, 1.5))
+    assert r.status is Status.UNREACHABLE and r.reason == "no path"
+
+
+def test_collision_is_reported_never_passed_through() -> None:
+    b = body(corridor_world())
+    b.schedule(2.0, lambda bb: bb.set_person("ghost", bb.pose.x + 0.3, bb.pose.y))
+    r = b.go_to(Pose(7.2, 1.5, 0.0))
+    assert r.status is Status.EXECUTION_FAILED and "ghost" in r.reason
+    assert b.v == 0.0
+
+
+def test_timeout_is_bounded(home: World) -> None:
+    b = body(home)
+    r = b.go_to(b.standoff("kitchen_table"), timeout=3.0)
+    assert r.status is Status.TIMEOUT
+    assert 3.0 <= r.duration <= 3.0 + 2 * b.clock.dt
+
+
+def test_planner_path_stays_out_of_inflated_cells(home: World) -> None:
+    cm = Costmap(rasterise(home), DEFAULT_SPEC.base)
+    pl = GlobalPlanner(cm)
+    p = pl.plan((2.5, 3.6), (-6.8, 0.76))
+    assert p is not None and p.length > 10
+    assert tuple(p.points[0]) == (2.5, 3.6) and tuple(p.points[-1]) == (-6.8, 0.76)
+    inner = p.points[1:-1]
+    assert cm.clearance(inner[:, 0], inner[:, 1]).min() >= cm.inflation
