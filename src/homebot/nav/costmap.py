@@ -52,7 +52,7 @@ class Costmap:
         *,
         plan_resolution: float = 0.05,
         obstacle_range: float = 3.0,
-        wall_bias: float = 8.0,
+        wall_bias: float = 20.0,
         inflation_margin: float | None = None,
     ) -> None:
         self.grid = grid
@@ -227,6 +227,14 @@ class Costmap:
         self._plan_costs = cost
         self._plan_version = self.version
         return cost
+
+    def plan_cost_at(self, x: float, y: float) -> float:
+        """The planning cost per metre at a point (1 in open space; 1 off the grid or lethal)."""
+        costs = self.plan_costs()
+        r, c = self.plan_cell(x, y)
+        if 0 <= r < costs.shape[0] and 0 <= c < costs.shape[1] and np.isfinite(costs[r, c]):
+            return float(costs[r, c])
+        return 1.0
 
     def plan_cell(self, x: float, y: float) -> tuple[int, int]:
         """The planning-grid cell of a map point."""

@@ -3,10 +3,14 @@
 Each control tick samples the *dynamic window* — the ``(v, w)`` commands
 reachable within one tick under the acceleration limits, clipped to the speed
 limits — rolls every sample out as a constant-command arc over a short horizon
-(all at once, :func:`homebot.sim.diffdrive.rollout`), drops the ones that come
-within the inflation radius of a static obstacle or a laser mark, and scores
-the rest by distance to a carrot point on the global path, heading, distance
-from the path, clearance and speed. The best sample is the command.
+(all at once, :func:`homebot.sim.diffdrive.rollout`), drops the ones the robot
+could not stop on before coming within the inflation radius of a static
+obstacle or a laser mark (or, in the band up to the circumscribed radius plus
+two cells, before its rectangle's outline touches one), and scores the rest by
+progress down the global planner's cost-to-go (Dijkstra from the goal: a
+navigation function, so no corner traps), distance from the global path
+(which the planner keeps centred in gaps), heading to a carrot on the path,
+clearance and speed. The best sample is the command.
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from homebot.nav.costmap import Costmap
+from homebot.nav.planner import CostToGo
 from homebot.robot.spec import BaseSpec
 from homebot.sim.diffdrive import rollout
 from homebot.world.model import Pose
@@ -33,12 +38,13 @@ class DWAConfig:
         w_samples: yaw rate samples across the window (odd, so 0 is included).
         horizon: simulated seconds each candidate is rolled out.
         steps: samples along each rollout.
-        lookahead: distance (m) of the carrot ahead on the path.
-        w_carrot: weight of the distance from the rollout to the carrot.
-        w_heading: weight of the heading error at the rollout's end.
-        w_path: weight of the rollout end's distance from the path.
+        lookahead: distance (m) of the carrot (the heading target) ahead on the path.
+        w_progress: weight of the drop in the global planner's cost-to-go.
+        w_path: weight of the rollout end's distance from the global path.
+        w_heading: weight of the heading error to the carrot at the rollout's end.
         w_clearance: weight of ``exp(-(clearance - inflation) / 0.1 m)``.
         w_speed: reward for speed.
+        reverse_speed: how fast the robot may back up (to get out of a tight spot).
     """
 
     v_samples: int = 7
@@ -46,11 +52,12 @@ class DWAConfig:
     horizon: float = 1.5
     steps: int = 8
     lookahead: float = 0.9
-    w_carrot: float = 2.0
-    w_heading: float = 0.5
-    w_path: float = 1.0
+    w_progress: float = 1.0
+    w_path: float = 2.0
+    w_heading: float = 0.3
     w_clearance: float = 0.5
     w_speed: float = 0.5
+    reverse_speed: float = 0.15
 
 
 @dataclass(frozen=True)
@@ -99,23 +106,76 @@ class DWA:
             ),
             axis=0,
         )
-        self._dt = -1.0
-        self._tick_times = self._times
 
-    def _outline_hits(self, xs: np.ndarray, ys: np.ndarray, th: np.ndarray) -> np.ndarray:
-        """True for poses whose footprint outline comes within 1.5 cells of an obstacle."""
+    def _outline_clearance(self, xs: np.ndarray, ys: np.ndarray, th: np.ndarray) -> np.ndarray:
+        """For each pose, the least clearance of the footprint's outline points."""
         ox, oy = self._outline[:, 0], self._outline[:, 1]
         c, s = np.cos(th)[:, None], np.sin(th)[:, None]
         px = xs[:, None] + c * ox[None, :] - s * oy[None, :]
         py = ys[:, None] + s * ox[None, :] + c * oy[None, :]
         d = self.costmap.clearance(px.ravel(), py.ravel()).reshape(px.shape)
-        out: np.ndarray = (d < 1.5 * self.costmap.grid.resolution).any(axis=1)
+        out: np.ndarray = d.min(axis=1)
         return out
+
+    def admissible(
+        self, pose: Pose, vs: np.ndarray, ws: np.ndarray, dt: float
+    ) -> tuple[np.ndarray, np.ndarray, float]:
+        """Which commands are safe, the clearance along their stops, and the clearance here.
+
+        Admissible (Fox et al.): if the robot brakes right after this tick, along the
+        same arc, every pose it takes at a tick is clear of the inflated obstacles and
+        marks (and, near obstacles, its footprint outline keeps 1.5 cells). Those poses
+        are computed exactly (v and w fall together, so the arc stays the same), so the
+        check holds at the resolution the robot really moves.
+        """
+        cfg = self.config
+        cm = self.costmap
+        b = self.base
+        t_stop = np.maximum(np.abs(vs) / b.max_linear_accel, np.abs(ws) / b.max_angular_accel)
+        t_stop = np.maximum(t_stop, 1e-9)
+        longest = max(
+            b.max_linear_speed / b.max_linear_accel, b.max_angular_speed / b.max_angular_accel
+        )
+        k = math.ceil(longest / dt) + 1
+        m = np.arange(k)[None, :]
+        frac = np.maximum(0.0, 1.0 - m * dt / t_stop[:, None])
+        brake_t = dt * np.cumsum(frac, axis=1)
+        bx, by, bth = rollout(pose.x, pose.y, pose.yaw, vs, ws, brake_t)
+        clear_k = cm.clearance(bx.ravel(), by.ravel()).reshape(bx.shape)
+        marks = cm.mark_points
+        if marks.shape[0]:
+            reach = b.max_linear_speed * cfg.horizon + cm.inflation + 0.3
+            near = marks[np.hypot(marks[:, 0] - pose.x, marks[:, 1] - pose.y) < reach]
+            if near.shape[0]:
+                dx = bx[:, :, None] - near[None, None, :, 0]
+                dy = by[:, :, None] - near[None, None, :, 1]
+                clear_k = np.minimum(clear_k, np.sqrt((dx * dx + dy * dy).min(axis=2)))
+        here = cm.clearance_at(pose.x, pose.y)
+        # from inside the inflated zone (parked close), allow moves that get no closer
+        need = cm.inflation
+        if here < need:
+            need = max(here, b.inscribed_radius + cm.grid.resolution)
+        bad = clear_k < need
+        # between the inflation and the circumscribed radius plus two cells, the corners
+        # of the rectangle may or may not touch: check the footprint's outline there
+        amb = ~bad & (clear_k < b.circumscribed_radius + 2.0 * cm.grid.resolution)
+        if amb.any():
+            # the outline must keep 1.5 cells; from a pose already closer than that
+            # (wedged in a corner), moves that get no closer are allowed, to back out
+            margin = 1.5 * cm.grid.resolution
+            now = self._outline_clearance(
+                np.array([pose.x]), np.array([pose.y]), np.array([pose.yaw])
+            )[0]
+            limit = min(margin, float(now))
+            bad[amb] = self._outline_clearance(bx[amb], by[amb], bth[amb]) < limit
+        ok: np.ndarray = np.asarray(~bad.any(axis=1))
+        stops: np.ndarray = np.asarray(clear_k)
+        return ok, stops, here
 
     def window(self, v: float, w: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """The sampled commands ``(vs, ws)``, flat, reachable within ``dt``."""
         b = self.base
-        v_lo = max(0.0, v - b.max_linear_accel * dt)
+        v_lo = max(-self.config.reverse_speed, v - b.max_linear_accel * dt)
         v_hi = min(b.max_linear_speed, v + b.max_linear_accel * dt)
         w_lo = max(-b.max_angular_speed, w - b.max_angular_accel * dt)
         w_hi = min(b.max_angular_speed, w + b.max_angular_accel * dt)
@@ -130,6 +190,7 @@ class DWA:
         pose: Pose,
         v: float,
         w: float,
+        ctg: CostToGo,
         path: np.ndarray,
         carrot: np.ndarray,
         goal_dist: float,
@@ -141,8 +202,9 @@ class DWA:
             pose: the robot's pose.
             v: current linear speed.
             w: current yaw rate.
-            path: the remaining global path ``(n, 2)``, nearest part first (the first
-                40 points are used for the path-distance term).
+            ctg: the global planner's cost-to-go field of the goal.
+            path: the remaining global path ``(n, 2)``, nearest part first (its first
+                40 points feed the path-distance term).
             carrot: the point to head for (on the path, ``lookahead`` ahead).
             goal_dist: remaining distance to the goal along the path.
             dt: the control period.
@@ -150,57 +212,33 @@ class DWA:
         cfg = self.config
         cm = self.costmap
         vs, ws = self.window(v, w, dt)
-        # the first sample is the pose after this tick: the one the robot really takes
-        if self._dt != dt:
-            # every tick up to the longest stop (so that admissibility is checked at the
-            # resolution the robot moves), then the coarser horizon samples
-            self._dt = dt
-            t_stop = self.base.max_linear_speed / self.base.max_linear_accel + dt
-            fine = dt * np.arange(1, math.ceil(t_stop / dt) + 1)
-            self._tick_times = np.concatenate((fine, self._times[self._times > fine[-1] + 1e-9]))
-        xs, ys, th = rollout(pose.x, pose.y, pose.yaw, vs, ws, self._tick_times)
-        clear_k = cm.clearance(xs.ravel(), ys.ravel()).reshape(xs.shape)
-        marks = cm.mark_points
-        if marks.shape[0]:
-            reach = self.base.max_linear_speed * cfg.horizon + cm.inflation + 0.3
-            near = marks[np.hypot(marks[:, 0] - pose.x, marks[:, 1] - pose.y) < reach]
-            if near.shape[0]:
-                dx = xs[:, :, None] - near[None, None, :, 0]
-                dy = ys[:, :, None] - near[None, None, :, 1]
-                clear_k = np.minimum(clear_k, np.sqrt((dx * dx + dy * dy).min(axis=2)))
-        here = cm.clearance_at(pose.x, pose.y)
-        # from inside the inflated zone (parked close), allow moves that get no closer
-        need = cm.inflation
-        if here < need:
-            need = max(here, self.base.inscribed_radius + cm.grid.resolution)
-        # admissible (Fox et al.): the robot can stop before the first sample that is too
-        # close, braking at full deceleration after this tick
-        bad = clear_k < need
-        # between the inflation and the circumscribed radius plus two cells, the corners
-        # of the rectangle may or may not touch: check the footprint's outline there
-        amb = ~bad & (clear_k < self.base.circumscribed_radius + 2.0 * cm.grid.resolution)
-        if amb.any():
-            bad[amb] = self._outline_hits(xs[amb], ys[amb], th[amb])
-        times = self._tick_times
-        # the last sample before the first bad one: the robot must stop by then
-        k_bad = bad.argmax(axis=1)
-        t_safe = np.where(bad.any(axis=1), times[np.maximum(k_bad - 1, 0)], np.inf)
-        ok = (vs / (2.0 * self.base.max_linear_accel) + dt <= t_safe + 1e-9) & ~bad[:, 0]
-        clear = np.where(ok, np.where(bad, np.inf, clear_k).min(axis=1), 0.0)
+        b = self.base
+        ok, clear_k, here = self.admissible(pose, vs, ws, dt)
         if not ok.any():
-            b = self.base
-            v_brake = max(0.0, v - b.max_linear_accel * dt)
-            dw = b.max_angular_accel * dt
-            return DWACommand(v_brake, float(np.clip(0.0, w - dw, w + dw)), False, here)
+            # brake along the current arc: exactly the stop checked on the last tick
+            ts = max(abs(v) / b.max_linear_accel, abs(w) / b.max_angular_accel, 1e-9)
+            f = max(0.0, 1.0 - dt / ts)
+            return DWACommand(v * f, w * f, False, here)
+        clear = np.where(ok, clear_k.min(axis=1), 0.0)
+        # scoring looks further: the constant command over the whole horizon
+        xs, ys, th = rollout(pose.x, pose.y, pose.yaw, vs, ws, self._times)
         ex, ey, eth = xs[:, -1], ys[:, -1], th[:, -1]
         cx, cy = float(carrot[0]), float(carrot[1])
-        final = goal_dist < cfg.lookahead
-        if final:  # closest approach to the goal, so that the robot does not overshoot
-            d_carrot = np.hypot(xs - cx, ys - cy).min(axis=1)
-        else:
-            d_carrot = np.hypot(ex - cx, ey - cy)
+        # progress: how far down the cost-to-go the rollout gets (its best point, so a
+        # rollout that passes the goal and goes on is not punished for the overshoot)
+        c_now = float(ctg.at(np.array([pose.x]), np.array([pose.y]))[0])
+        c_roll = ctg.at(xs.ravel(), ys.ravel()).reshape(xs.shape)
+        if not np.isfinite(c_now):
+            c_now = float(np.nanmin(np.where(np.isfinite(c_roll), c_roll, np.nan), initial=0.0))
+        c_best = c_roll.min(axis=1) if goal_dist < cfg.lookahead else c_roll[:, -1]
+        # in metres: divide by the local cost per metre (high near walls), so that
+        # progress does not outweigh staying on the centred path in tight places
+        per_m = cm.plan_cost_at(pose.x, pose.y)
+        progress = np.where(np.isfinite(c_best), (c_best - c_now) / per_m, 1e3)
         head = np.arctan2(cy - ey, cx - ex) - eth
         head = np.abs((head + math.pi) % (2.0 * math.pi) - math.pi)
+        final = goal_dist < cfg.lookahead
+        speed_gain = cfg.w_speed * min(1.0, goal_dist / max(cfg.lookahead, 1e-6))
         if path.shape[0]:
             seg = path[:40]
             dx = ex[:, None] - seg[None, :, 0]
@@ -208,11 +246,10 @@ class DWA:
             d_path = np.sqrt((dx * dx + dy * dy).min(axis=1))
         else:
             d_path = np.zeros_like(ex)
-        speed_gain = cfg.w_speed * min(1.0, goal_dist / max(cfg.lookahead, 1e-6))
         score = (
-            cfg.w_carrot * d_carrot
-            + cfg.w_heading * head * (0.0 if final and goal_dist < 0.15 else 1.0)
+            cfg.w_progress * progress
             + cfg.w_path * d_path
+            + cfg.w_heading * head * (0.0 if final and goal_dist < 0.15 else 1.0)
             + cfg.w_clearance * np.exp(-(clear - cm.inflation) / 0.1)
             - speed_gain * vs
         )

@@ -18,7 +18,7 @@ from skimage.graph import MCP_Geometric
 
 from homebot.nav.costmap import Costmap
 
-__all__ = ["GlobalPlanner", "PlannedPath"]
+__all__ = ["GlobalPlanner", "PlannedPath", "CostToGo"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -38,6 +38,36 @@ class PlannedPath:
         """Length of the polyline in metres."""
         d = np.diff(self.points, axis=0)
         return float(np.hypot(d[:, 0], d[:, 1]).sum())
+
+
+class CostToGo:
+    """Dijkstra's cost-to-go from every planning cell to one goal (a navigation function).
+
+    It has no local minima in free space, so a local planner that descends it
+    cannot get stuck behind a corner the way one chasing a carrot point can.
+    Unreachable and off-map cells read ``inf``.
+    """
+
+    def __init__(self, costmap: Costmap, cum: np.ndarray) -> None:
+        self._cm = costmap
+        self._rows, self._cols = cum.shape
+        self._flat = np.pad(cum, 1, constant_values=np.inf).ravel()
+
+    def at(self, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
+        """The cost-to-go of each point's planning cell."""
+        g = self._cm.grid
+        size = g.resolution * self._cm.factor
+        inv = 1.0 / size
+        if g.origin[2] == 0.0:
+            c = ((np.asarray(xs) - g.origin[0]) * inv + 1.0).astype(np.intp)
+            r = ((np.asarray(ys) - g.origin[1]) * inv + 1.0).astype(np.intp)
+        else:
+            rr, cc = g.world_to_cells(np.asarray(xs), np.asarray(ys))
+            r, c = rr // self._cm.factor + 1, cc // self._cm.factor + 1
+        c = np.minimum(np.maximum(c, 0), self._cols + 1)
+        r = np.minimum(np.maximum(r, 0), self._rows + 1)
+        out: np.ndarray = self._flat[r * (self._cols + 2) + c]
+        return out
 
 
 class GlobalPlanner:
@@ -96,3 +126,30 @@ class GlobalPlanner:
         pts = cm.plan_cell_centre(cells[:, 0], cells[:, 1])
         pts = np.vstack(([start], pts[1:-1], [goal])) if len(pts) > 2 else np.array([start, goal])
         return PlannedPath(np.asarray(pts, dtype=np.float64), total)
+
+    def navigation_function(
+        self, start: tuple[float, float], goal: tuple[float, float]
+    ) -> tuple[PlannedPath, CostToGo] | None:
+        """The path from ``start`` and the cost-to-go field of ``goal`` (one full Dijkstra).
+
+        Costs about as much as the slowest :meth:`plan` (the search cannot stop early);
+        the navigator calls it once per goal and per re-plan.
+        """
+        cm = self.costmap
+        costs = cm.plan_costs()
+        s = self._snap(costs, cm.plan_cell(*start))
+        g = self._snap(costs, cm.plan_cell(*goal))
+        if s is None or g is None:
+            return None
+        if self._mcp is None or self._mcp_version != cm.version:
+            self._mcp = MCP_Geometric(costs, fully_connected=True)
+            self._mcp_version = cm.version
+        mcp = self._mcp
+        cum, _ = mcp.find_costs([g])
+        total = float(cum[s])
+        if not np.isfinite(total):
+            return None
+        cells = np.asarray(mcp.traceback(s))[::-1]
+        pts = cm.plan_cell_centre(cells[:, 0], cells[:, 1])
+        pts = np.vstack(([start], pts[1:-1], [goal])) if len(pts) > 2 else np.array([start, goal])
+        return PlannedPath(np.asarray(pts, dtype=np.float64), total), CostToGo(cm, cum)

@@ -28,7 +28,7 @@ from homebot.maps.grid import OccupancyGrid, door_opening, rasterise
 from homebot.nav.costmap import Costmap
 from homebot.nav.dwa import DWA, DWAConfig
 from homebot.nav.footprint import Footprint
-from homebot.nav.planner import GlobalPlanner, PlannedPath
+from homebot.nav.planner import CostToGo, GlobalPlanner, PlannedPath
 from homebot.nav.result import NavResult
 from homebot.nav.standoff import furniture_standoff, person_standoff
 from homebot.outcome import Status
@@ -45,6 +45,9 @@ PERSON_RADIUS = 0.25
 
 _ROTATE_FIRST = 0.9
 """Heading error (rad) to the carrot beyond which the robot turns on the spot first."""
+
+_PRECISE_AFTER = 1.5
+"""Seconds without progress after which the robot tracks the path slowly and closely."""
 
 
 @dataclass(frozen=True)
@@ -350,7 +353,7 @@ class KinematicBody:
                 f"moveIn({to_room},{from_room},{door})",
                 f"door {door!r} joins {d.rooms[0]} and {d.rooms[1]}, not {from_room} and {to_room}",
             )
-        before, beyond = door_passage(d, self.world.room(from_room).rect, self.config.door_pass)
+        before, beyond = self._door_points(d, from_room)
         first = self.go_to(before, timeout=timeout)
         if not first.ok:
             return first
@@ -375,6 +378,21 @@ class KinematicBody:
             self.doors_seen[door] = DoorState.OPEN
             merged = replace(merged, doors=merged.doors + ((self.t, door, DoorState.OPEN),))
         return merged
+
+    def _door_points(self, door: Door, from_room: str) -> tuple[Pose, Pose]:
+        """The two ``move_in`` poses: ``door_pass`` before and beyond the door, closer
+        in where furniture stands too near the door for the full distance."""
+        rect = self.world.room(from_room).rect
+        picks: list[Pose] = []
+        for side in (0, 1):
+            dist = self.config.door_pass
+            while True:
+                pose = door_passage(door, rect, dist)[side]
+                if not self.costmap.is_lethal(pose.x, pose.y) or dist <= 0.3:
+                    break
+                dist -= 0.05
+            picks.append(pose)
+        return picks[0], picks[1]
 
     def snapshot(self) -> dict[str, object]:
         """A JSON-able picture: time, pose, speeds, people, doors seen."""
@@ -428,6 +446,7 @@ class _Drive:
         self.doors: list[tuple[float, str, DoorState]] = []
         self.replans = 0
         self.path: PlannedPath | None = None
+        self.ctg: CostToGo | None = None
         self.idx = 0
 
     def _sample(self) -> tuple[float, float, float, float]:
@@ -451,8 +470,12 @@ class _Drive:
 
     def _plan(self) -> PlannedPath | None:
         b = self.b
-        self.path = b.planner.plan((b.pose.x, b.pose.y), (self.goal.x, self.goal.y))
+        found = b.planner.navigation_function((b.pose.x, b.pose.y), (self.goal.x, self.goal.y))
         self.idx = 0
+        if found is None:
+            self.path = self.ctg = None
+            return None
+        self.path, self.ctg = found
         return self.path
 
     def _blocked_reason(self) -> tuple[str, str]:
@@ -487,6 +510,7 @@ class _Drive:
         stuck = 0.0
         last_replan = b.t
         best, t_best = math.inf, b.t
+        precise = False
         version = cm.version
         while True:
             b._run_events()
@@ -524,11 +548,22 @@ class _Drive:
                     best, t_best = remaining, b.t
                 heading = math.atan2(carrot[1] - b.pose.y, carrot[0] - b.pose.x)
                 err = normalize_angle(heading - b.pose.yaw)
-                cmd = b.dwa.command(b.pose, b.v, b.w, rest, carrot, remaining, dt)
+                assert self.ctg is not None
+                cmd = b.dwa.command(b.pose, b.v, b.w, self.ctg, rest, carrot, remaining, dt)
                 turn_first = _ROTATE_FIRST if room > 0.3 else _ROTATE_FIRST / 2.0
                 # the circumscribed circle is clear: turning on the spot cannot touch
                 spin_ok = here >= cm.inflation
-                if spin_ok and abs(err) > turn_first and abs(b.v) < 0.1:
+                if b.t - t_best > _PRECISE_AFTER:
+                    precise = True
+                elif here > 0.6:
+                    precise = False
+                if precise:
+                    # tight spot the DWA's arcs do not get through: follow the centred
+                    # path closely and slowly, turning on it, each command still checked
+                    v_cmd, w_cmd, good = self._track(rest, dt)
+                    if good:
+                        cmd = replace(cmd, ok=True)
+                elif spin_ok and abs(err) > turn_first and abs(b.v) < 0.1:
                     # facing well away from the path: turn on the spot first
                     base = b.spec.base
                     v_cmd = 0.0
@@ -561,6 +596,27 @@ class _Drive:
             b.pose, b.v, b.w = nxt, v, w
             b.clock.tick()
             self.traj.append(self._sample())
+
+    def _track(self, rest: np.ndarray, dt: float) -> tuple[float, float, bool]:
+        """A slow path-tracking command (turn on the spot, then drive) and whether it is safe."""
+        b = self.b
+        base = b.spec.base
+        steps = np.hypot(np.diff(rest[:, 0]), np.diff(rest[:, 1]))
+        cum = np.concatenate(([0.0], np.cumsum(steps)))
+        tgt = rest[min(int(np.searchsorted(cum, 0.2)), rest.shape[0] - 1)]
+        err = normalize_angle(math.atan2(tgt[1] - b.pose.y, tgt[0] - b.pose.x) - b.pose.yaw)
+        if abs(err) > 0.25:
+            v_cmd = 0.0
+            w_cmd = _turn_rate(err, b.w, base.max_angular_accel, base.max_angular_speed)
+        else:
+            v_cmd, w_cmd = 0.15, 2.0 * err
+        v, w = limit_command(v_cmd, w_cmd, b.v, b.w, dt, base)
+        ok, _, _ = b.dwa.admissible(b.pose, np.array([v]), np.array([w]), dt)
+        if bool(ok[0]):
+            return v, w, True
+        ts = max(abs(b.v) / base.max_linear_accel, abs(b.w) / base.max_angular_accel, 1e-9)
+        f = max(0.0, 1.0 - dt / ts)
+        return b.v * f, b.w * f, False
 
     def _collision(self, pose: Pose) -> str:
         b = self.b

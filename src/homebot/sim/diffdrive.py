@@ -66,14 +66,16 @@ def rollout(
         yaw: start heading.
         v: linear speeds, shape ``(n,)``.
         w: yaw rates, shape ``(n,)``.
-        times: sample times after the start, shape ``(k,)``.
+        times: sample times after the start, shape ``(k,)`` (shared) or ``(n, k)``.
 
     Returns:
         ``(xs, ys, yaws)``, each ``(n, k)``.
     """
     v = np.asarray(v, dtype=np.float64)
     w = np.asarray(w, dtype=np.float64)
-    tt = np.asarray(times, dtype=np.float64)[None, :]
+    tt = np.asarray(times, dtype=np.float64)
+    if tt.ndim == 1:
+        tt = tt[None, :]
     # a yaw rate of exactly 0 becomes 1e-9 rad/s: the arc formula then equals the
     # straight line to ~1e-9 m (float64 keeps sin differences of 1e-9 exact enough)
     ws = np.where(np.abs(w) < 1e-9, 1e-9, w)
