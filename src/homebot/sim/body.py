@@ -49,6 +49,9 @@ _ROTATE_FIRST = 0.9
 _PRECISE_AFTER = 1.5
 """Seconds without progress after which the robot tracks the path slowly and closely."""
 
+_TIGHT = 0.5
+"""Clearance (m) below which the robot tracks the path slowly and closely."""
+
 
 @dataclass(frozen=True)
 class NavConfig:
@@ -553,16 +556,20 @@ class _Drive:
                 turn_first = _ROTATE_FIRST if room > 0.3 else _ROTATE_FIRST / 2.0
                 # the circumscribed circle is clear: turning on the spot cannot touch
                 spin_ok = here >= cm.inflation
-                if b.t - t_best > _PRECISE_AFTER:
+                if b.t - t_best > _PRECISE_AFTER or here < _TIGHT:
                     precise = True
-                elif here > 0.6:
+                elif here > _TIGHT + 0.15:
                     precise = False
+                tracked = False
                 if precise:
                     # tight spot the DWA's arcs do not get through: follow the centred
                     # path closely and slowly, turning on it, each command still checked
-                    v_cmd, w_cmd, good = self._track(rest, dt)
-                    if good:
+                    v_t, w_t, tracked = self._track(rest, dt)
+                    if tracked:
+                        v_cmd, w_cmd = v_t, w_t
                         cmd = replace(cmd, ok=True)
+                if tracked:
+                    pass
                 elif spin_ok and abs(err) > turn_first and abs(b.v) < 0.1:
                     # facing well away from the path: turn on the spot first
                     base = b.spec.base
