@@ -485,6 +485,23 @@ class _Drive:
         closed = [name for _, name, st in self.doors if st is DoorState.CLOSED]
         if not closed:
             closed = [n for n, st in self.b.doors_seen.items() if st is DoorState.CLOSED]
+        if not closed:
+            # the way is shut by laser marks: a door whose opening they fill is closed
+            # (seen only in part, from afar, but enough to block the way)
+            marks = self.b.costmap.mark_points
+            for door in self.b.world.doors:
+                o = door_opening(door, max(0.1, self.b.resolution), margin=0.0)
+                pad = 2.0 * self.b.resolution
+                inside = (
+                    (marks[:, 0] >= o.x1 - pad)
+                    & (marks[:, 0] <= o.x2 + pad)
+                    & (marks[:, 1] >= o.y1 - pad)
+                    & (marks[:, 1] <= o.y2 + pad)
+                )
+                if int(inside.sum()) >= 3:
+                    self.b.doors_seen[door.name] = DoorState.CLOSED
+                    self.doors.append((self.b.t, door.name, DoorState.CLOSED))
+                    closed.append(door.name)
         if closed:
             return (f"no path: door {closed[-1]} is closed", closed[-1])
         return ("no path around the obstacles the laser sees", "")
