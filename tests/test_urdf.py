@@ -52,7 +52,6 @@ def test_joints_and_limits(robot: yourdfpy.URDF) -> None:
     for name, (lo, hi) in SPEC.arm.limits.items():
         assert (j[name].limit.lower, j[name].limit.upper) == pytest.approx((lo, hi)), name
     assert j["arm_yaw"].limit.upper == pytest.approx(math.radians(120))
-    assert j["arm_shoulder"].limit.lower == pytest.approx(math.radians(-30))
     assert j["left_finger_joint"].type == "prismatic"
     assert 2 * j["left_finger_joint"].limit.upper == pytest.approx(SPEC.gripper.max_opening)
 
@@ -82,8 +81,9 @@ def test_arm_stretched_reaches_the_sum_of_its_links(robot: yourdfpy.URDF) -> Non
     assert d == pytest.approx((0.215 + 0.21 + 0.21 + 0.255, 0.0, 1.18))
     assert d[0] == pytest.approx(SPEC.arm.reach)
     # positive shoulder pitch raises the arm; yaw turns it to the left
-    up = at(robot, "gripper_link", elevator_joint=0.7, arm_shoulder=math.pi / 2)[:3, 3]
-    assert up == pytest.approx((0.215, 0.0, 1.18 + 0.675))
+    a = math.pi / 3
+    up = at(robot, "gripper_link", elevator_joint=0.7, arm_shoulder=a)[:3, 3]
+    assert up == pytest.approx((0.215 + 0.675 * math.cos(a), 0.0, 1.18 + 0.675 * math.sin(a)))
     left = at(robot, "gripper_link", elevator_joint=0.7, arm_yaw=math.pi / 2)[:3, 3]
     assert left == pytest.approx((0.215, 0.675, 1.18))
     # the elbow bent up by 90°: B at the shoulder + l1, C and D straight up from B
