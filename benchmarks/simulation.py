@@ -1,0 +1,124 @@
+"""Measure the 2D simulation's speed on kejia_home; prints one JSON object.
+
+Run: ``python benchmarks/simulation.py``. Figures:
+
+* ``path_query_ms``: median wall time of one global path query (Dijkstra,
+  :meth:`GlobalPlanner.plan`) over every ordered pair of furniture standoffs;
+  ``navigation_function_ms`` is the full cost-to-go field the navigator builds
+  once per goal.
+* ``scan_ms``: median wall time of one full 683-beam laser scan (ray cast plus
+  noise) from every standoff; ``nav_scan_ms`` is the partial scan the navigator
+  casts when a person is in range (only the beams that can matter).
+* ``rtf``: real-time factor (sim time / wall time) of driving from the study to
+  the kitchen table through the paper's doors (three ``move_in`` and one
+  ``go_to``), controller at 10 Hz, laser at the controller rate; plus the sim
+  time, wall time, distance and the median wall time per control tick.
+
+Targets on one core: path query <= 5 ms, scan <= 0.5 ms, real-time factor >= 1000.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import statistics
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from homebot.nav.planner import GlobalPlanner
+from homebot.sim.body import KinematicBody
+from homebot.sim.laser import mount_pose
+from homebot.world.io import load_world
+
+
+def _median_ms(fn: Callable[[], object], repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times) * 1e3
+
+
+def main() -> None:
+    """Time path queries, laser scans and a navigation run; print JSON."""
+    world = load_world("kejia_home")
+    body = KinematicBody(world, np.random.default_rng(0))
+    standoffs = {loc.name: body.standoff(loc.name) for loc in world.locations}
+    planner = GlobalPlanner(body.costmap)
+    planner.plan((0.0, 0.0), (0.1, 0.1))  # build the graph once, as the navigator does
+
+    query_times: list[float] = []
+    found = 0
+    for a, b in itertools.permutations(standoffs.values(), 2):
+        start = time.perf_counter()
+        path = planner.plan((a.x, a.y), (b.x, b.y))
+        query_times.append(time.perf_counter() - start)
+        found += path is not None
+    nav_fn = _median_ms(
+        lambda: planner.navigation_function(
+            (2.5, 3.6), (standoffs["kitchen_table"].x, standoffs["kitchen_table"].y)
+        ),
+        10,
+    )
+
+    rng = np.random.default_rng(1)
+    scan_times: list[float] = []
+    for pose in standoffs.values():
+        for _ in range(20):
+            start = time.perf_counter()
+            _ = body.laser.scan(pose, 0.0, rng, body.people_circles()).ranges
+            scan_times.append(time.perf_counter() - start)
+    body.pose = world.robot_pose
+    lp = mount_pose(body.pose, body.spec.laser)
+    beams = body._beams_that_matter(lp)
+    nav_scan = _median_ms(
+        lambda: body.laser.cast_from(
+            lp.x,
+            lp.y,
+            lp.yaw,
+            body.people_circles(),
+            beams=beams,
+            max_range=body.costmap.obstacle_range + 0.5,
+        ),
+        200,
+    )
+
+    run = KinematicBody(world, np.random.default_rng(2))
+    legs = [
+        ("study_corridor1", "study", "corridor1"),
+        ("living_room_corridor1", "corridor1", "living_room"),
+        ("living_room_kitchen", "living_room", "kitchen"),
+    ]
+    start = time.perf_counter()
+    results = [run.move_in(d, a, b) for d, a, b in legs]
+    results.append(run.go_to(run.standoff("kitchen_table")))
+    wall = time.perf_counter() - start
+    sim = sum(r.duration for r in results)
+    ticks = sum(max(1, len(r.trajectory) - 1) for r in results)
+
+    out = {
+        "path_query_ms": round(statistics.median(query_times) * 1e3, 3),
+        "path_query_max_ms": round(max(query_times) * 1e3, 3),
+        "path_pairs": len(query_times),
+        "path_found": found,
+        "navigation_function_ms": round(nav_fn, 3),
+        "scan_ms": round(statistics.median(scan_times) * 1e3, 3),
+        "scan_beams": body.spec.laser.beams,
+        "nav_scan_ms": round(nav_scan, 3),
+        "nav_scan_beams": int(beams.shape[0]),
+        "rtf": round(sim / wall, 1),
+        "nav_sim_s": round(sim, 2),
+        "nav_wall_s": round(wall, 4),
+        "nav_distance_m": round(sum(r.distance for r in results), 2),
+        "nav_status": [str(r.status) for r in results],
+        "tick_ms": round(wall / ticks * 1e3, 4),
+        "targets": {"path_query_ms": 5.0, "scan_ms": 0.5, "rtf": 1000.0},
+    }
+    print(json.dumps(out, indent=2))
+
+
+if __name__ == "__main__":
+    main()
