@@ -47,12 +47,18 @@ class NavResult:
         """The door observations as :mod:`homebot.knowledge.observations` values."""
         return tuple(DoorObserved(t, name, state) for t, name, state in self.doors)
 
-    def details(self) -> dict[str, Any]:
-        """JSON-able details for an :class:`~homebot.outcome.Outcome`."""
+    def details(self, every: int = 5) -> dict[str, Any]:
+        """JSON-able details for an :class:`~homebot.outcome.Outcome`.
+
+        The trajectory keeps every ``every``-th sample and the last (enough to draw).
+        """
+        traj = list(self.trajectory[::every])
+        if self.trajectory and (len(self.trajectory) - 1) % every:
+            traj.append(self.trajectory[-1])
         return {
             "distance": round(self.distance, 4),
             "duration": round(self.duration, 4),
             "door": self.door,
             "replans": self.replans,
-            "trajectory": [[round(v, 4) for v in p] for p in self.trajectory],
+            "trajectory": [[round(v, 4) for v in p] for p in traj],
         }

@@ -162,6 +162,10 @@ class KinematicBody:
         self._event_seq += 1
         self._events.sort(key=lambda e: (e[0], e[1]))
 
+    def run_due_events(self) -> None:
+        """Run the scheduled actions whose time has come (after a timed, non-driving step)."""
+        self._run_events()
+
     def _run_events(self) -> None:
         while self._events and self._events[0][0] <= self.clock.t + 1e-9:
             _, _, action = self._events.pop(0)
@@ -458,8 +462,7 @@ class _Drive:
 
     def _end(self, status: Status, reason: str = "", door: str = "") -> NavResult:
         b = self.b
-        if status is not Status.SUCCESS:
-            b.v = b.w = 0.0
+        b.v = b.w = 0.0  # at rest at the end (a success ends slow enough to stop in a tick)
         return NavResult(
             status,
             reason,
