@@ -200,7 +200,8 @@ class Laser:
             t[t >= cap] = sp.range_max
         if people is not None and len(people):
             t = np.minimum(t, _circle_hits(x, y, rel + yaw, people, sp.range_max))
-        return np.clip(t, sp.range_min, sp.range_max)
+        out: np.ndarray = np.clip(t, sp.range_min, sp.range_max)
+        return out
 
     def clearance(self, x: float, y: float) -> float:
         """Distance (m) from ``(x, y)``'s cell to the nearest occupied cell (0 off the grid)."""
@@ -228,7 +229,7 @@ class Laser:
         hx, hy = gx + t_end * ux, gy + t_end * uy
         out = _cell_entry(gx, gy, ux, uy, t_end, hx, hy, res, inv)
         # the entry lies after the last free sample
-        out = np.maximum(out, np.where(first > 0, tk[np.maximum(first - 1, 0)], 0.0))
+        out = np.asarray(np.maximum(out, np.where(first > 0, tk[np.maximum(first - 1, 0)], 0.0)))
         cj = (hy * inv).astype(np.intp) * cols + (hx * inv).astype(np.intp)
         out[~found | np.take(self._border, cj, mode="clip")] = rmax
         return out
