@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from homebot.errors import InputError, UnknownNameError
-from homebot.maps.grid import rasterise
+from homebot.maps.grid import door_opening, rasterise
 from homebot.nav.costmap import Costmap
 from homebot.nav.planner import GlobalPlanner
 from homebot.nav.result import NavResult
@@ -222,3 +222,23 @@ def test_planner_path_stays_out_of_inflated_cells(home: World) -> None:
     assert tuple(p.points[0]) == (2.5, 3.6) and tuple(p.points[-1]) == (-6.8, 0.76)
     inner = p.points[1:-1]
     assert cm.clearance(inner[:, 0], inner[:, 1]).min() >= cm.inflation
+
+
+def test_planner_reuses_each_goals_field_and_forgets_it_when_the_map_changes(home: World) -> None:
+    cm = Costmap(rasterise(home), DEFAULT_SPEC.base)
+    pl = GlobalPlanner(cm)
+    goals = [(-6.8, 0.76), (3.8, 3.2), (-2.6, -3.5)]
+    first = [pl.plan((0.75, 0.0), g) for g in goals]
+    again = [pl.plan((0.75, 0.0), g) for g in reversed(goals)][::-1]
+    for g, a, b in zip(goals, first, again, strict=True):
+        assert a is not None and b is not None
+        assert np.array_equal(a.points, b.points) and tuple(a.points[-1]) == g
+        # consecutive waypoints are neighbouring cells: a connected walk
+        steps = np.hypot(*np.diff(a.points[1:-1], axis=0).T)
+        assert steps.max() <= cm.grid.resolution * math.sqrt(2) + 1e-9
+    # another start, same goal: still ends there, and starts here
+    p = pl.plan((2.5, 3.6), goals[0])
+    assert p is not None and tuple(p.points[0]) == (2.5, 3.6)
+    # closing the kitchen door in the costmap cuts the kitchen off
+    cm.block(door_opening(home.door("living_room_kitchen"), 0.1, margin=0.0))
+    assert pl.plan((0.75, 0.0), goals[0]) is None

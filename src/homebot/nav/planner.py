@@ -2,8 +2,10 @@
 
 Dijkstra runs in compiled code (``skimage.graph.MCP_Geometric``, 8-connected,
 edge cost = mean cell cost × step length) on the costmap's planning grid (the
-map's own cells by default), stopping as soon as the goal cell is settled; the
-graph is built once per costmap version and reused across queries. A start or
+map's own cells by default). The search runs from the goal over the whole grid,
+which gives the cost-to-go of every cell (a navigation function for the local
+planner) and a predecessor for every cell; both are cached per goal until the
+costmap changes, so a path query to a known goal is a walk along predecessors. A start or
 goal inside the inflated zone (the robot parked close to furniture) is snapped
 to the nearest passable planning cell within ``snap`` metres; the returned path
 still begins at the exact start and ends at the exact goal.
@@ -11,6 +13,7 @@ still begins at the exact start and ends at the exact goal.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -76,13 +79,17 @@ class GlobalPlanner:
     Args:
         costmap: the costmap to plan on (its changes are picked up on the next query).
         snap: how far (m) a blocked start or goal may be moved to a passable cell.
+        cache_size: how many goals' Dijkstra fields to keep (per costmap version).
     """
 
-    def __init__(self, costmap: Costmap, *, snap: float = 0.35) -> None:
+    def __init__(self, costmap: Costmap, *, snap: float = 0.35, cache_size: int = 32) -> None:
         self.costmap = costmap
         self.snap = snap
+        self.cache_size = cache_size
         self._mcp: MCP_Geometric | None = None
         self._mcp_version = -1
+        self._fields: OrderedDict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = OrderedDict()
+        self._offsets = np.asarray(MCP_Geometric(np.ones((3, 3)), fully_connected=True).offsets)
 
     def _snap(self, costs: np.ndarray, cell: tuple[int, int]) -> tuple[int, int] | None:
         r, c = cell
@@ -103,53 +110,87 @@ class GlobalPlanner:
         i = int(np.argmin(d))
         return (int(rr[i] + r0), int(cc[i] + c0))
 
-    def plan(self, start: tuple[float, float], goal: tuple[float, float]) -> PlannedPath | None:
-        """A path from ``start`` to ``goal`` (map points), or ``None`` when there is none."""
+    def _field(self, costs: np.ndarray, g: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+        """Dijkstra from goal cell ``g`` over the whole grid: (cost-to-go, predecessor index).
+
+        Kept per goal for the current costmap version (a small LRU), so later queries
+        to the same goal only walk the predecessors.
+        """
         cm = self.costmap
-        costs = cm.plan_costs()
-        s = self._snap(costs, cm.plan_cell(*start))
-        g = self._snap(costs, cm.plan_cell(*goal))
-        if s is None or g is None:
-            return None
-        if s == g:
-            return PlannedPath(np.array([start, goal], dtype=np.float64), 0.0)
         if self._mcp is None or self._mcp_version != cm.version:
             # one graph per costmap version: building it costs about as much as a query
             self._mcp = MCP_Geometric(costs, fully_connected=True)
             self._mcp_version = cm.version
-        mcp = self._mcp
-        cum, _ = mcp.find_costs([s], [g], find_all_ends=True)
-        total = float(cum[g])
-        if not np.isfinite(total):
-            return None
-        cells = np.asarray(mcp.traceback(g))
-        pts = cm.plan_cell_centre(cells[:, 0], cells[:, 1])
-        pts = np.vstack(([start], pts[1:-1], [goal])) if len(pts) > 2 else np.array([start, goal])
-        return PlannedPath(np.asarray(pts, dtype=np.float64), total)
+            self._fields.clear()
+        hit = self._fields.get(g)
+        if hit is not None:
+            self._fields.move_to_end(g)
+            return hit
+        cum, trace = self._mcp.find_costs([g])
+        # copies: the MCP object reuses its buffers on the next search
+        field = (np.array(cum, dtype=np.float64), np.array(trace, dtype=np.intp))
+        self._fields[g] = field
+        if len(self._fields) > self.cache_size:
+            self._fields.popitem(last=False)
+        return field
 
-    def navigation_function(
+    def _walk(self, trace: np.ndarray, s: tuple[int, int], g: tuple[int, int]) -> np.ndarray:
+        """Cells from ``s`` to ``g`` following the predecessor offsets."""
+        offsets = self._offsets
+        rows, cols = trace.shape
+        r, c = s
+        cells = [(r, c)]
+        for _ in range(rows * cols):
+            if (r, c) == g:
+                break
+            k = int(trace[r, c])
+            if k < 0:
+                break
+            # find_costs ran from the goal: the offset leads from a cell's predecessor
+            # to the cell, so step back along it towards the goal
+            r, c = r - int(offsets[k, 0]), c - int(offsets[k, 1])
+            cells.append((r, c))
+        return np.asarray(cells)
+
+    def _path(
         self, start: tuple[float, float], goal: tuple[float, float]
-    ) -> tuple[PlannedPath, CostToGo] | None:
-        """The path from ``start`` and the cost-to-go field of ``goal`` (one full Dijkstra).
-
-        Costs about as much as the slowest :meth:`plan` (the search cannot stop early);
-        the navigator calls it once per goal and per re-plan.
-        """
+    ) -> tuple[PlannedPath, np.ndarray] | None:
         cm = self.costmap
         costs = cm.plan_costs()
         s = self._snap(costs, cm.plan_cell(*start))
         g = self._snap(costs, cm.plan_cell(*goal))
         if s is None or g is None:
             return None
-        if self._mcp is None or self._mcp_version != cm.version:
-            self._mcp = MCP_Geometric(costs, fully_connected=True)
-            self._mcp_version = cm.version
-        mcp = self._mcp
-        cum, _ = mcp.find_costs([g])
+        cum, trace = self._field(costs, g)
         total = float(cum[s])
         if not np.isfinite(total):
             return None
-        cells = np.asarray(mcp.traceback(s))[::-1]
+        if s == g:
+            return PlannedPath(np.array([start, goal], dtype=np.float64), 0.0), cum
+        cells = self._walk(trace, s, g)
         pts = cm.plan_cell_centre(cells[:, 0], cells[:, 1])
         pts = np.vstack(([start], pts[1:-1], [goal])) if len(pts) > 2 else np.array([start, goal])
-        return PlannedPath(np.asarray(pts, dtype=np.float64), total), CostToGo(cm, cum)
+        return PlannedPath(np.asarray(pts, dtype=np.float64), total), cum
+
+    def plan(self, start: tuple[float, float], goal: tuple[float, float]) -> PlannedPath | None:
+        """A path from ``start`` to ``goal`` (map points), or ``None`` when there is none.
+
+        The first query to a goal runs Dijkstra from it over the whole grid; later
+        queries to the same goal (any start) reuse that field until the costmap changes.
+        """
+        found = self._path(start, goal)
+        return None if found is None else found[0]
+
+    def navigation_function(
+        self, start: tuple[float, float], goal: tuple[float, float]
+    ) -> tuple[PlannedPath, CostToGo] | None:
+        """The path from ``start`` and the cost-to-go field of ``goal``.
+
+        The field is Dijkstra from the goal (shared with :meth:`plan`'s cache); the
+        navigator calls this once per goal and per re-plan.
+        """
+        found = self._path(start, goal)
+        if found is None:
+            return None
+        path, cum = found
+        return path, CostToGo(self.costmap, cum)
