@@ -2,10 +2,12 @@
 
 Run: ``python benchmarks/simulation.py``. Figures:
 
-* ``path_query_ms``: median wall time of one global path query (Dijkstra,
-  :meth:`GlobalPlanner.plan`) over every ordered pair of furniture standoffs;
-  ``navigation_function_ms`` is the full cost-to-go field the navigator builds
-  once per goal.
+* ``path_query_ms``: median wall time of one global path query
+  (:meth:`GlobalPlanner.plan`) over every ordered pair of furniture standoffs.
+  The planner runs Dijkstra from a goal over the whole grid once and caches it
+  per goal (until the costmap changes), so most queries are a walk along
+  predecessors; ``path_query_cold_ms`` is the median first query to a goal (the
+  full Dijkstra), ``navigation_function_ms`` the navigator's query (warm).
 * ``scan_ms``: median wall time of one full 683-beam laser scan (ray cast plus
   noise) from every standoff; ``nav_scan_ms`` is the partial scan the navigator
   casts when a person is in range (only the beams that can matter).
@@ -50,6 +52,14 @@ def main() -> None:
     planner = GlobalPlanner(body.costmap)
     planner.plan((0.0, 0.0), (0.1, 0.1))  # build the graph once, as the navigator does
 
+    cold_times: list[float] = []
+    starts = list(standoffs.values())
+    for i, goal in enumerate(starts):
+        planner._fields.clear()  # the first query to a goal: a full Dijkstra from it
+        a = starts[i - 1]
+        start = time.perf_counter()
+        planner.plan((a.x, a.y), (goal.x, goal.y))
+        cold_times.append(time.perf_counter() - start)
     query_times: list[float] = []
     found = 0
     for a, b in itertools.permutations(standoffs.values(), 2):
@@ -102,6 +112,7 @@ def main() -> None:
     out = {
         "path_query_ms": round(statistics.median(query_times) * 1e3, 3),
         "path_query_max_ms": round(max(query_times) * 1e3, 3),
+        "path_query_cold_ms": round(statistics.median(cold_times) * 1e3, 3),
         "path_pairs": len(query_times),
         "path_found": found,
         "navigation_function_ms": round(nav_fn, 3),
