@@ -26,15 +26,15 @@ import numpy as np
 from homebot.errors import InputError
 from homebot.maps.grid import OccupancyGrid, door_opening, rasterise
 from homebot.nav.costmap import Costmap
+from homebot.nav.drive import DriveLoop
 from homebot.nav.dwa import DWA, DWAConfig
 from homebot.nav.footprint import Footprint
-from homebot.nav.planner import CostToGo, GlobalPlanner, PlannedPath
+from homebot.nav.planner import GlobalPlanner
 from homebot.nav.result import NavResult
 from homebot.nav.standoff import furniture_standoff, person_standoff
 from homebot.outcome import Status
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.clock import SimClock
-from homebot.sim.diffdrive import integrate, limit_command, normalize_angle
 from homebot.sim.laser import Laser, LaserScan, mount_pose
 from homebot.world.model import Door, DoorState, Pose, Rect, World
 
@@ -42,15 +42,6 @@ __all__ = ["KinematicBody", "NavConfig", "PERSON_RADIUS"]
 
 PERSON_RADIUS = 0.25
 """Radius of the circle a person occupies."""
-
-_ROTATE_FIRST = 0.9
-"""Heading error (rad) to the carrot beyond which the robot turns on the spot first."""
-
-_PRECISE_AFTER = 1.5
-"""Seconds without progress after which the robot tracks the path slowly and closely."""
-
-_TIGHT = 0.5
-"""Clearance (m) below which the robot tracks the path slowly and closely."""
 
 
 @dataclass(frozen=True)
@@ -337,7 +328,7 @@ class KinematicBody:
             A :class:`NavResult`; ``status`` is success, unreachable, blocked, timeout
             or execution_failed (collision).
         """
-        return _Drive(self, goal, tolerance, yaw_tolerance, timeout).run()
+        return DriveLoop(self, goal, tolerance, yaw_tolerance, timeout).run()
 
     def move_in(
         self, door: str, from_room: str, to_room: str, *, timeout: float | None = None
@@ -428,267 +419,3 @@ def door_passage(door: Door, from_rect: Rect, distance: float) -> tuple[Pose, Po
         Pose(cx - nx * distance, cy - ny * distance, yaw),
         Pose(cx + nx * distance, cy + ny * distance, yaw),
     )
-
-
-class _Drive:
-    """One ``go_to``: the control loop and its bookkeeping."""
-
-    def __init__(
-        self,
-        body: KinematicBody,
-        goal: Pose,
-        tolerance: float | None,
-        yaw_tolerance: float | None,
-        timeout: float | None,
-    ) -> None:
-        cfg = body.config
-        self.b = body
-        self.goal = goal
-        self.tol = cfg.tolerance if tolerance is None else tolerance
-        self.yaw_tol = cfg.yaw_tolerance if yaw_tolerance is None else yaw_tolerance
-        self.timeout = timeout
-        self.t0 = body.t
-        self.odo0 = body.odometer
-        self.traj: list[tuple[float, float, float, float]] = [self._sample()]
-        self.doors: list[tuple[float, str, DoorState]] = []
-        self.replans = 0
-        self.path: PlannedPath | None = None
-        self.ctg: CostToGo | None = None
-        self.idx = 0
-
-    def _sample(self) -> tuple[float, float, float, float]:
-        p = self.b.pose
-        return (self.b.t, p.x, p.y, p.yaw)
-
-    def _end(self, status: Status, reason: str = "", door: str = "") -> NavResult:
-        b = self.b
-        b.v = b.w = 0.0  # at rest at the end (a success ends slow enough to stop in a tick)
-        return NavResult(
-            status,
-            reason,
-            tuple(self.traj),
-            b.odometer - self.odo0,
-            b.t - self.t0,
-            door,
-            tuple(self.doors),
-            self.replans,
-        )
-
-    def _plan(self) -> PlannedPath | None:
-        b = self.b
-        found = b.planner.navigation_function((b.pose.x, b.pose.y), (self.goal.x, self.goal.y))
-        self.idx = 0
-        if found is None:
-            self.path = self.ctg = None
-            return None
-        self.path, self.ctg = found
-        return self.path
-
-    def _blocked_reason(self) -> tuple[str, str]:
-        closed = [name for _, name, st in self.doors if st is DoorState.CLOSED]
-        if not closed:
-            closed = [n for n, st in self.b.doors_seen.items() if st is DoorState.CLOSED]
-        if not closed:
-            # the way is shut by laser marks: a door whose opening they fill is closed
-            # (seen only in part, from afar, but enough to block the way)
-            marks = self.b.costmap.mark_points
-            for door in self.b.world.doors:
-                o = door_opening(door, max(0.1, self.b.resolution), margin=0.0)
-                pad = 2.0 * self.b.resolution
-                inside = (
-                    (marks[:, 0] >= o.x1 - pad)
-                    & (marks[:, 0] <= o.x2 + pad)
-                    & (marks[:, 1] >= o.y1 - pad)
-                    & (marks[:, 1] <= o.y2 + pad)
-                )
-                if int(inside.sum()) >= 3:
-                    self.b.doors_seen[door.name] = DoorState.CLOSED
-                    self.doors.append((self.b.t, door.name, DoorState.CLOSED))
-                    closed.append(door.name)
-        if closed:
-            return (f"no path: door {closed[-1]} is closed", closed[-1])
-        return ("no path around the obstacles the laser sees", "")
-
-    def run(self) -> NavResult:
-        b = self.b
-        goal = self.goal
-        cm = b.costmap
-        if not b.map_grid.is_free(goal.x, goal.y) or cm.is_lethal(goal.x, goal.y):
-            return self._end(
-                Status.UNREACHABLE,
-                f"goal ({goal.x:.2f}, {goal.y:.2f}) is inside an obstacle or too close to one",
-            )
-        for name in b._sense():
-            self.doors.append((b.t, name, DoorState.CLOSED))
-        if self._plan() is None:
-            if self.doors:
-                reason, door = self._blocked_reason()
-                return self._end(Status.BLOCKED, reason, door)
-            return self._end(Status.UNREACHABLE, "no path")
-        assert self.path is not None
-        timeout = self.timeout
-        if timeout is None:
-            timeout = 60.0 + 4.0 * self.path.length / b.spec.base.max_linear_speed
-        dt = b.clock.dt
-        stuck = 0.0
-        last_replan = b.t
-        best, t_best = math.inf, b.t
-        precise = False
-        version = cm.version
-        while True:
-            b._run_events()
-            if b.t - self.t0 > timeout:
-                return self._end(Status.TIMEOUT, f"not there after {timeout:.0f} s")
-            new_closed = b._sense()
-            for name in new_closed:
-                self.doors.append((b.t, name, DoorState.CLOSED))
-            if cm.version != version:
-                version = cm.version
-                if new_closed or self._path_lethal():
-                    self.replans += 1
-                    last_replan = b.t
-                    if self._plan() is None:
-                        reason, door = self._blocked_reason()
-                        return self._end(Status.BLOCKED, reason, door)
-            d_goal = math.hypot(goal.x - b.pose.x, goal.y - b.pose.y)
-            if d_goal <= self.tol:
-                err = normalize_angle(goal.yaw - b.pose.yaw)
-                if abs(err) <= self.yaw_tol and abs(b.w) < 0.2 and abs(b.v) < 0.05:
-                    return self._end(Status.SUCCESS)
-                v_cmd, w_cmd = (
-                    0.0,
-                    _turn_rate(
-                        err, b.w, b.spec.base.max_angular_accel, b.spec.base.max_angular_speed
-                    ),
-                )
-            else:
-                # in tight places look less far ahead, so the robot does not cut corners
-                here = cm.clearance_at(b.pose.x, b.pose.y)
-                room = here - b.spec.base.inscribed_radius
-                lookahead = min(b.dwa.config.lookahead, max(0.3, 3.0 * room))
-                rest, carrot, remaining = self._carrot(lookahead)
-                if remaining < best - 0.05:
-                    best, t_best = remaining, b.t
-                heading = math.atan2(carrot[1] - b.pose.y, carrot[0] - b.pose.x)
-                err = normalize_angle(heading - b.pose.yaw)
-                assert self.ctg is not None
-                cmd = b.dwa.command(b.pose, b.v, b.w, self.ctg, rest, carrot, remaining, dt)
-                turn_first = _ROTATE_FIRST if room > 0.3 else _ROTATE_FIRST / 2.0
-                # the circumscribed circle is clear: turning on the spot cannot touch
-                spin_ok = here >= cm.inflation
-                if b.t - t_best > _PRECISE_AFTER or here < _TIGHT:
-                    precise = True
-                elif here > _TIGHT + 0.15:
-                    precise = False
-                tracked = False
-                if precise:
-                    # tight spot the DWA's arcs do not get through: follow the centred
-                    # path closely and slowly, turning on it, each command still checked
-                    v_t, w_t, tracked = self._track(rest, dt)
-                    if tracked:
-                        v_cmd, w_cmd = v_t, w_t
-                        cmd = replace(cmd, ok=True)
-                if tracked:
-                    pass
-                elif spin_ok and abs(err) > turn_first and abs(b.v) < 0.1:
-                    # facing well away from the path: turn on the spot first
-                    base = b.spec.base
-                    v_cmd = 0.0
-                    w_cmd = _turn_rate(err, b.w, base.max_angular_accel, base.max_angular_speed)
-                else:
-                    v_cmd, w_cmd = cmd.v, cmd.w
-                stalled = b.t - t_best
-                if cmd.ok and stalled < b.config.replan_after * 3:
-                    stuck = 0.0
-                else:
-                    stuck += dt
-                    if stuck >= b.config.blocked_time or stalled >= 2 * b.config.blocked_time:
-                        reason, door = self._blocked_reason()
-                        if not door:
-                            reason = "blocked: no safe way forward"
-                        return self._end(Status.BLOCKED, reason, door)
-                    if b.t - last_replan >= b.config.replan_after * (1 if not cmd.ok else 3):
-                        self.replans += 1
-                        last_replan = b.t
-                        if self._plan() is None:
-                            reason, door = self._blocked_reason()
-                            return self._end(Status.BLOCKED, reason, door)
-            v, w = limit_command(v_cmd, w_cmd, b.v, b.w, dt, b.spec.base)
-            nxt = integrate(b.pose, v, w, dt)
-            hit = self._collision(nxt)
-            if hit:
-                b.v = b.w = 0.0
-                return self._end(Status.EXECUTION_FAILED, f"collision with {hit}")
-            b.odometer += math.hypot(nxt.x - b.pose.x, nxt.y - b.pose.y)
-            b.pose, b.v, b.w = nxt, v, w
-            b.clock.tick()
-            self.traj.append(self._sample())
-
-    def _track(self, rest: np.ndarray, dt: float) -> tuple[float, float, bool]:
-        """A slow path-tracking command (turn on the spot, then drive) and whether it is safe."""
-        b = self.b
-        base = b.spec.base
-        steps = np.hypot(np.diff(rest[:, 0]), np.diff(rest[:, 1]))
-        cum = np.concatenate(([0.0], np.cumsum(steps)))
-        tgt = rest[min(int(np.searchsorted(cum, 0.2)), rest.shape[0] - 1)]
-        err = normalize_angle(math.atan2(tgt[1] - b.pose.y, tgt[0] - b.pose.x) - b.pose.yaw)
-        if abs(err) > 0.25:
-            v_cmd = 0.0
-            w_cmd = _turn_rate(err, b.w, base.max_angular_accel, base.max_angular_speed)
-        else:
-            v_cmd, w_cmd = 0.15, 2.0 * err
-        v, w = limit_command(v_cmd, w_cmd, b.v, b.w, dt, base)
-        ok, _, _ = b.dwa.admissible(b.pose, np.array([v]), np.array([w]), dt)
-        if bool(ok[0]):
-            return v, w, True
-        ts = max(abs(b.v) / base.max_linear_accel, abs(b.w) / base.max_angular_accel, 1e-9)
-        f = max(0.0, 1.0 - dt / ts)
-        return b.v * f, b.w * f, False
-
-    def _collision(self, pose: Pose) -> str:
-        b = self.b
-        # far from every truth obstacle (centre clearance beyond the circumscribed radius
-        # plus a cell's diagonal) no footprint point can touch one: skip the full check
-        safe = b.spec.base.circumscribed_radius + 1.5 * b.resolution
-        if b.laser.clearance(pose.x, pose.y) <= safe and b.footprint.hits_grid(b.truth_grid, pose):
-            return f"an obstacle at ({pose.x:.2f}, {pose.y:.2f})"
-        for name in sorted(b.people):
-            x, y, r = b.people[name]
-            if b.footprint.distance_to_circle(pose, x, y) < r:
-                return name
-        return ""
-
-    def _path_lethal(self) -> bool:
-        if self.path is None:
-            return False
-        pts = self.path.points[self.idx :]
-        marks = self.b.costmap.mark_points
-        if marks.shape[0] == 0 or pts.shape[0] == 0:
-            return False
-        near = marks[np.hypot(marks[:, 0] - self.b.pose.x, marks[:, 1] - self.b.pose.y) < 4.0]
-        if near.shape[0] == 0:
-            return False
-        d = np.hypot(pts[:, None, 0] - near[None, :, 0], pts[:, None, 1] - near[None, :, 1])
-        return bool((d.min(axis=1) < self.b.costmap.inflation).any())
-
-    def _carrot(self, lookahead: float) -> tuple[np.ndarray, np.ndarray, float]:
-        assert self.path is not None
-        pts = self.path.points
-        b = self.b
-        lo, hi = self.idx, min(pts.shape[0], self.idx + 30)
-        seg = pts[lo:hi]
-        d = np.hypot(seg[:, 0] - b.pose.x, seg[:, 1] - b.pose.y)
-        self.idx = lo + int(np.argmin(d))
-        rest = pts[self.idx :]
-        steps = np.hypot(np.diff(rest[:, 0]), np.diff(rest[:, 1]))
-        cum = np.concatenate(([0.0], np.cumsum(steps)))
-        remaining = float(cum[-1]) + float(d.min())
-        k = int(np.searchsorted(cum, lookahead))
-        carrot = rest[min(k, rest.shape[0] - 1)]
-        return rest, carrot, remaining
-
-
-def _turn_rate(err: float, w: float, accel: float, w_max: float) -> float:
-    """A yaw rate that turns by ``err`` and can still stop in time (rotate in place)."""
-    target = math.copysign(min(w_max, math.sqrt(2.0 * accel * abs(err) * 0.8), 2.0 * abs(err)), err)
-    return target
