@@ -179,3 +179,29 @@ def test_world_unchanged_by_run(kejia_home: World) -> None:
     before = replace(kejia_home)
     _run(kejia_home, "Bring me two cokes")
     assert kejia_home == before  # worlds are values
+
+
+def test_misses_are_overcome_by_looking_again(kejia_home: World) -> None:
+    from homebot.sim.faults import Faults
+
+    looked_again = 0
+    for seed in range(12):
+        result, backend = run_episode(
+            Episode(world=kejia_home, command="Bring a beer from the kitchen for me",
+                    faults=Faults(miss_prob=0.3), seed=seed)
+        )
+        assert result.status == "success", (seed, result.reason)
+        assert backend.holders == {"beer1": "jamie"}
+        finds = [e for e in result.trace.events
+                 if e.kind == "action_end" and e.data["action"].startswith("findObj")]
+        looked_again += len(finds) > 2
+    assert looked_again > 0  # some seed missed the beer and had to look again
+
+
+def test_one_search_round_without_misses(kejia_home: World) -> None:
+    from homebot.executive.loop import Budget
+    from homebot.session import search_budget
+    from homebot.sim.faults import Faults
+
+    assert search_budget(Budget(), Faults()).search_rounds == 1
+    assert search_budget(Budget(), Faults(miss_prob=0.3)).search_rounds == 4

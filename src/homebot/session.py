@@ -7,8 +7,9 @@ This is the library entry point behind ``homebot run`` and ``homebot demo``
 from __future__ import annotations
 
 import importlib
+import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from homebot.errors import InputError, UnknownNameError
 from homebot.executive.loop import Budget, Executive, RunResult
@@ -22,7 +23,7 @@ from homebot.sim.symbolic import SymbolicBackend
 from homebot.tasks.goals import make_task
 from homebot.world.model import World
 
-__all__ = ["Episode", "run_episode", "backend_names", "make_backend", "DEMO_COMMAND"]
+__all__ = ["Episode", "run_episode", "search_budget", "backend_names", "make_backend", "DEMO_COMMAND"]
 
 DEMO_COMMAND = "Bring a beer from the kitchen for me"
 
@@ -75,6 +76,21 @@ class Episode:
     budget: Budget = field(default_factory=Budget)
 
 
+def search_budget(budget: Budget, faults: Faults) -> Budget:
+    """The budget with enough search rounds for the robot's own detector.
+
+    The robot knows how reliable its camera is (its miss probability ``p``), so
+    it searches every plausible place until a miss in all rounds is below 1 %:
+    ``ceil(log 0.01 / log p)`` rounds, at most 5. With a perfect detector one
+    round is enough and a search that finds nothing is final.
+    """
+    p = faults.miss_prob
+    if p <= 0.0 or budget.search_rounds > 1:
+        return budget
+    rounds = min(5, max(1, math.ceil(math.log(0.01) / math.log(p)))) if p < 1.0 else 5
+    return replace(budget, search_rounds=rounds)
+
+
 def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
     """Parse, make the task, run it; returns the result and the backend (for pictures)."""
     from homebot.language import parse_command
@@ -84,7 +100,9 @@ def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
     task, beliefs = make_task(frames, beliefs)
     backend = make_backend(ep.backend, ep.world, ep.seed, ep.faults)
     trace = Trace(command=ep.command, frames=[str(f) for f in frames])
-    executive = Executive(load_domain(ep.domain), get_planner(ep.planner), backend, ep.budget)
+    executive = Executive(
+        load_domain(ep.domain), get_planner(ep.planner), backend, search_budget(ep.budget, ep.faults)
+    )
     result = executive.run(task, beliefs, trace)
     result.trace.metrics["backend"] = ep.backend
     result.trace.metrics["seed"] = ep.seed

@@ -14,7 +14,7 @@ with a named failure rather than a loop.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from homebot.executive.trace import Trace
 from homebot.knowledge.beliefs import Beliefs
@@ -38,6 +38,7 @@ class Budget:
     max_consecutive_failures: int = 4
     max_sim_time: float = 3600.0
     planning: Limits = Limits()
+    search_rounds: int = 1  # how often every plausible place may be searched for one hypothesis
 
 
 @dataclass(frozen=True)
@@ -75,6 +76,7 @@ class Executive:
         self._planning_times: list[float] = []
         self._replans = 0
         self._bindings: dict[str, str] = {}
+        self._rounds: dict[str, int] = {}
         self._kinds = {h.name: h.category for h in task.hypotheses}
         trace.goals = [g.describe() for g in task.subgoals]
         for a in beliefs.assumptions():
@@ -230,6 +232,20 @@ class Executive:
         trace.add(self.backend.time, "assumption", change="dropped", atom=str(atom), reason=reason)
         beliefs = beliefs.with_fluents((), [atom])
         loc = next_location(beliefs, hyp)
+        rounds = self._rounds.get(hyp.name, 1)
+        if loc is None and rounds < self.budget.search_rounds:
+            # the camera may have missed it: look again, from the most likely place on
+            self._rounds[hyp.name] = rounds + 1
+            cats = beliefs.static.categories
+            beliefs = replace(
+                beliefs,
+                searched=frozenset(
+                    (place, cat) for place, cat in beliefs.searched
+                    if not (cats.is_a(hyp.category, cat) or cats.is_a(cat, hyp.category))
+                ),
+            )
+            trace.add(self.backend.time, "search_round", hypothesis=hyp.name, round=rounds + 1)
+            loc = next_location(beliefs, hyp)
         if loc is None:
             where = f" in {hyp.source}" if hyp.source else ""
             searched = sorted(
