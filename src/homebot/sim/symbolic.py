@@ -29,7 +29,7 @@ from homebot.knowledge.observations import (
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
 from homebot.sim.backend import ActionContext
-from homebot.sim.faults import Faults, apply_door_events
+from homebot.sim.faults import Faults, apply_door_events, apply_person_moves
 from homebot.world.model import DoorState, Object, World
 
 __all__ = ["SymbolicBackend", "Durations"]
@@ -79,6 +79,7 @@ class SymbolicBackend:
         self._held_objects: dict[str, Object] = {}
         self.distance = 0.0
         self._events_done = 0
+        self._moves_done = 0
 
     # ---- Backend protocol --------------------------------------------------------
     @property
@@ -106,6 +107,9 @@ class SymbolicBackend:
         due = self.faults.due(self._time, self._events_done)
         self._events_done += len(due)
         self._world = apply_door_events(self._world, due)
+        moves = self.faults.moves_due(self._time, self._moves_done)  # fault hook: people walk
+        self._moves_done += len(moves)
+        self._world = apply_person_moves(self._world, moves)
         handler = getattr(self, f"_do_{action.name}", None)
         if handler is None:
             return Outcome(Status.EXECUTION_FAILED, f"the symbolic backend cannot do {action.name}")
@@ -199,6 +203,17 @@ class SymbolicBackend:
             match = cands[0] if cands else ""
         elif any(o.name == target for o in seen):
             match = target
+        if not match and kind is not None and obj not in context.bindings:
+            # fault hook: a false detection mistakes another object here for the kind sought
+            others = [o for o in seen if o.name not in taken]
+            if others and self.faults.falsely_detects(self.rng):
+                wrong = others[0]
+                obs = [
+                    replace(ob, category=kind) if isinstance(ob, ObjectSeen)
+                    and ob.obj == wrong.name else ob
+                    for ob in obs
+                ]
+                match = wrong.name
         if not match:
             what = kind or target
             return Outcome(Status.NOT_FOUND, f"no {what} seen on {loc}", tuple(obs), dt)
