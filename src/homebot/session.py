@@ -23,7 +23,14 @@ from homebot.sim.symbolic import SymbolicBackend
 from homebot.tasks.goals import make_task
 from homebot.world.model import World
 
-__all__ = ["Episode", "run_episode", "search_budget", "backend_names", "make_backend", "DEMO_COMMAND"]
+__all__ = [
+    "Episode",
+    "run_episode",
+    "search_budget",
+    "backend_names",
+    "make_backend",
+    "DEMO_COMMAND",
+]
 
 DEMO_COMMAND = "Bring a beer from the kitchen for me"
 
@@ -101,7 +108,10 @@ def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
     backend = make_backend(ep.backend, ep.world, ep.seed, ep.faults)
     trace = Trace(command=ep.command, frames=[str(f) for f in frames])
     executive = Executive(
-        load_domain(ep.domain), get_planner(ep.planner), backend, search_budget(ep.budget, ep.faults)
+        load_domain(ep.domain),
+        get_planner(ep.planner),
+        backend,
+        search_budget(ep.budget, ep.faults),
     )
     result = executive.run(task, beliefs, trace)
     result.trace.metrics["backend"] = ep.backend

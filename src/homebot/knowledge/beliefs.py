@@ -29,7 +29,7 @@ from homebot.knowledge.observations import (
     PersonSeen,
     RobotAt,
 )
-from homebot.planning.atoms import Atom
+from homebot.planning.atoms import Atom, parse_atom
 from homebot.planning.problem import Problem
 from homebot.world.model import CategoryTree, DoorState
 
@@ -105,8 +105,6 @@ class Beliefs:
     # ---- queries ------------------------------------------------------------
     def holds(self, atom: Atom | str) -> bool:
         """True when the fluent is believed."""
-        from homebot.planning.atoms import parse_atom
-
         a = parse_atom(atom) if isinstance(atom, str) else atom
         return a in self.fluents
 
@@ -178,7 +176,7 @@ class Beliefs:
     ) -> Beliefs:
         """New beliefs with ``add`` believed and ``remove`` no longer believed."""
         t = self.t if t is None else t
-        real = {hyp: r for hyp, r in self.bindings.items()}
+        real = dict(self.bindings)
         f = dict(self.fluents)
         for a in remove:
             f.pop(_rename(a, real), None)
@@ -276,17 +274,12 @@ class Beliefs:
         old = [
             a
             for a in b.fluents
-            if a.args
-            and a.args[0] == b._alias(obj)
-            and a.pred in ("isPlaced", "inRoom", "isHeld", "inHand")
+            if a.args and a.args[0] == obj and a.pred in ("isPlaced", "inRoom", "isHeld", "inHand")
         ]
         add = [Atom("isPlaced", (obj, location))]
         if room:
             add.append(Atom("inRoom", (obj, room)))
         return b.with_fluents(add, old, Provenance.OBSERVED, t)
-
-    def _alias(self, obj: str) -> str:
-        return obj
 
     def _searched(self, obs: LocationSearched, t: float) -> Beliefs:
         b = self
