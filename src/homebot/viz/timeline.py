@@ -34,40 +34,33 @@ def save_timeline(trace: dict[str, Any], out: str | Path) -> Path:
     import matplotlib.pyplot as plt
 
     rows = timeline_rows(trace)
-    fig, ax = plt.subplots(figsize=(11, 0.42 * max(len(rows), 4) + 1.6))
+    notes = [e for e in trace["events"] if e["kind"] in ("assumption", "replan", "conflict")]
+    n = len(rows)
+    fig, ax = plt.subplots(figsize=(11, 0.36 * (n + len(notes)) + 2.0))
     for i, (t0, t1, label, status) in enumerate(rows):
-        ax.barh(
-            i,
-            max(t1 - t0, 0.3),
-            left=t0,
-            color=_COLORS.get(status, "#888888"),
-            edgecolor="black",
-            linewidth=0.4,
-        )
-        ax.text(
-            t1 + 0.5,
-            i,
-            label + ("" if status == "success" else f"  [{status}]"),
-            va="center",
-            fontsize=7,
-        )
+        ax.barh(i, max(t1 - t0, 0.3), left=t0, color=_COLORS.get(status, "#888888"),
+                edgecolor="black", linewidth=0.4)
+        ax.text(t1 + 0.5, i, label + ("" if status == "success" else f"  [{status}]"),
+                va="center", fontsize=7)
     for e in trace["events"]:
         if e["kind"] == "plan":
             ax.axvline(e["t"], color="#1f5fa8", linestyle="--", linewidth=1)
-            ax.text(e["t"], -1.1, f"plan {e['index']}", color="#1f5fa8", fontsize=7)
-        elif e["kind"] == "assumption":
-            ax.plot([e["t"]], [-0.6], marker="v", color="#8e44ad")
-            ax.text(
-                e["t"],
-                len(rows) + 0.1,
-                e["atom"] + f" ({e['change']})",
-                fontsize=6,
-                color="#8e44ad",
-                rotation=20,
-            )
+            ax.text(e["t"], -0.9, f" plan {e['index']} ({len(e['actions'])} actions)",
+                    color="#1f5fa8", fontsize=7)
+        elif e["kind"] == "belief":
+            ax.plot([e["t"]], [-0.4], marker="|", color="#555555", markersize=6)
+    # knowledge updates and plan changes, one line each under the actions
+    for k, e in enumerate(notes):
+        y = n + 0.6 + k
+        if e["kind"] == "assumption":
+            text, color = f"assumption {e['change']}: {e['atom']}", "#8e44ad"
+        else:
+            text, color = f"{e['kind']}: {e.get('cause') or e.get('reason', '')}", "#b9770e"
+        ax.plot([e["t"]], [y], marker="v", color=color)
+        ax.text(e["t"] + 0.8, y, text, fontsize=7, color=color, va="center")
     ax.set_yticks([])
     ax.invert_yaxis()
-    ax.set_xlabel("sim time [s]")
+    ax.set_xlabel("sim time [s]   (| = a knowledge update)")
     end = max([r[1] for r in rows] + [1.0])
     ax.set_xlim(0, end * 1.35)
     ax.set_title(
