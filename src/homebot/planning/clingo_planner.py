@@ -51,8 +51,9 @@ from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason
 from homebot.planning.planner import Limits, Planner, register_planner
 from homebot.planning.problem import Problem
+from homebot.planning.relevance import relevant_problem, relevant_rooms, restrict_to_rooms
 from homebot.planning.routes import RouteTable, route_tables
-from homebot.planning.semantics import Model
+from homebot.planning.semantics import model_for
 
 __all__ = ["ClingoPlanner", "decode_answer", "relevant_problem"]
 
@@ -103,48 +104,18 @@ def decode_answer(
     return tuple(steps)
 
 
-def relevant_problem(domain: Domain, problem: Problem) -> Problem:
-    """Drop objects the goal cannot need: not in the goal, not held, not assumed for the goal.
-
-    In the Kejia domain objects interact only through the gripper, so an
-    object that is neither in the goal nor in the robot's hand can never be
-    part of a shortest plan. Grounding 1000 objects a step is what this saves.
-    """
-    objects = {a.args[0] for a in problem.statics if a.pred == "object" and len(a.args) == 1}
-    if not objects:
-        return problem
-    keep = {n for g in problem.goal | problem.goal_not for n in g.names}
-    grippers = {a.args[0] for a in problem.statics if a.pred == "gripper" and len(a.args) == 1}
-    holders = grippers | {"robot"}
-    for f in problem.init:
-        names = set(f.names)
-        if names & holders and f.pred in ("inHand", "isHeld"):
-            keep |= names & objects
-    drop = objects - keep
-    if not drop:
-        return problem
-
-    def uses(a: Atom) -> bool:
-        return bool(drop & set(a.names))
-
-    return Problem(
-        frozenset(a for a in problem.statics if not uses(a)),
-        frozenset(a for a in problem.init if not uses(a)),
-        problem.goal,
-        problem.goal_not,
-        problem.hypotheses,
-    )
-
-
 @register_planner
 class ClingoPlanner(Planner):
     """Shortest plans by incremental ASP solving with clingo (the paper's planner)."""
 
     name = "asp"
 
-    def __init__(self, *, compress_routes: bool = True, prune: bool = True) -> None:
+    def __init__(
+        self, *, compress_routes: bool = True, prune: bool = True, prune_rooms: bool = True
+    ) -> None:
         self.compress_routes = compress_routes
         self.prune = prune
+        self.prune_rooms = prune_rooms
 
     def _plan(
         self, domain: Domain, problem: Problem, limits: Limits
@@ -154,9 +125,11 @@ class ClingoPlanner(Planner):
             problem = relevant_problem(domain, problem)
         has_routes = any(a.route is not None for a in domain.actions)
         if self.compress_routes and has_routes:
-            model = Model(domain, problem.statics)
-            routes = route_tables(domain, model, problem.init)
-            res = _solve(domain, problem, limits.max_horizon, deadline, routes)
+            model = model_for(domain, problem.statics)
+            rooms = relevant_rooms(domain, problem) if self.prune_rooms else None
+            routes = route_tables(domain, model, problem.init, places=rooms)
+            solver_problem = problem if rooms is None else restrict_to_rooms(problem, rooms)
+            res = _solve(domain, solver_problem, limits.max_horizon, deadline, routes)
             if not isinstance(res, NoPlan) or res.reason is NoPlanReason.TIMEOUT:
                 return res
         return _solve(domain, problem, limits.max_horizon, deadline, None)

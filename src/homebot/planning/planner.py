@@ -20,7 +20,7 @@ from homebot.errors import HomebotError, UnknownNameError
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, Plan, validate_plan
 from homebot.planning.problem import Problem
-from homebot.planning.semantics import Model
+from homebot.planning.semantics import model_for
 
 __all__ = [
     "Limits",
@@ -58,7 +58,7 @@ class Planner(ABC):
         elapsed = time.perf_counter() - start
         if isinstance(result, NoPlan):
             return replace(result, planner=self.name, planning_time=elapsed)
-        model = Model(domain, problem.statics)
+        model = model_for(domain, problem.statics)
         val = validate_plan(model, problem.init, result, problem.goal, problem.goal_not)
         if not val.ok:
             raise PlannerBug(

@@ -7,6 +7,12 @@ open(D)``) against the initial state, run a breadth-first search over the
 resulting graph, give the solver one ``reach(action,R1,R2,Cost)`` fact per
 pair of connected places, and expand each chosen route step back into the
 real steps afterwards.
+
+``places`` keeps only the routes between some places (the rooms a shortest
+plan can enter, :func:`homebot.planning.relevance.relevant_rooms`); a kept
+route is still a shortest path of the whole graph. Tables are cached per
+(domain, statics, the initial facts the edges read, places): replanning with
+the same doors reuses them.
 """
 
 from __future__ import annotations
@@ -38,16 +44,42 @@ class RouteTable:
         return self.paths[(src, dst)]
 
 
-def route_tables(domain: Domain, model: Model, init: State) -> dict[str, RouteTable]:
-    """A :class:`RouteTable` for every ``@route`` action of ``domain``."""
+#: Cached tables: key → tables (a few entries; a key names its statics and facts).
+_CACHE: dict[tuple[object, ...], dict[str, RouteTable]] = {}
+_CACHE_SIZE = 16
+
+
+def route_tables(
+    domain: Domain, model: Model, init: State, *, places: frozenset[str] | None = None
+) -> dict[str, RouteTable]:
+    """A :class:`RouteTable` for every ``@route`` action of ``domain``.
+
+    Args:
+        domain: the checked domain.
+        model: the domain with the problem's statics.
+        init: the initial state (the fluents the edges need, e.g. ``open``).
+        places: when given, only routes that start and end in these places.
+    """
+    fluents = model.fluent_predicates
+    used = {lit.atom.pred for a in domain.actions if a.route is not None for lit in a.pre}
+    read = frozenset(f for f in init if f.pred in used and f.pred in fluents)
+    key = (domain, model.statics, read, places)
+    hit = _CACHE.get(key)
+    if hit is not None:
+        return dict(hit)
     out: dict[str, RouteTable] = {}
     for a in domain.actions:
         if a.route is not None:
-            out[a.name] = _table(a, model, init)
-    return out
+            out[a.name] = _table(a, model, init, places)
+    if len(_CACHE) >= _CACHE_SIZE:
+        _CACHE.pop(next(iter(_CACHE)))
+    _CACHE[key] = out
+    return dict(out)
 
 
-def _table(a: ActionDecl, model: Model, init: State) -> RouteTable:
+def _table(
+    a: ActionDecl, model: Model, init: State, places: frozenset[str] | None
+) -> RouteTable:
     r = a.route
     assert r is not None
     fluents = {p.name for p in model.domain.predicates if p.fluent}
@@ -65,6 +97,8 @@ def _table(a: ActionDecl, model: Model, init: State) -> RouteTable:
         v.sort(key=lambda e: (e[0], e[1].args))
     paths: dict[tuple[str, str], tuple[GroundAction, ...]] = {}
     for src in sorted(edges):
+        if places is not None and src not in places:
+            continue
         parent: dict[str, tuple[str, GroundAction]] = {}
         seen = {src}
         queue = deque([src])
@@ -76,6 +110,8 @@ def _table(a: ActionDecl, model: Model, init: State) -> RouteTable:
                     parent[nxt] = (cur, step)
                     queue.append(nxt)
         for dst in parent:
+            if places is not None and dst not in places:
+                continue
             chain: list[GroundAction] = []
             node = dst
             while node != src:

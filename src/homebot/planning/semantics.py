@@ -15,7 +15,7 @@ from homebot.planning.atoms import Atom, is_variable
 from homebot.planning.lang.ast import Domain, Literal
 from homebot.planning.lang.check import ASSUME
 
-__all__ = ["Model", "StepCheck", "State", "unify"]
+__all__ = ["Model", "StepCheck", "State", "model_for", "unify"]
 
 State = frozenset[Atom]
 
@@ -148,6 +148,26 @@ class Model:
             if not any(True for _ in self.solutions((lit,), binding, state)):
                 out.append(str(Literal(lit.atom.substitute(binding), lit.positive, lit.pos)))
         return out or ["the preconditions cannot hold together"]
+
+
+_MODELS: dict[tuple[Domain, frozenset[Atom]], Model] = {}
+_MODELS_SIZE = 8
+
+
+def model_for(domain: Domain, statics: frozenset[Atom]) -> Model:
+    """A shared :class:`Model` of ``domain`` and ``statics`` (built once per pair, a few kept).
+
+    A model is a value in all that it answers (its state index is a cache of
+    values), so planning and validation can share one; replanning with the
+    same statics skips closing the type hierarchy and indexing the facts.
+    """
+    key = (domain, statics)
+    model = _MODELS.get(key)
+    if model is None:
+        if len(_MODELS) >= _MODELS_SIZE:
+            _MODELS.pop(next(iter(_MODELS)))
+        model = _MODELS[key] = Model(domain, statics)
+    return model
 
 
 def _by_pred(atoms: Iterable[Atom]) -> dict[str, list[Atom]]:
