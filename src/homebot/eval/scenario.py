@@ -1,0 +1,309 @@
+"""Scenarios: one world, one command (or goal), what success means, uncertainty, seed, budgets.
+
+A scenario file is YAML; every key is checked, names are checked against
+the world, and any problem is an :class:`~homebot.errors.InputError` naming
+``file:LINE: key.path`` before anything runs::
+
+    name: beer_closed_door
+    world: kejia_home                 # a bundled name, a path, or {rooms: 8, objects: 20, seed: 3}
+    beliefs: map_and_people           # a belief policy
+    command: Bring a beer from the kitchen for me
+    # goal: ["action(robot, get, beer, kitchen, jamie)"]   # frames instead of a command
+    expect: ["held(beer, jamie)"]     # checked against the truth at the end
+    seed: 0
+    level: medium                     # a label for reports
+    budget: {max_sim_time: 900, max_replans: 8, wall_time: 60}
+    uncertainty:
+      misplaced: [{object: beer1, locations: {kitchen_table: 0.5}}]
+      stale: 0.1
+      doors_closed: 0.1
+      doors_locked: 0.0
+      door_closing: 0.1
+      door_events: [{t: 30, door: kitchen_door, state: closed}]
+      people_move: 0.3
+      window: [0, 300]
+      action_failure: {pickup: 0.1, give: 0.05, moveIn: 0.02, moveTo: 0.02}
+      miss: 0.1
+      false_detection: 0.05
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+from homebot.errors import InputError, UnknownNameError
+from homebot.eval.expect import Expect, parse_expect
+from homebot.eval.fields import Fields
+from homebot.knowledge.policies import policy_names
+from homebot.language.frames import Frame, FrameAction
+from homebot.sim.faults import FAULT_ACTIONS, DoorEvent, Misplacement, Uncertainty
+from homebot.world.io import load_world, parse_yaml
+from homebot.world.model import DoorState, World
+
+__all__ = [
+    "HomeSpec",
+    "Limits",
+    "Scenario",
+    "SCENARIO_KEYS",
+    "UNCERTAINTY_KEYS",
+    "load_scenario",
+    "loads_scenario",
+    "scenario_from_fields",
+    "uncertainty_from_fields",
+    "limits_from_fields",
+    "world_of",
+    "parse_goal",
+    "check_scenario",
+]
+
+SCENARIO_KEYS = (
+    "name", "world", "beliefs", "command", "goal", "expect", "seed", "level",
+    "budget", "uncertainty", "backend", "speaker", "kind",
+)  # fmt: skip
+UNCERTAINTY_KEYS = (
+    "misplaced", "stale", "doors_closed", "doors_locked", "door_closing", "door_events",
+    "people_move", "window", "action_failure", "miss", "false_detection",
+)  # fmt: skip
+BUDGET_KEYS = ("max_sim_time", "max_replans", "max_consecutive_failures", "planning_timeout",
+               "wall_time")  # fmt: skip
+
+
+@dataclass(frozen=True)
+class HomeSpec:
+    """A generated home: :func:`homebot.eval.homes.generate_home` arguments."""
+
+    rooms: int
+    objects: int
+    seed: int
+
+    def __str__(self) -> str:
+        return f"home_{self.rooms}r_{self.objects}o_s{self.seed}"
+
+
+@dataclass(frozen=True)
+class Limits:
+    """The budgets of one episode (sim time, replans, failures, planning and wall time)."""
+
+    max_sim_time: float = 1800.0
+    max_replans: int = 12
+    max_consecutive_failures: int = 4
+    planning_timeout: float = 10.0
+    wall_time: float = 120.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """Everything one episode needs except the planner and the run seed."""
+
+    name: str
+    world: str | HomeSpec
+    command: str | None = None
+    goal: tuple[Frame, ...] = ()
+    expect: tuple[Expect, ...] = ()
+    beliefs: str = "map_and_people"
+    seed: int = 0
+    level: str = "none"
+    limits: Limits = field(default_factory=Limits)
+    uncertainty: Uncertainty = field(default_factory=Uncertainty)
+    backend: str = "symbolic"
+    speaker: str | None = None
+    kind: str = ""
+
+
+@lru_cache(maxsize=64)
+def _world_cached(world: str | HomeSpec) -> World:
+    if isinstance(world, HomeSpec):
+        from homebot.eval.homes import generate_home
+
+        return generate_home(world.rooms, world.objects, world.seed)
+    return load_world(world)
+
+
+def world_of(s: Scenario) -> World:
+    """The declared world of ``s`` (loaded or generated once per process)."""
+    return _world_cached(s.world)
+
+
+_FRAME = re.compile(r"^action\(\s*robot\s*,([^)]*)\)(?:\s*,\s*number\(\s*(\d+)\s*,[^)]*\))?\s*$")
+
+
+def parse_goal(text: str, where: str) -> Frame:
+    """A frame written the paper's way, ``action(robot, get, beer, kitchen, jamie)``."""
+    m = _FRAME.match(text.strip())
+    if m is None:
+        raise InputError(
+            where, f"cannot read goal {text!r}", "write action(robot, get, beer, kitchen, jamie)"
+        )
+    parts = [p.strip() for p in m.group(1).split(",")]
+    if len(parts) != 4:
+        raise InputError(where, "a goal frame has four roles after 'robot'")
+    act, obj, src, goal = (None if p in ("", "none") else p for p in parts)
+    try:
+        action = FrameAction(act or "")
+    except ValueError:
+        raise UnknownNameError(
+            where, "frame action", act or "", [a.value for a in FrameAction]
+        ) from None
+    number = int(m.group(2)) if m.group(2) else 1
+    return Frame(action, obj, src, goal, number)
+
+
+def _world_value(f: Fields) -> str | HomeSpec:
+    raw = f.raw("world")
+    if isinstance(raw, dict):
+        sub = f.sub("world")
+        sub.only(("rooms", "objects", "seed"))
+        from homebot.eval.homes import MAX_ROOMS, MIN_ROOMS
+
+        rooms = sub.integer("rooms", low=MIN_ROOMS)
+        if rooms > MAX_ROOMS:
+            raise InputError(sub.where("rooms"), f"{rooms} rooms is more than {MAX_ROOMS}")
+        return HomeSpec(rooms, sub.integer("objects", low=0), sub.integer("seed", 0))
+    return f.text("world")
+
+
+def uncertainty_from_fields(u: Fields) -> Uncertainty:
+    """An :class:`Uncertainty` from its mapping (every key and probability checked)."""
+    u.only(UNCERTAINTY_KEYS)
+    misplaced = []
+    for item in u.items("misplaced"):
+        item.only(("object", "locations"))
+        probs = item.probabilities("locations")
+        if sum(probs.values()) > 1.0 + 1e-9:
+            raise InputError(
+                item.where("locations"), "the probabilities sum to more than 1", "lower them"
+            )
+        misplaced.append(Misplacement(item.text("object"), probs))
+    events = []
+    for item in u.items("door_events"):
+        item.only(("t", "door", "state"))
+        state = item.text("state")
+        try:
+            ds = DoorState(state)
+        except ValueError:
+            raise UnknownNameError(
+                item.where("state"), "door state", state, [s.value for s in DoorState]
+            ) from None
+        events.append(DoorEvent(item.number("t"), item.text("door"), ds))
+    window = u.raw("window", [0.0, 300.0])
+    if not isinstance(window, list) or len(window) != 2:
+        raise InputError(u.where("window"), "expected [start, end] in sim seconds")
+    w0, w1 = (u.check_number(v, "window") for v in window)
+    if w1 < w0:
+        raise InputError(u.where("window"), "the window ends before it starts")
+    failures = u.probabilities("action_failure")
+    for name in failures:
+        if name not in FAULT_ACTIONS:
+            raise UnknownNameError(u.where("action_failure", name), "action", name, FAULT_ACTIONS)
+    return Uncertainty(
+        misplaced=tuple(misplaced),
+        stale=u.probability("stale"),
+        doors_closed=u.probability("doors_closed"),
+        doors_locked=u.probability("doors_locked"),
+        door_closing=u.probability("door_closing"),
+        door_events=tuple(events),
+        people_move=u.probability("people_move"),
+        window=(w0, w1),
+        action_failure=failures,
+        miss=u.probability("miss"),
+        false_detection=u.probability("false_detection"),
+    )
+
+
+def limits_from_fields(f: Fields, base: Limits) -> Limits:
+    """The ``budget`` mapping under ``f`` over ``base``."""
+    b = f.sub("budget")
+    b.only(BUDGET_KEYS)
+    return Limits(
+        max_sim_time=b.number("max_sim_time", base.max_sim_time, low=1.0),
+        max_replans=b.integer("max_replans", base.max_replans, low=0),
+        max_consecutive_failures=b.integer(
+            "max_consecutive_failures", base.max_consecutive_failures, low=1
+        ),
+        planning_timeout=b.number("planning_timeout", base.planning_timeout, low=0.01),
+        wall_time=b.number("wall_time", base.wall_time, low=0.1),
+    )
+
+
+def scenario_from_fields(f: Fields, *, default_name: str = "scenario") -> Scenario:
+    """Build and check one scenario from a parsed mapping."""
+    f.only(SCENARIO_KEYS)
+    if f.has("command") == f.has("goal"):
+        raise InputError(f.where(), "give exactly one of 'command' or 'goal'")
+    expects = tuple(
+        parse_expect(str(t), f.where("expect", i)) for i, t in enumerate(f.texts("expect"))
+    )
+    goal = tuple(parse_goal(t, f.where("goal", i)) for i, t in enumerate(f.texts("goal")))
+    beliefs = f.text("beliefs", "map_and_people")
+    if beliefs not in policy_names():
+        raise UnknownNameError(f.where("beliefs"), "belief policy", beliefs, policy_names())
+    backend = f.text("backend", "symbolic")
+    from homebot.session import backend_names
+
+    if backend not in backend_names():
+        raise UnknownNameError(f.where("backend"), "backend", backend, backend_names())
+    s = Scenario(
+        name=f.text("name", default_name),
+        world=_world_value(f),
+        command=f.text("command") if f.has("command") else None,
+        goal=goal,
+        expect=expects,
+        beliefs=beliefs,
+        seed=f.integer("seed", 0, low=0),
+        level=f.text("level", "none"),
+        limits=limits_from_fields(f, Limits()),
+        uncertainty=uncertainty_from_fields(f.sub("uncertainty")),
+        backend=backend,
+        speaker=f.text("speaker") if f.has("speaker") else None,
+        kind=f.text("kind", "custom"),
+    )
+    check_scenario(s, f)
+    return s
+
+
+def check_scenario(s: Scenario, f: Fields) -> None:
+    """Check the scenario's names against its world (errors point into ``f``)."""
+    try:
+        world = world_of(s)
+    except InputError as exc:
+        raise InputError(f.where("world"), f"cannot load world {s.world}: {exc}") from None
+    u = f.sub("uncertainty")
+    objects = {o.name for o in world.objects}
+    places = {loc.name for loc in world.locations if loc.placement}
+    for i, m in enumerate(s.uncertainty.misplaced):
+        item = u.items("misplaced")[i]
+        if m.obj not in objects:
+            raise UnknownNameError(item.where("object"), "object", m.obj, objects)
+        for loc in m.locations:
+            if loc not in places:
+                raise UnknownNameError(item.where("locations", loc), "placement", loc, places)
+    doors = {d.name for d in world.doors}
+    for i, ev in enumerate(s.uncertainty.door_events):
+        if ev.door not in doors:
+            raise UnknownNameError(u.items("door_events")[i].where("door"), "door", ev.door, doors)
+    known = set(world.names) | set(world.categories.names)
+    for i, e in enumerate(s.expect):
+        for name in e.names():
+            if name not in known:
+                raise UnknownNameError(f.where("expect", i), "name", name, known)
+
+
+def loads_scenario(text: str, source: str = "<string>") -> Scenario:
+    """A scenario from YAML text; errors name ``source`` and the line."""
+    data, smap = parse_yaml(text, source)
+    stem = Path(source).stem if source != "<string>" else "scenario"
+    return scenario_from_fields(Fields.root(data, smap, "scenario"), default_name=stem)
+
+
+def load_scenario(path: str | os.PathLike[str]) -> Scenario:
+    """A scenario from a YAML file."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(str(p), f"cannot read the scenario file ({exc.strerror})") from None
+    return loads_scenario(text, str(p))
