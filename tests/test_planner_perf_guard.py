@@ -2,20 +2,25 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+from typing import Any
+
 import clingo
 import pytest
 
 from homebot.eval.homes import generate_home
 from homebot.knowledge.policies import make_beliefs
 from homebot.planning.asp import facts_to_asp, translate_domain
+from homebot.planning import clingo_planner
 from homebot.planning.atoms import Atom
 from homebot.planning.clingo_planner import ClingoPlanner, decode_answer, relevant_problem
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason, Plan
 from homebot.planning.planner import Limits
 from homebot.planning.problem import Problem
+from homebot.planning.relevance import relevant_rooms, restrict_to_rooms
 from homebot.planning.routes import route_tables
-from homebot.planning.semantics import Model
+from homebot.planning.semantics import Model, model_for
 from homebot.world.model import World
 
 
@@ -96,3 +101,109 @@ def test_a_goal_no_step_can_reach_is_no_plan(kejia_domain: Domain, home: World) 
     res = ClingoPlanner().plan(kejia_domain, problem, Limits(max_horizon=12))
     assert isinstance(res, NoPlan)
     assert res.reason is NoPlanReason.HORIZON
+
+
+# ---- room relevance ---------------------------------------------------------
+def _solver_steps(plan: Plan) -> int:
+    """Non-move actions plus one per run of moveIn steps (a route step)."""
+    steps = 0
+    prev_move = False
+    for s in plan.steps:
+        move = s.name == "moveIn"
+        if not (move and prev_move):
+            steps += 1
+        prev_move = move
+    return steps
+
+
+def _goal_problem(world: World, goals: list[tuple[str, str]], policy: str = "omniscient",
+                  assume: bool = True) -> Problem:
+    """Each (place, target): a hypothetical beer at place for target (a person or placement)."""
+    beliefs = make_beliefs(world, policy)
+    goal = []
+    for i, (place, target) in enumerate(goals):
+        if assume:
+            beliefs = beliefs.assume(f"h{i}", "beer", place)
+        people = {p.name for p in world.people}
+        goal.append(Atom("isHeld" if target in people else "isPlaced", (f"h{i}", target)))
+    return beliefs.problem(goal)
+
+
+def _far_places(world: World) -> list[str]:
+    return sorted(loc.name for loc in world.locations
+                  if loc.placement and loc.room != world.robot_room)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_room_pruning_keeps_plans_shortest(
+    kejia_domain: Domain, seed: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    plain_calls: list[int] = []
+    solve = clingo_planner._solve
+
+    def no_fallback(*args: Any) -> Any:
+        plain_calls.append(args[-1] is None)
+        return solve(*args)
+
+    monkeypatch.setattr(clingo_planner, "_solve", no_fallback)
+    world = generate_home(8, 30, seed)
+    far = _far_places(world)
+    people = sorted(p.name for p in world.people)
+    cases = [
+        [(far[0], world.speaker)],
+        [(far[-1], world.speaker), (far[len(far) // 2], world.speaker)],
+        [(far[1], far[-2])],  # fetch and put down on other furniture
+        [(far[2], people[-1]), (far[-3], world.speaker)],  # two different people
+    ]
+    for goals in cases:
+        problem = _goal_problem(world, goals)
+        assert relevant_rooms(kejia_domain, relevant_problem(kejia_domain, problem)) is not None
+        plain_calls.clear()
+        pruned = ClingoPlanner().plan(kejia_domain, problem)
+        assert plain_calls == [False], goals  # found in route mode over the kept rooms
+        full = ClingoPlanner(prune_rooms=False).plan(kejia_domain, problem)
+        assert isinstance(pruned, Plan) and isinstance(full, Plan), goals
+        assert _solver_steps(pruned) == _solver_steps(full), goals
+        assert len(pruned.steps) == len(full.steps), goals
+
+
+def test_relevant_rooms_are_where_the_task_happens(kejia_domain: Domain, kejia_home: World) -> None:
+    beliefs = make_beliefs(kejia_home, "map_and_people").assume("o_a3_1", "beer", "kitchen_table")
+    problem = relevant_problem(kejia_domain, beliefs.problem([Atom("isHeld", ("o_a3_1", "jamie"))]))
+    assert relevant_rooms(kejia_domain, problem) == {"study", "kitchen"}
+    solver = restrict_to_rooms(problem, frozenset({"study", "kitchen"}))
+    assert Atom("inRoom", ("kitchen_table", "kitchen")) in solver.init
+    assert not any("corridor1" in a.names for a in solver.statics | solver.init)
+
+
+def test_no_room_pruning_without_its_premises(kejia_domain: Domain, kejia_home: World) -> None:
+    beliefs = make_beliefs(kejia_home, "map_and_people").assume("o_a3_1", "beer", "kitchen_table")
+    problem = relevant_problem(kejia_domain, beliefs.problem([Atom("isHeld", ("o_a3_1", "jamie"))]))
+    held = Problem(
+        problem.statics,
+        (problem.init - {Atom("empty", ("gripper",))})
+        | {Atom("inHand", ("o_a3_1", "gripper")), Atom("isHeld", ("o_a3_1", "robot"))},
+        problem.goal,
+    )
+    assert relevant_rooms(kejia_domain, held) is None  # a held object may be parked anywhere
+    negated = Problem(problem.statics, problem.init, problem.goal,
+                      frozenset({Atom("inRoom", ("robot", "study"))}))
+    assert relevant_rooms(kejia_domain, negated) is None
+    doors = Problem(problem.statics, problem.init, frozenset({Atom("open", ("study_corridor1",))}))
+    assert relevant_rooms(kejia_domain, doors) is None
+    other = replace(kejia_domain, name="kejia_variant")
+    assert relevant_rooms(other, problem) is None
+
+
+def test_restricted_route_tables_keep_whole_graph_paths(kejia_domain: Domain, home: World) -> None:
+    problem = relevant_problem(kejia_domain, _far_problem(home, 1))
+    model = model_for(kejia_domain, problem.statics)
+    full = route_tables(kejia_domain, model, problem.init)["moveIn"]
+    keep = frozenset(sorted(r.name for r in home.rooms)[::3])
+    part = route_tables(kejia_domain, model, problem.init, places=keep)["moveIn"]
+    assert part.paths
+    assert all(src in keep and dst in keep for src, dst in part.paths)
+    assert all(full.paths[k] == v for k, v in part.paths.items())
+    # cached: the same facts give equal tables
+    assert route_tables(kejia_domain, model, problem.init, places=keep)["moveIn"] == part
+    assert model_for(kejia_domain, problem.statics) is model

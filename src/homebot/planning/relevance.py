@@ -114,7 +114,7 @@ def relevant_rooms(domain: Domain, problem: Problem) -> frozenset[str] | None:
     start = where.get("robot", set())
     if len(start) != 1:
         return None
-    objects = {a.args[0] for a in problem.statics if a.pred == "object" and len(a.args) == 1}
+    objects = {str(a.args[0]) for a in problem.statics if a.pred == "object" and len(a.args) == 1}
     seeds = {n for g in problem.goal for n in g.names} | objects
     names = set(seeds)
     for f in problem.init:
