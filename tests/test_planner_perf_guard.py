@@ -10,8 +10,8 @@ import pytest
 
 from homebot.eval.homes import generate_home
 from homebot.knowledge.policies import make_beliefs
-from homebot.planning.asp import facts_to_asp, translate_domain
 from homebot.planning import clingo_planner
+from homebot.planning.asp import facts_to_asp, translate_domain
 from homebot.planning.atoms import Atom
 from homebot.planning.clingo_planner import ClingoPlanner, decode_answer, relevant_problem
 from homebot.planning.lang.ast import Domain
