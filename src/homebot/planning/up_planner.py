@@ -1,0 +1,290 @@
+"""Classical planners over the PDDL export: Fast Downward directly, and unified-planning.
+
+Two registry entries, both optimal by default:
+
+* ``"fd"`` (:class:`FastDownwardPlanner`) writes :func:`~homebot.planning.pddl.domain_to_pddl`
+  and :func:`~homebot.planning.pddl.problem_to_pddl` to a temporary folder
+  and runs the Fast Downward build that ``up-fast-downward`` ships on *those
+  files*: homebot's own PDDL goes through a real planner.
+* ``"up"`` (:class:`UnifiedPlanner`) reads the same PDDL with
+  unified-planning's ``PDDLReader`` and solves it with a ``OneshotPlanner``
+  of a named engine (default ``fast-downward``; ``pyperplan`` works for
+  domains without conditional effects and negative preconditions, which the
+  Kejia domain has, so there it is refused with a clear message).
+
+Search: A* with the h^max heuristic (``astar(hmax(),bound=...)``).
+h^max is admissible and, unlike LM-cut (unified-planning's
+``fast-downward-opt``), supports conditional effects, so with unit action
+costs the plans are shortest: the same length as the ASP planner's plain
+encoding. ``Limits.max_horizon`` becomes Fast Downward's exclusive cost
+bound (``max_horizon + 1``), so "no plan within the bound" is a
+``horizon`` NoPlan and a proven dead end is ``unsatisfiable``;
+``Limits.timeout`` is a wall-clock limit on the whole call (the planner
+process is killed) and gives ``timeout``.
+
+Open-world goals need nothing special: ``assume_*`` predicates are
+ordinary PDDL predicates, and :meth:`~homebot.planning.planner.Planner.plan`
+replays every plan through homebot's semantics.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import unified_planning  # noqa: F401 - without the library these planners do not register
+
+from homebot.errors import HomebotError, InputError
+from homebot.planning.lang.ast import Domain
+from homebot.planning.pddl import PlanDecoder, domain_to_pddl, problem_to_pddl, write_pddl
+from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason
+from homebot.planning.planner import Limits, Planner, register_planner
+from homebot.planning.problem import Problem
+
+__all__ = [
+    "FastDownwardPlanner",
+    "UnifiedPlanner",
+    "ClassicalPlannerError",
+    "OPTIMAL_SEARCH",
+    "fast_downward_script",
+]
+
+#: The Fast Downward search both planners use by default (``{bound}`` is filled in).
+OPTIMAL_SEARCH = "astar(hmax(),bound={bound})"  # no spaces: unified-planning splits on them
+
+
+class ClassicalPlannerError(HomebotError):
+    """The external planner failed in a way that is not "no plan" (a crash, out of memory)."""
+
+
+def fast_downward_script() -> Path:
+    """The ``fast-downward.py`` driver shipped inside the ``up-fast-downward`` wheel."""
+    if importlib.util.find_spec("up_fast_downward") is None:  # pragma: no cover - install
+        raise InputError(
+            "--planner fd", "Fast Downward is not installed", "pip install up-fast-downward"
+        )
+    return Path(str(resources.files("up_fast_downward") / "downward" / "fast-downward.py"))
+
+
+def _prune(domain: Domain, problem: Problem, prune: bool) -> Problem:
+    if not prune:
+        return problem
+    # the ASP planner's relevance filter: objects the goal cannot need
+    from homebot.planning.clingo_planner import relevant_problem
+
+    return relevant_problem(domain, problem)
+
+
+# ---- Fast Downward on homebot's own PDDL files ---------------------------------
+#: Fast Downward exit codes (https://www.fast-downward.org/ExitCodes) → NoPlan reasons.
+_FD_NO_PLAN = {
+    10: NoPlanReason.UNSATISFIABLE,  # the translator proved it unsolvable
+    11: NoPlanReason.UNSATISFIABLE,  # search proved it unsolvable
+    12: NoPlanReason.UNSATISFIABLE,  # an incomplete search gave up
+    13: NoPlanReason.HORIZON,  # unsolvable within the cost bound
+    21: NoPlanReason.TIMEOUT,
+    23: NoPlanReason.TIMEOUT,
+}
+
+
+@register_planner
+class FastDownwardPlanner(Planner):
+    """Optimal classical planning: Fast Downward run on the exported PDDL files.
+
+    Args:
+        search: a Fast Downward ``--search`` string; ``{bound}`` is replaced by
+            ``max_horizon + 1``. The default is optimal (A* with h^max).
+        prune: drop objects the goal cannot need first (as the ASP planner does).
+    """
+
+    name = "fd"
+
+    def __init__(self, *, search: str = OPTIMAL_SEARCH, prune: bool = True) -> None:
+        self.search = search
+        self.prune = prune
+
+    def _plan(
+        self, domain: Domain, problem: Problem, limits: Limits
+    ) -> tuple[GroundAction, ...] | NoPlan:
+        problem = _prune(domain, problem, self.prune)
+        decoder = PlanDecoder(domain, problem)
+        with tempfile.TemporaryDirectory(prefix="homebot-fd-") as tmp:
+            dom, prob = write_pddl(domain, problem, tmp)
+            assert prob is not None
+            plan_file = Path(tmp) / "sas_plan"
+            cmd = [
+                sys.executable,
+                str(fast_downward_script()),
+                "--plan-file",
+                str(plan_file),
+                "--log-level",
+                "warning",
+                str(dom),
+                str(prob),
+                "--search",
+                self.search.format(bound=limits.max_horizon + 1),
+            ]
+            code, log = _run(cmd, tmp, limits.timeout)
+            if code is None:
+                return NoPlan(
+                    NoPlanReason.TIMEOUT,
+                    f"Fast Downward ran out of time ({limits.timeout:g} s)",
+                    self.name,
+                    0.0,
+                )
+            if code == 0 and plan_file.exists():
+                return decoder.lines(plan_file.read_text(encoding="utf-8"))
+        reason = _FD_NO_PLAN.get(code)
+        if reason is None:
+            tail = "\n".join(log.strip().splitlines()[-8:])
+            raise ClassicalPlannerError(f"Fast Downward failed (exit code {code}):\n{tail}")
+        return NoPlan(reason, _message(reason, limits, "Fast Downward"), self.name, 0.0)
+
+
+def _run(cmd: list[str], cwd: str, timeout: float) -> tuple[int | None, str]:
+    """Run ``cmd`` in its own process group; ``(None, log)`` when it was killed at ``timeout``."""
+    proc = subprocess.Popen(
+        cmd,
+        cwd=cwd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
+    try:
+        out, _ = proc.communicate(timeout=max(timeout, 0.0))
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+        return None, out or ""
+    return proc.returncode, out or ""
+
+
+def _message(reason: NoPlanReason, limits: Limits, who: str) -> str:
+    if reason is NoPlanReason.HORIZON:
+        return f"{who}: no plan of at most {limits.max_horizon} steps"
+    if reason is NoPlanReason.TIMEOUT:
+        return f"{who} ran out of time ({limits.timeout:g} s)"
+    return f"{who}: the goal cannot be reached from the beliefs"
+
+
+# ---- unified-planning ------------------------------------------------------------
+@contextmanager
+def _quiet_environment() -> Iterator[Any]:
+    """unified-planning's global environment with no credits printed and names allowed to repeat.
+
+    (A private ``Environment`` would be cleaner, but the PDDL reader builds
+    ``forall`` variables in the global one.) The two settings are restored.
+    """
+    from unified_planning.shortcuts import get_environment
+
+    env = get_environment()
+    saved = (env.credits_stream, env.error_used_name)
+    env.credits_stream = None
+    env.error_used_name = False  # PDDL lets an object share a predicate's name
+    try:
+        yield env
+    finally:
+        env.credits_stream, env.error_used_name = saved
+
+
+@register_planner
+class UnifiedPlanner(Planner):
+    """Classical planning through unified-planning's ``OneshotPlanner``.
+
+    Args:
+        engine: a unified-planning engine name (``fast-downward``, ``pyperplan``, ...).
+        params: engine parameters; ``None`` gives the optimal Fast Downward
+            search for ``fast-downward`` (``{bound}`` in a string is replaced
+            by ``max_horizon + 1``) and the engine's defaults otherwise.
+        prune: drop objects the goal cannot need first (as the ASP planner does).
+    """
+
+    name = "up"
+
+    def __init__(
+        self,
+        *,
+        engine: str = "fast-downward",
+        params: dict[str, str] | None = None,
+        prune: bool = True,
+    ) -> None:
+        self.engine = engine
+        if params is None and engine == "fast-downward":
+            params = {"fast_downward_search_config": OPTIMAL_SEARCH}
+        self.params = dict(params or {})
+        self.prune = prune
+
+    def _plan(
+        self, domain: Domain, problem: Problem, limits: Limits
+    ) -> tuple[GroundAction, ...] | NoPlan:
+        from unified_planning.engines import PlanGenerationResultStatus as Status
+        from unified_planning.io import PDDLReader
+        from unified_planning.shortcuts import OneshotPlanner
+
+        deadline = time.perf_counter() + limits.timeout
+        problem = _prune(domain, problem, self.prune)
+        with _quiet_environment() as env:
+            up_problem = PDDLReader(environment=env).parse_problem_string(
+                domain_to_pddl(domain), problem_to_pddl(domain, problem)
+            )
+            params = {k: v.format(bound=limits.max_horizon + 1) for k, v in self.params.items()}
+            with OneshotPlanner(name=self.engine, params=params) as engine:
+                if not engine.supports(up_problem.kind):
+                    raise InputError(
+                        f"--planner up (engine {self.engine!r})",
+                        f"the engine cannot handle this domain ({_kind_gap(engine, up_problem)})",
+                        "use the default engine fast-downward",
+                    )
+                left = max(deadline - time.perf_counter(), 0.01)
+                result = engine.solve(up_problem, timeout=left)
+        bounded = "{bound}" in "".join(self.params.values())
+        status = result.status
+        who = f"unified-planning/{self.engine}"
+        if status in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY):
+            decoder = PlanDecoder(domain, problem)
+            steps = tuple(
+                decoder.step(a.action.name, [str(p) for p in a.actual_parameters])
+                for a in result.plan.actions
+            )
+            if len(steps) > limits.max_horizon:
+                return NoPlan(
+                    NoPlanReason.HORIZON,
+                    f"{who} found a plan of {len(steps)} steps, more than {limits.max_horizon}",
+                    self.name,
+                    0.0,
+                )
+            return steps
+        reason = {
+            Status.TIMEOUT: NoPlanReason.TIMEOUT,
+            Status.UNSOLVABLE_PROVEN: NoPlanReason.UNSATISFIABLE,
+            Status.UNSOLVABLE_INCOMPLETELY: (
+                NoPlanReason.HORIZON if bounded else NoPlanReason.UNSATISFIABLE
+            ),
+        }.get(status)
+        if reason is None:
+            logs = "; ".join(m.message for m in result.log_messages or [])[-800:]
+            raise ClassicalPlannerError(f"{who} failed with {status.name}: {logs}")
+        return NoPlan(reason, _message(reason, limits, who), self.name, 0.0)
+
+
+def _kind_gap(engine: Any, problem: Any) -> str:
+    """The features of ``problem`` that ``engine`` does not support, as text."""
+    kind = problem.kind
+    supported = engine.supported_kind()
+    missing = (
+        [f for f in kind.features if not supported.has_feature(f)]
+        if hasattr(kind, "features")
+        else []
+    )
+    return ", ".join(sorted(str(f).lower() for f in missing)) or "unsupported features"
