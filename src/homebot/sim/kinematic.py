@@ -8,9 +8,14 @@ geometry: a door that closes while the robot is on its way is seen by the laser
 and the action is *blocked* with a :class:`DoorObserved`. ``findObj`` uses the
 camera model (:func:`homebot.sim.camera.search_location`: view frustum, line of
 sight, misses) from where the robot really stands; ``findPerson`` the camera's
-people detector. Grasping, placing and handing over keep the symbolic
-backend's semantics and durations (the arm engineer's IK and timed joint
-motions can replace those durations later without changing the interface).
+people detector, with the pan/tilt neck moved at its speed. ``pickup``,
+``putdown`` and ``give`` are the skills of :mod:`homebot.skills.manipulate`
+run on this body (the backend is their :class:`~homebot.skills.rig.Rig`):
+camera confirmation, small base translations checked against the true
+grid, the paper's arm IK with the elevator, timed joint motions, a gripper
+that holds what it closes on. A held object moves with the hand (its pose is
+in the details of every action while it is held, and in :meth:`object_pose`);
+the symbolic backend's ``holders`` and ``truth`` keep their meaning.
 
 Everything random comes from one generator seeded by ``seed`` (laser noise,
 camera misses, injected faults), so one seed gives one trace. Door events of
@@ -39,10 +44,15 @@ from homebot.planning.plan import GroundAction
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.backend import ActionContext
 from homebot.sim.body import KinematicBody, NavConfig
-from homebot.sim.camera import look_at, people_seen, search_location, surface_point
+from homebot.sim.camera import people_seen
 from homebot.sim.faults import DoorEvent, Faults
 from homebot.sim.symbolic import Durations, SymbolicBackend
-from homebot.world.model import DoorState, Pose, World
+from homebot.skills.geometry import object_point
+from homebot.skills.manipulate import handover, pickup, putdown
+from homebot.skills.motion import Motion, UpperBody
+from homebot.skills.perceive import look_at_location, look_for_person
+from homebot.skills.reach import APPROACH_SPEED
+from homebot.world.model import DoorState, Object, Pose, World
 
 __all__ = ["KinematicBackend"]
 
@@ -82,6 +92,7 @@ class KinematicBackend(SymbolicBackend):
             self.body.schedule(ev.t, self._door_action(ev))
         # the door events are the body's to run, at their time: the base class must not
         self._events_done = len(self.faults.door_events)
+        self.upper = UpperBody.rest(spec)
 
     # ---- Backend protocol ------------------------------------------------------------
     @property
@@ -94,6 +105,12 @@ class KinematicBackend(SymbolicBackend):
         snap = super().snapshot()
         snap.update(self.body.snapshot())
         snap["room"] = self.room
+        snap["upper_body"] = {k: round(v, 4) for k, v in self.upper.positions().items()}
+        snap["held"] = {
+            name: [round(v, 4) for v in pose]
+            for name in sorted(self.holders)
+            if (pose := self.object_pose(name)) is not None
+        }
         return snap
 
     def execute(self, action: GroundAction, context: ActionContext) -> Outcome:
@@ -141,13 +158,22 @@ class KinematicBackend(SymbolicBackend):
         self.pos = (p.x, p.y)
         self.distance = self.body.odometer
         obs = r.door_observations() + extra
-        return Outcome(r.status, r.reason, obs, r.duration, r.details())
+        return Outcome(r.status, r.reason, obs, r.duration, {**r.details(), **self._carried()})
+
+    def _carried(self) -> dict[str, Any]:
+        """Where the objects the robot holds are now (they move with the hand)."""
+        held = {
+            name: [round(v, 4) for v in self.upper.hand(self.body.pose, self.spec)]
+            for name, holder in sorted(self.holders.items())
+            if holder == "robot"
+        }
+        return {"held": held} if held else {}
 
     def _people(self) -> list[Observation]:
         """People the camera sees from here, looking ahead."""
         return list(
             people_seen(
-                self._world_now(),
+                self.world_now(),
                 self.body.pose,
                 0.0,
                 0.2,
@@ -158,7 +184,7 @@ class KinematicBackend(SymbolicBackend):
             )
         )
 
-    def _world_now(self) -> World:
+    def world_now(self) -> World:
         """The truth with the people where the body has them (they may have moved)."""
         w = self._world
         people = []
@@ -188,7 +214,7 @@ class KinematicBackend(SymbolicBackend):
         if self.room != room:
             return Outcome(Status.PRECONDITION_FAILED, f"the robot is not in {room}")
         if target in {p.name for p in w.people}:
-            truth = self._world_now().person(target)
+            truth = self.world_now().person(target)
             if truth.room != room:
                 obs = (PersonAbsent(self._t(), target, room),) + tuple(self._people())
                 return Outcome(
@@ -229,34 +255,159 @@ class KinematicBackend(SymbolicBackend):
         self.body.doors_seen[door] = DoorState.OPEN
         return Outcome(Status.SUCCESS, "", (DoorObserved(self._t(dt), door, DoorState.OPEN),), dt)
 
+    # ---- the Rig the skills drive ------------------------------------------------------
+    @property
+    def pose(self) -> Pose:
+        """The base pose."""
+        return self.body.pose
+
+    @property
+    def miss_prob(self) -> float:
+        """The camera's miss probability (from the faults)."""
+        return self.faults.miss_prob
+
+    def advance_to(self, t: float) -> None:
+        """Run the body's clock up to ``t`` (a timed joint motion), with due door events."""
+        if t > self.body.t:
+            self.body.clock.advance(t - self.body.t)
+            self.body.run_due_events()
+
+    def _collides(self, pose: Pose) -> bool:
+        fp = self.body.footprint
+        if fp.hits_grid(self.body.truth_grid, pose):
+            return True
+        circles = self.body.people_circles()
+        return len(circles) > 0 and fp.hits_circles(pose, circles) >= 0
+
+    def _ahead(self, pose: Pose, d: float) -> Pose:
+        return Pose(pose.x + d * math.cos(pose.yaw), pose.y + d * math.sin(pose.yaw), pose.yaw)
+
+    def translate(self, distance: float) -> str:
+        """Drive straight by ``distance`` at the approach speed, stopping before a collision."""
+        if not math.isfinite(distance):
+            return f"bad translation {distance}"
+        p0 = self.body.pose
+        step = 0.01 if distance >= 0 else -0.01
+        n = int(abs(distance) / 0.01)
+        done, why = 0.0, ""
+        for k in range(1, n + 2):
+            d = min(k * abs(step), abs(distance)) * (1 if distance >= 0 else -1)
+            if self._collides(self._ahead(p0, d)):
+                why = f"stopped after {abs(done):.2f} of {abs(distance):.2f} m: in the way"
+                break
+            done = d
+            if abs(d) >= abs(distance):
+                break
+        a = self.spec.base.max_linear_accel
+        v = APPROACH_SPEED
+        dt = abs(done) / v + v / a if abs(done) > 1e-6 else 0.0
+        self.body.pose = self._ahead(p0, done)
+        self.body.odometer += abs(done)
+        self.advance_to(self.body.t + dt)
+        self._sync_pose()
+        return why
+
+    def turn(self, angle: float) -> str:
+        """Turn in place by ``angle`` (rad), unless the footprint would hit something."""
+        if not math.isfinite(angle):
+            return f"bad turn {angle}"
+        p0 = self.body.pose
+        for k in range(1, 9):
+            if self._collides(Pose(p0.x, p0.y, p0.yaw + angle * k / 8)):
+                return "no room to turn"
+        w = 0.8 * self.spec.base.max_angular_speed
+        dt = abs(angle) / w + w / self.spec.base.max_angular_accel
+        yaw = math.atan2(math.sin(p0.yaw + angle), math.cos(p0.yaw + angle))
+        self.body.pose = Pose(p0.x, p0.y, yaw)
+        self.advance_to(self.body.t + dt)
+        self._sync_pose()
+        return ""
+
+    def go_to(self, goal: Pose) -> NavResult:
+        """Navigate with the body (Dijkstra + DWA), keeping the trajectory and odometer."""
+        r = self.body.go_to(goal)
+        self.trajectory.extend(r.trajectory[1:])
+        p = self.body.pose
+        self.pos = (p.x, p.y)
+        self.distance = self.body.odometer
+        return r
+
+    def free_to_stand(self, pose: Pose) -> bool:
+        """Whether ``pose`` is navigable (not in the costmap's lethal zone) and collision-free."""
+        if not (math.isfinite(pose.x) and math.isfinite(pose.y)):
+            return False
+        return not self.body.costmap.is_lethal(pose.x, pose.y) and not self._collides(pose)
+
+    def forward_room(self, gap: float, limit: float = 0.6) -> float:
+        """Metres the base can drive ahead and stay ``gap`` clear of walls, furniture, people."""
+        p0 = self.body.pose
+        room = 0.0
+        for k in range(1, int(limit / 0.01) + 1):
+            if self._collides(self._ahead(p0, k * 0.01 + gap)):
+                break
+            room = k * 0.01
+        return room
+
+    def held_object(self, name: str) -> Object:
+        """The held object ``name``."""
+        return self._held_objects[name]
+
+    def attach(self, name: str) -> None:
+        """``name`` leaves its location and is fixed to the hand."""
+        o = self._world.object(name)
+        self._world = self._world.without_object(name)
+        self.holders[name] = "robot"
+        self._held_objects[name] = o
+
+    def place(self, name: str, location: str, offset: tuple[float, float]) -> None:
+        """The held ``name`` stands on ``location`` at ``offset`` (where the hand let go)."""
+        o = self._held_objects.pop(name)
+        placed = replace(o, location=location, offset=(float(offset[0]), float(offset[1])))
+        self._world = replace(self._world, objects=self._world.objects + (placed,))
+        del self.holders[name]
+
+    def hand_to(self, name: str, person: str) -> None:
+        """``person`` now holds ``name``."""
+        self.holders[name] = person
+
+    def object_pose(self, name: str) -> tuple[float, float, float] | None:
+        """Where object ``name`` truly is (map frame): on a location, in the hand, with a person.
+
+        ``None`` for an unknown name.
+        """
+        holder = self.holders.get(name)
+        if holder == "robot":
+            return self.upper.hand(self.body.pose, self.spec)
+        if holder is not None:
+            x, y, _ = self.body.people.get(holder, (math.nan, math.nan, 0.0))
+            return (x, y, 1.0)
+        try:
+            o = self._world.object(name)
+        except Exception:  # noqa: BLE001 - an unknown name is no pose, not an error
+            return None
+        return object_point(self._world, o)
+
     # ---- perception ----------------------------------------------------------------------
+    def _motion(self) -> Motion:
+        return Motion(self.upper, t0=self.body.t, spec=self.spec)
+
     def _do_findObj(self, obj: str, loc: str, *, context: ActionContext) -> Outcome:
         w = self._world
-        dt = self.durations.find
         if self.near != loc:
-            return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {loc}", (), dt)
-        location = w.location(loc)
-        pan, tilt = look_at(self.body.pose, surface_point(location), spec=self.spec)
-        seen_here, searched = search_location(
-            w,
-            loc,
-            self.body.pose,
-            pan,
-            tilt,
-            rng=self.rng,
-            looked_for=obj,
-            miss_prob=self.faults.miss_prob,
-            t=self._t(dt),
-            spec=self.spec,
-        )
-        obs: list[Observation] = list(seen_here)
-        if searched is not None:
-            obs.append(searched)
+            return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {loc}")
+        w.location(loc)
+        motion = self._motion()
+        look = look_at_location(self, motion, loc, looked_for=obj)
+        self.upper = motion.body
+        dt = motion.duration
+        obs: list[Observation] = list(look.objects)
+        if look.searched is not None:
+            obs.append(look.searched)
         target = context.resolve(obj)
         kind = context.kinds.get(obj)
         taken = set(context.bindings.values())
         match = ""
-        seen: list[ObjectSeen] = list(seen_here)
+        seen: list[ObjectSeen] = list(look.objects)
         if kind is not None and obj not in context.bindings:
             cands = [
                 s.obj for s in seen if w.categories.is_a(s.category, kind) and s.obj not in taken
@@ -264,50 +415,76 @@ class KinematicBackend(SymbolicBackend):
             match = cands[0] if cands else ""
         elif any(s.obj == target for s in seen):
             match = target
+        details: dict[str, Any] = {"motion": look.motion}
         if not match:
             what = kind or target
             why = (
                 f"no {what} seen on {loc}"
-                if searched is not None
+                if look.searched is not None
                 else f"cannot see the top of {loc}"
             )
-            return Outcome(Status.NOT_FOUND, why, tuple(obs), dt)
-        return Outcome(Status.SUCCESS, "", tuple(obs), dt, {"bound": match})
+            return Outcome(Status.NOT_FOUND, why, tuple(obs), dt, details)
+        return Outcome(Status.SUCCESS, "", tuple(obs), dt, {"bound": match, **details})
 
     def _do_findPerson(self, person: str, loc: str, *, context: ActionContext) -> Outcome:
-        dt = self.durations.find
-        w = self._world_now()
+        w = self.world_now()
         w.person(person)
         target = w.location(loc).rect.center
-        # look towards the location, then around it
-        seen: list[PersonSeen] = []
-        for dpan in (0.0, 0.6, -0.6):
-            aim = look_at(self.body.pose, (target[0], target[1], 1.2), spec=self.spec)
-            lo, hi = self.spec.neck.pan_limits
-            pan = min(max(aim[0] + dpan, lo), hi)
-            seen = people_seen(
-                w,
-                self.body.pose,
-                pan,
-                0.1,
-                rng=self.rng,
-                miss_prob=self.faults.miss_prob,
-                t=self._t(dt),
-                spec=self.spec,
-            )
-            hit = [s for s in seen if s.person == person]
-            if hit:
-                p = w.person(person).pose
-                if math.hypot(p.x - target[0], p.y - target[1]) < 2.5:
-                    return Outcome(
-                        Status.SUCCESS,
-                        "",
-                        (PersonSeen(self._t(dt), person, hit[0].room, loc, hit[0].pose),),
-                        dt,
-                    )
+        motion = self._motion()
+        look = look_for_person(self, motion, person, (target[0], target[1], 1.2))
+        self.upper = motion.body
+        dt = motion.duration
+        details: dict[str, Any] = {"motion": look.motion}
+        hit = [s for s in look.people if s.person == person]
+        if hit:
+            p = w.person(person).pose
+            if math.hypot(p.x - target[0], p.y - target[1]) < 2.5:
+                seen = PersonSeen(self._t(dt), person, hit[0].room, loc, hit[0].pose)
+                return Outcome(Status.SUCCESS, "", (seen,), dt, details)
         return Outcome(
             Status.NOT_FOUND,
             f"{person} is not near {loc}",
-            (PersonAbsent(self._t(dt), person, loc), *seen),
+            (PersonAbsent(self._t(dt), person, loc), *look.people),
             dt,
+            details,
         )
+
+    # ---- manipulation --------------------------------------------------------------------
+    def _do_pickup(self, obj: str, loc: str, gripper: str, *, context: ActionContext) -> Outcome:
+        w = self._world
+        real = context.resolve(obj)
+        if "robot" in self.holders.values():
+            return Outcome(Status.PRECONDITION_FAILED, "the gripper is not empty")
+        if self.near != loc:
+            return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {loc}")
+        if real not in {o.name for o in w.objects_on(loc)}:
+            motion = self._motion()
+            look = look_at_location(self, motion, loc, looked_for=obj)
+            self.upper = motion.body
+            obs = (*look.objects, *((look.searched,) if look.searched else ()))
+            return Outcome(
+                Status.NOT_FOUND,
+                f"{real} is not seen on {loc}",
+                obs,
+                motion.duration,
+                {"motion": look.motion},
+            )
+        return pickup(self, real, loc, gripper)
+
+    def _do_putdown(self, obj: str, loc: str, gripper: str, *, context: ActionContext) -> Outcome:
+        real = context.resolve(obj)
+        if self.holders.get(real) != "robot":
+            return Outcome(Status.PRECONDITION_FAILED, f"the robot does not hold {real}")
+        if self.near != loc:
+            return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {loc}")
+        if not self._world.location(loc).placement:
+            return Outcome(Status.PRECONDITION_FAILED, f"nothing can be put on {loc}")
+        return putdown(self, real, loc, gripper)
+
+    def _do_give(self, obj: str, person: str, gripper: str, *, context: ActionContext) -> Outcome:
+        real = context.resolve(obj)
+        if self.holders.get(real) != "robot":
+            return Outcome(Status.PRECONDITION_FAILED, f"the robot does not hold {real}")
+        if self.near != person:
+            return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {person}")
+        return handover(self, real, person, gripper)

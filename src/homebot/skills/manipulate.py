@@ -1,0 +1,399 @@
+"""pickup, putdown and handover as the paper decomposes them (3.2), from basic motions.
+
+* **pickup(O,L,G)**: a) look for the object and confirm its position with the
+  camera; b) adjust the base for observation and grasping (slide along the
+  furniture to face the object, then a small translation towards it);
+  c) observe the object again and compute the base translation, elevator
+  height and arm angles (:func:`~homebot.skills.reach.plan_reach`);
+  d) move base and arm, close the gripper on it (it is fixed to the hand),
+  lift, retract, tuck, and back off to where the approach started.
+* **putdown(O,L,G)**: look at the location and choose a free spot on its top
+  (clear of every object seen there); compute translation and arm angles;
+  move, lower, open, retract, back off. The object then stands on L at the
+  offset where the hand really released it.
+* **handover(O,H,G)** (action ``give``): face the person, look at them,
+  extend the arm towards them, announce, release after a fixed wait,
+  retract.
+
+Every failure is an :class:`~homebot.outcome.Outcome` with a reason: not
+seen, too wide for the gripper, not reachable (the IK's reason), no free
+spot. Details carry the motion (phases and joint trajectory), the base
+translations and where the object was (map frame) when grasped and released.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from homebot.knowledge.observations import (
+    ObjectHeld,
+    ObjectPlaced,
+    Observation,
+    PersonSeen,
+)
+from homebot.outcome import Outcome, Status
+from homebot.robot.arm import IKFailureCode
+from homebot.robot.gripper import close_on, grasp_width, open_gripper
+from homebot.robot.joints import ELEVATOR, GRIPPER, rest_pose
+from homebot.sim.camera import people_seen, surface_point
+from homebot.skills.geometry import free_spots, object_point, ray_to_rect
+from homebot.skills.motion import Motion
+from homebot.skills.perceive import LOOK_TIME, aim, look_at_location, look_for_object
+from homebot.skills.reach import ReachFailure, ReachPlan, plan_reach
+from homebot.skills.rig import Rig
+from homebot.world.model import Pose, Rect
+
+__all__ = ["pickup", "putdown", "handover", "HANDOVER_WAIT", "APPROACH_GAP", "ALIGN_MIN"]
+
+HANDOVER_WAIT = 3.0
+"""Seconds between announcing a handover and opening the gripper."""
+APPROACH_GAP = 0.04
+"""Closest the chassis comes to furniture (m)."""
+ALIGN_MIN = 0.08
+"""Lateral offsets (m) smaller than this are left to the arm's yaw."""
+_SPOTS_TRIED = 24
+
+
+def _rnd(p: tuple[float, ...]) -> list[float]:
+    return [round(v, 4) for v in p]
+
+
+def _arm(plan: ReachPlan, pose: str) -> dict[str, float]:
+    q: dict[str, float] = dict(getattr(plan, pose).as_dict())
+    return q
+
+
+def _tuck(motion: Motion, rig: Rig) -> None:
+    goal = rest_pose(rig.spec)
+    goal.pop(GRIPPER)
+    motion.move("tuck", goal)
+
+
+class _Session:
+    """One skill run: the motion, base moves and the approach to undo at the end."""
+
+    def __init__(self, rig: Rig) -> None:
+        self.rig = rig
+        self.motion = Motion(rig.upper, t0=rig.time, spec=rig.spec)
+        self.forward = 0.0
+        self.base: list[dict[str, Any]] = []
+        self.obs: list[Observation] = []
+        self.details: dict[str, Any] = {}
+
+    def sync(self) -> None:
+        """Bring the rig's clock and upper body up to the motion."""
+        if self.motion.t > self.rig.time:
+            self.rig.advance_to(self.motion.t)
+        self.rig.upper = self.motion.body
+
+    def _clock_to_motion(self) -> None:
+        if self.rig.time > self.motion.t:
+            self.motion.t = self.rig.time
+
+    def translate(self, phase: str, distance: float) -> str:
+        """A straight base move, recorded; returns why it stopped short ("" if it did not)."""
+        if abs(distance) < 1e-3:
+            return ""
+        self.sync()
+        t0, p0 = self.rig.time, self.rig.pose
+        why = self.rig.translate(distance)
+        moved = (self.rig.pose.x - p0.x) * math.cos(p0.yaw) + (self.rig.pose.y - p0.y) * math.sin(
+            p0.yaw
+        )
+        self.forward += moved
+        self.motion.base(phase, self.rig.time - t0, distance=round(moved, 4))
+        self._clock_to_motion()
+        self.base.append({"phase": phase, "distance": round(moved, 4)})
+        return why
+
+    def align(self, point: tuple[float, float], rect: Rect) -> None:
+        """Step b: stand square to the side of ``rect`` nearest ``point``, facing ``point``.
+
+        The candidates keep the distance from the furniture that the robot
+        has now (its standoff), one per side, slid along the side to face the
+        point; the side where the point is least deep wins (a little travel
+        counts against a side). Small offsets are left to the arm's yaw.
+        """
+        p = self.rig.pose
+        dist = ray_to_rect(p, rect)
+        d = 0.45 if dist is None or dist <= 0.0 else dist
+        x = min(max(point[0], rect.x1 + 0.05), rect.x2 - 0.05)
+        y = min(max(point[1], rect.y1 + 0.05), rect.y2 - 0.05)
+        cands = [
+            (point[1] - rect.y1, Pose(x, rect.y1 - d, math.pi / 2)),
+            (rect.y2 - point[1], Pose(x, rect.y2 + d, -math.pi / 2)),
+            (point[0] - rect.x1, Pose(rect.x1 - d, y, 0.0)),
+            (rect.x2 - point[0], Pose(rect.x2 + d, y, math.pi)),
+        ]
+        ranked = sorted(cands, key=lambda c: c[0] + 0.1 * math.hypot(c[1].x - p.x, c[1].y - p.y))
+        for depth, goal in ranked:
+            here = math.hypot(goal.x - p.x, goal.y - p.y) < ALIGN_MIN and _same_yaw(goal, p)
+            if here:
+                return
+            if not self.rig.free_to_stand(goal):
+                continue
+            self.sync()
+            t0 = self.rig.time
+            r = self.rig.go_to(goal)
+            self.motion.base("align", self.rig.time - t0, ok=r.ok)
+            self._clock_to_motion()
+            self.base.append(
+                {"phase": "align", "to": _rnd((goal.x, goal.y, goal.yaw)), "depth": round(depth, 3)}
+            )
+            if r.ok:
+                return
+
+    def approach(self) -> None:
+        """Step b: drive forward until the chassis is :data:`APPROACH_GAP` from the furniture."""
+        room = self.rig.forward_room(APPROACH_GAP)
+        self.translate("approach", max(0.0, room - 0.02))
+
+    def finish(self, status: Status, reason: str = "") -> Outcome:
+        """Back off by the whole approach, sync the clock, and make the outcome."""
+        if abs(self.forward) > 1e-3:
+            self.translate("back_off", -self.forward)
+        self.sync()
+        self.details["motion"] = self.motion.record()
+        if self.base:
+            self.details["base"] = self.base
+        return Outcome(status, reason, tuple(self.obs), self.motion.duration, self.details)
+
+
+def _same_yaw(a: Pose, b: Pose) -> bool:
+    return abs(math.atan2(math.sin(a.yaw - b.yaw), math.cos(a.yaw - b.yaw))) < 0.2
+
+
+def _reach_fail(fail: ReachFailure, what: str) -> tuple[Status, str]:
+    if fail.code is IKFailureCode.INVALID_TARGET:
+        return Status.EXECUTION_FAILED, f"cannot {what}: {fail.reason}"
+    return Status.UNREACHABLE, f"{what} is not reachable: {fail.reason}"
+
+
+def _plan(s: _Session, target: tuple[float, float, float]) -> ReachPlan | ReachFailure:
+    room = s.rig.forward_room(APPROACH_GAP)
+    return plan_reach(
+        s.rig.pose,
+        target,
+        elevator=s.motion.body.elevator,
+        shifts=(-0.3, max(0.0, room)),
+        start=s.motion.body.arm,
+        spec=s.rig.spec,
+    )
+
+
+def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outcome:
+    """Grasp ``obj`` from ``location`` (the caller checked the preconditions).
+
+    Returns:
+        Success with :class:`ObjectHeld`; ``not_found`` when the camera does not
+        confirm the object; ``execution_failed`` when it cannot be grasped (too
+        wide, not graspable, an invalid target); ``unreachable`` with the IK's reason.
+    """
+    s = _Session(rig)
+    world = rig.world_now()
+    o = world.object(obj)
+    truth = object_point(world, o)
+    seen = look_for_object(rig, s.motion, obj, surface_point(world.location(location)))
+    if seen is None:
+        # the map says how high the top is: beyond the arm's heights it is unreachable
+        top = world.location(location)
+        high = plan_reach(
+            rig.pose,
+            (*top.rect.center, top.height + 0.05),
+            elevator=s.motion.body.elevator,
+            shifts=(-0.5, 0.5),
+            spec=rig.spec,
+        )
+        if not high.ok and high.code is IKFailureCode.ELEVATOR:
+            return s.finish(*_reach_fail(high, f"{obj} on {location}"))
+        return s.finish(Status.NOT_FOUND, f"{obj} not seen on {location} (looked 3 times)")
+    s.obs.append(seen)
+    point = seen.pose or truth
+    if not world.categories.graspable(o.category):
+        return s.finish(
+            Status.EXECUTION_FAILED, f"grasp failed: {obj} ({o.category}) is not graspable"
+        )
+    width = grasp_width(o.size)
+    if width > rig.spec.gripper.max_opening + 1e-9:
+        return s.finish(
+            Status.EXECUTION_FAILED,
+            f"grasp failed: {obj} is {width:.3f} m wide; the gripper opens to "
+            f"{rig.spec.gripper.max_opening:.3f} m",
+        )
+    # b) adjust the base for observation and grasping
+    s.align((point[0], point[1]), world.location(location).rect)
+    s.approach()
+    # c) observe the object from here and compute translation, elevator and arm angles
+    again = look_for_object(rig, s.motion, obj, point, looks=1)
+    if again is not None:
+        s.obs.append(again)
+        point = again.pose or point
+    plan = _plan(s, point)
+    if not plan.ok:
+        return s.finish(*_reach_fail(plan, f"{obj} on {location}"))
+    # d) move base and arm, grasp, lift, retract
+    s.translate("shift", plan.shift)
+    m = s.motion
+    m.move("reach_pre", {ELEVATOR: plan.elevator, **_arm(plan, "pre")})
+    if m.body.gripper.opening < width:
+        m.grip("open", open_gripper(m.body.gripper, spec=rig.spec, t0=m.t))
+    m.move("reach", _arm(plan, "at"))
+    grasp = close_on(m.body.gripper, obj, width, spec=rig.spec, t0=m.t)
+    if not grasp.ok:
+        _tuck(m, rig)
+        return s.finish(Status.EXECUTION_FAILED, f"grasp failed: {grasp.reason}")
+    m.grip("grasp", grasp)
+    s.sync()
+    grasped_at = m.body.hand(rig.pose, rig.spec)
+    rig.attach(obj)
+    m.move("lift", _arm(plan, "lifted"))
+    m.move("retract", _arm(plan, "pre_lifted"))
+    _tuck(m, rig)
+    out = s.finish(Status.SUCCESS)
+    out.details["object"] = {
+        "name": obj,
+        "was": _rnd(truth),
+        "grasped_at": _rnd(grasped_at),
+        "carried_at": _rnd(rig.upper.hand(rig.pose, rig.spec)),
+    }
+    return Outcome(
+        out.status,
+        out.reason,
+        (*out.observations, ObjectHeld(rig.time, obj, "robot", gripper)),
+        out.duration,
+        out.details,
+    )
+
+
+def putdown(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outcome:
+    """Place the held ``obj`` on a free spot of ``location`` (a placement surface).
+
+    Returns:
+        Success with :class:`ObjectPlaced`; ``execution_failed`` when no spot is
+        free (or the target is invalid); ``unreachable`` when no free spot is in reach.
+    """
+    s = _Session(rig)
+    world = rig.world_now()
+    loc = world.location(location)
+    held = rig.held_object(obj)
+    # observe the location and confirm where to place
+    look = look_at_location(rig, s.motion, location, looked_for="")
+    s.obs.extend(look.objects)
+    if look.searched is not None:
+        s.obs.append(look.searched)
+    sizes = {o.name: o.size for o in world.objects}
+    others = [
+        (sn.pose[0], sn.pose[1], sizes.get(sn.obj, (0.1, 0.1, 0.1)))
+        for sn in look.objects
+        if sn.pose is not None
+    ]
+    spots = free_spots(loc, held.size, others)
+    if not spots:
+        return s.finish(Status.EXECUTION_FAILED, f"no free spot on {location} for {obj}")
+    p0 = rig.pose
+    spots.sort(key=lambda q: (math.hypot(q[0] - p0.x, q[1] - p0.y), q))
+    s.align(spots[0], loc.rect)
+    s.approach()
+    p1 = rig.pose
+    spots.sort(key=lambda q: (math.hypot(q[0] - p1.x, q[1] - p1.y), q))
+    z = loc.height + held.size[2] / 2.0 + 0.005
+    plan: ReachPlan | ReachFailure | None = None
+    first_fail: ReachFailure | None = None
+    for x, y in spots[:_SPOTS_TRIED]:
+        plan = _plan(s, (x, y, z))
+        if plan.ok:
+            break
+        first_fail = first_fail or plan
+    if plan is None or not plan.ok:
+        assert first_fail is not None
+        status, why = _reach_fail(first_fail, f"every free spot on {location}")
+        return s.finish(status, why)
+    s.translate("shift", plan.shift)
+    m = s.motion
+    m.move("reach_pre", {ELEVATOR: plan.elevator, **_arm(plan, "pre_lifted")})
+    m.move("over", _arm(plan, "lifted"))
+    m.move("lower", _arm(plan, "at"))
+    s.sync()
+    hx, hy, _ = m.body.hand(rig.pose, rig.spec)
+    m.grip("release", open_gripper(m.body.gripper, spec=rig.spec, t0=m.t))
+    cx, cy = loc.rect.center
+    offset = (hx - cx, hy - cy)
+    rig.place(obj, location, offset)
+    m.move("retract", _arm(plan, "pre"))
+    _tuck(m, rig)
+    out = s.finish(Status.SUCCESS)
+    out.details["object"] = {
+        "name": obj,
+        "placed_at": _rnd((hx, hy, loc.height + held.size[2] / 2.0)),
+        "offset": _rnd(offset),
+    }
+    return Outcome(
+        out.status,
+        out.reason,
+        (*out.observations, ObjectPlaced(rig.time, obj, location)),
+        out.duration,
+        out.details,
+    )
+
+
+def handover(rig: Rig, obj: str, person: str, gripper: str = "gripper") -> Outcome:
+    """Hand the held ``obj`` to ``person``: face, extend, announce, wait, release, retract."""
+    s = _Session(rig)
+    world = rig.world_now()
+    who = world.person(person)
+    held = rig.held_object(obj)
+    p = rig.pose
+    bearing = math.atan2(who.pose.y - p.y, who.pose.x - p.x) - p.yaw
+    bearing = math.atan2(math.sin(bearing), math.cos(bearing))
+    if abs(bearing) > 0.15:
+        s.sync()
+        t0 = rig.time
+        why = rig.turn(bearing)
+        s.motion.base(
+            "face", rig.time - t0, angle=round(bearing, 4), **({"stopped": why} if why else {})
+        )
+        s._clock_to_motion()
+    p = rig.pose
+    pan, tilt = aim(rig, s.motion, (who.pose.x, who.pose.y, 1.5))
+    s.motion.wait("observe", LOOK_TIME)
+    seen = people_seen(
+        rig.world_now(),
+        p,
+        pan,
+        tilt,
+        rng=rig.rng,
+        elevator=s.motion.body.elevator,
+        miss_prob=rig.miss_prob,
+        t=s.motion.t,
+        spec=rig.spec,
+    )
+    s.obs.extend(x for x in seen if isinstance(x, PersonSeen))
+    dist = math.hypot(who.pose.x - p.x, who.pose.y - p.y)
+    reach = max(0.45, min(0.75, dist - 0.35))
+    ux, uy = (who.pose.x - p.x) / (dist or 1.0), (who.pose.y - p.y) / (dist or 1.0)
+    target = (p.x + reach * ux, p.y + reach * uy, 1.0)
+    plan = plan_reach(
+        p, target, elevator=s.motion.body.elevator, start=s.motion.body.arm, spec=rig.spec
+    )
+    if not plan.ok:
+        return s.finish(*_reach_fail(plan, f"handing over to {person}"))
+    m = s.motion
+    m.move("extend", {ELEVATOR: plan.elevator, **_arm(plan, "at")})
+    said = f"{person}, please take the {held.category}."
+    m.wait("announce", HANDOVER_WAIT, said=said)
+    s.sync()
+    released_at = m.body.hand(rig.pose, rig.spec)
+    m.grip("release", open_gripper(m.body.gripper, spec=rig.spec, t0=m.t))
+    rig.hand_to(obj, person)
+    _tuck(m, rig)
+    out = s.finish(Status.SUCCESS)
+    out.details["said"] = said
+    out.details["object"] = {"name": obj, "released_at": _rnd(released_at), "to": person}
+    return Outcome(
+        out.status,
+        out.reason,
+        (*out.observations, ObjectHeld(rig.time, obj, person, gripper)),
+        out.duration,
+        out.details,
+    )

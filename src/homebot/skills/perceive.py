@@ -1,0 +1,133 @@
+"""Looking: point the camera with the pan/tilt neck and report what is seen.
+
+``findObj(O,L)`` points the camera at the top of L from where the robot
+stands (:func:`look_at_location`); ``findPerson(H,L)`` looks towards L and
+around it (:func:`look_for_person`). The neck moves at its speed limit and
+each look then takes :data:`LOOK_TIME` for the camera frames, so looking
+costs sim time; the joint trajectory goes into the outcome's details.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from homebot.knowledge.observations import LocationSearched, ObjectSeen, PersonSeen
+from homebot.robot.joints import NECK_PAN, NECK_TILT
+from homebot.sim.camera import look_at, observe, people_seen, search_location, surface_point
+from homebot.skills.geometry import Vec3
+from homebot.skills.motion import Motion
+from homebot.skills.rig import Rig
+
+__all__ = [
+    "LOOK_TIME",
+    "PERSON_SWEEP",
+    "Look",
+    "aim",
+    "look_at_location",
+    "look_for_object",
+    "look_for_person",
+]
+
+LOOK_TIME = 0.5
+"""Seconds the camera needs per look (ten frames at 20 Hz to detect and settle)."""
+PERSON_SWEEP = (0.0, 0.6, -0.6)
+"""Pan offsets (rad) around the direction of a location when looking for a person."""
+
+
+@dataclass(frozen=True)
+class Look:
+    """What one or more looks produced.
+
+    Attributes:
+        objects: objects seen (with the measured pose).
+        searched: the search record of a location, ``None`` when its top was out of sight.
+        people: people seen.
+        motion: the neck motion and waits (``Motion.record()``).
+    """
+
+    objects: tuple[ObjectSeen, ...] = ()
+    searched: LocationSearched | None = None
+    people: tuple[PersonSeen, ...] = ()
+    motion: dict[str, Any] = field(default_factory=dict)
+
+
+def aim(rig: Rig, motion: Motion, point: Vec3, phase: str = "look") -> tuple[float, float]:
+    """Turn the neck so the camera looks at ``point`` (map frame); returns ``(pan, tilt)``."""
+    pan, tilt = look_at(rig.pose, point, elevator=motion.body.elevator, spec=rig.spec)
+    motion.move(phase, {NECK_PAN: pan, NECK_TILT: tilt})
+    return pan, tilt
+
+
+def look_at_location(rig: Rig, motion: Motion, location: str, looked_for: str = "") -> Look:
+    """Point the camera at the top of ``location`` and search it once (the core of findObj)."""
+    world = rig.world_now()
+    pan, tilt = aim(rig, motion, surface_point(world.location(location)))
+    motion.wait("observe", LOOK_TIME)
+    seen, searched = search_location(
+        world,
+        location,
+        rig.pose,
+        pan,
+        tilt,
+        rng=rig.rng,
+        looked_for=looked_for,
+        elevator=motion.body.elevator,
+        miss_prob=rig.miss_prob,
+        t=motion.t,
+        spec=rig.spec,
+    )
+    return Look(tuple(seen), searched, (), motion.record())
+
+
+def look_for_object(
+    rig: Rig, motion: Motion, obj: str, point: Vec3, *, looks: int = 3
+) -> ObjectSeen | None:
+    """Look at ``point`` up to ``looks`` times until ``obj`` is seen; its detection or ``None``.
+
+    This is pickup's "confirm its position": the search is not reported as a
+    search of the location (a miss here says nothing about the beliefs).
+    """
+    for _ in range(max(1, looks)):
+        pan, tilt = aim(rig, motion, point)
+        motion.wait("observe", LOOK_TIME)
+        seen = observe(
+            rig.world_now(),
+            rig.pose,
+            pan,
+            tilt,
+            rng=rig.rng,
+            elevator=motion.body.elevator,
+            miss_prob=rig.miss_prob,
+            t=motion.t,
+            spec=rig.spec,
+        )
+        hit = [s for s in seen if s.obj == obj]
+        if hit:
+            return hit[0]
+    return None
+
+
+def look_for_person(rig: Rig, motion: Motion, person: str, point: Vec3) -> Look:
+    """Look towards ``point`` and around it (:data:`PERSON_SWEEP`) until ``person`` is seen."""
+    lo, hi = rig.spec.neck.pan_limits
+    seen: list[PersonSeen] = []
+    for dpan in PERSON_SWEEP:
+        pan, _ = look_at(rig.pose, point, elevator=motion.body.elevator, spec=rig.spec)
+        pan = min(max(pan + dpan, lo), hi)
+        motion.move("look", {NECK_PAN: pan, NECK_TILT: 0.1})
+        motion.wait("observe", LOOK_TIME)
+        seen = people_seen(
+            rig.world_now(),
+            rig.pose,
+            pan,
+            0.1,
+            rng=rig.rng,
+            elevator=motion.body.elevator,
+            miss_prob=rig.miss_prob,
+            t=motion.t,
+            spec=rig.spec,
+        )
+        if any(s.person == person for s in seen):
+            break
+    return Look((), None, tuple(seen), motion.record())
