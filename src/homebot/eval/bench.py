@@ -1,0 +1,165 @@
+"""``bench``: run a suite (locally or on Ray), write the rows and a summary.
+
+This is the library behind ``homebot bench SUITE``; the CLI only maps
+options onto :func:`bench`'s arguments and prints the summary.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+from homebot.errors import InputError, UnknownNameError
+from homebot.eval.episode import EpisodeSpec, Row
+from homebot.eval.metrics import by_level, by_planner, summarise
+from homebot.eval.results import write_rows
+from homebot.eval.runner import Progress, run_local
+from homebot.eval.suites import Suite, expand, load_suite
+from homebot.world.io import atomic_write_text
+
+__all__ = ["BenchResult", "bench", "episodes_of", "SUMMARY_FILE"]
+
+SUMMARY_FILE = "summary.json"
+
+
+@dataclass(frozen=True)
+class BenchResult:
+    """The rows of a batch, where they were written and its summary."""
+
+    rows: tuple[Row, ...]
+    out: Path | None
+    summary: dict[str, Any]
+
+
+def episodes_of(
+    suite: Suite | str,
+    planners: Sequence[str] = (),
+    *,
+    seeds: int | Sequence[int] | None = None,
+    level: str | None = None,
+    backend: str | None = None,
+    limit: int | None = None,
+) -> tuple[Suite, list[EpisodeSpec]]:
+    """The suite and its episodes with the overrides applied (checked before anything runs)."""
+    s = load_suite(suite) if isinstance(suite, str) else suite
+    if level is not None:
+        s = s.at_level(level)
+    if backend is not None:
+        from homebot.session import backend_names
+
+        if backend not in backend_names():
+            raise UnknownNameError("--backend", "backend", backend, backend_names())
+        s = replace(s, scenarios=tuple(replace(sc, backend=backend) for sc in s.scenarios))
+    from homebot.planning.planner import planner_names
+
+    for p in planners:
+        if p not in planner_names():
+            raise UnknownNameError("--planner", "planner", p, planner_names())
+    seed_list: tuple[int, ...] | None
+    if seeds is None:
+        seed_list = None
+    elif isinstance(seeds, int):
+        if seeds < 1:
+            raise InputError("--seeds", f"{seeds} seeds", "use 1 or more")
+        seed_list = tuple(range(seeds))
+    else:
+        seed_list = tuple(seeds)
+    eps = expand(s, tuple(planners) or None, seed_list)
+    if limit is not None:
+        eps = eps[:limit]
+    return s, eps
+
+
+class _Bar:
+    """A tqdm bar: episodes done, successes and ETA (stderr)."""
+
+    def __init__(self, total: int, desc: str) -> None:
+        from tqdm import tqdm  # type: ignore[import-untyped]
+
+        tqdm.monitor_interval = 0  # no monitor thread before the pool forks
+        self.bar = tqdm(total=total, desc=desc, unit="ep", dynamic_ncols=True)
+        self.ok = 0
+
+    def __call__(self, row: Row) -> None:
+        self.ok += int(row.success)
+        self.bar.set_postfix(ok=self.ok, refresh=False)
+        self.bar.update(1)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def bench(
+    suite: Suite | str,
+    planners: Sequence[str] = (),
+    workers: int = 1,
+    ray_address: str | None = None,
+    out: str | os.PathLike[str] | None = None,
+    *,
+    seeds: int | Sequence[int] | None = None,
+    level: str | None = None,
+    backend: str | None = None,
+    limit: int | None = None,
+    progress: bool | Progress = False,
+) -> BenchResult:
+    """Run every scenario × planner × seed of ``suite``.
+
+    Args:
+        suite: a bundled suite name (``smoke``), a suite file path, or a :class:`Suite`.
+        planners: planner names (default: the suite's).
+        workers: local worker processes (``0``: one per CPU); ignored with ``ray_address``.
+        ray_address: run on the Ray cluster at this address instead of locally.
+        out: a folder for ``results.csv`` and ``summary.json`` (nothing written when ``None``).
+        seeds: number of run seeds (0..N-1) or the seeds themselves (default: the suite's).
+        level: run every scenario at this named uncertainty level (e.g. ``all``).
+        backend: run every scenario on this backend (e.g. ``kinematic``).
+        limit: run only the first ``limit`` episodes.
+        progress: ``True`` for a progress bar on stderr, or a callable per finished row.
+
+    Returns:
+        The rows (sorted), the output folder and the summary.
+
+    Raises:
+        InputError: a bad suite, planner, level, backend or seed count (before anything runs).
+    """
+    s, eps = episodes_of(suite, planners, seeds=seeds, level=level, backend=backend, limit=limit)
+    bar = _Bar(len(eps), s.name) if progress is True else None
+    callback: Progress | None = bar if bar is not None else (progress or None)  # type: ignore[assignment]
+    t0 = time.perf_counter()
+    try:
+        if ray_address is not None:
+            from homebot.eval.ray_runner import run_ray
+
+            rows = run_ray(eps, ray_address, callback)
+        else:
+            rows = run_local(eps, workers, callback)
+    finally:
+        if bar is not None:
+            bar.close()
+    wall = time.perf_counter() - t0
+    total = summarise(rows)
+    summary: dict[str, Any] = {
+        "suite": s.name,
+        "episodes": len(rows),
+        "planners": sorted({r.planner for r in rows}),
+        "workers": "ray" if ray_address is not None else workers,
+        "level": level,
+        "backend": backend or "scenario",
+        "wall_time": round(wall, 3),
+        "episodes_per_hour": round(len(rows) / wall * 3600.0, 1) if wall > 0 else 0.0,
+        "total": total.as_dict(),
+        "by_planner": {k: v.as_dict() for k, v in by_planner(rows).items()},
+        "by_level": {f"{p}/{lv}": v.as_dict() for (p, lv), v in by_level(rows).items()},
+    }
+    out_dir: Path | None = None
+    if out is not None:
+        out_dir = Path(out)
+        out_dir.mkdir(parents=True, exist_ok=True)
+        write_rows(rows, out_dir)
+        atomic_write_text(out_dir / SUMMARY_FILE, json.dumps(summary, indent=2) + "\n")
+    return BenchResult(tuple(rows), out_dir, summary)
