@@ -1,12 +1,11 @@
 """The planar laser scanner, ray-cast against an occupancy grid and round people.
 
-Ray casting is *sphere tracing* on the grid's Euclidean distance transform:
-every beam advances by the distance to the nearest occupied cell (minus a cell's
-half-diagonal, so no cell is skipped), all beams at once with NumPy, dropping
-beams as they finish; the last step is refined to the exact entry point of the
-occupied cell's square. People are circles, intersected analytically. The
-distance transform is computed once per grid (:meth:`Laser.set_grid` when a
-door changes), so a scan costs a few dozen vector operations.
+Ray casting is exact grid traversal (Amanatides–Woo, compiled with numba in
+:mod:`homebot.sim.raycast`): each beam is followed cell by cell to the face of
+the first occupied cell it enters, so every range is the exact distance to the
+grid's obstacles. People are circles, intersected analytically. A full
+683-beam scan takes ~0.1 ms; the navigator casts only the beams that can
+matter, and only up to its obstacle range.
 
 Noise is Gaussian (``LaserSpec.noise_sigma``) drawn from the numpy Generator
 passed to :meth:`Laser.scan`, and only when :attr:`LaserScan.ranges` is first
@@ -25,14 +24,10 @@ from scipy import ndimage
 
 from homebot.maps.grid import OccupancyGrid
 from homebot.robot.spec import LaserSpec
+from homebot.sim.raycast import cast_beams
 from homebot.world.model import Pose
 
 __all__ = ["Laser", "LaserScan", "mount_pose", "no_people"]
-
-_MAX_ITER = 400
-_MIN_STEP = 0.3  # smallest sphere-tracing step, in cells
-_MARCH_STRIDE = 0.5  # fixed-march sample spacing, in cells
-_MARCH_BUDGET = 12000  # beams x samples below which the fixed march is used
 
 
 def no_people() -> np.ndarray:
@@ -97,6 +92,22 @@ class LaserScan:
             "ranges": [round(float(v), 4) for v in self.ranges],
         }
 
+    def to_trace(self, every: int = 3) -> dict[str, object]:
+        """A compact JSON-able record for a trace: every ``every``-th noiseless range (mm).
+
+        Uses :attr:`true_ranges`, so recording a scan draws nothing from the
+        generator (the rest of the run is the same with or without it). Read back by
+        :func:`homebot.viz.runs.read_run`.
+        """
+        return {
+            "t": round(self.t, 4),
+            "pose": [round(self.pose.x, 4), round(self.pose.y, 4), round(self.pose.yaw, 4)],
+            "angle_min": round(float(self.angles[0]), 6),
+            "angle_increment": round(self.spec.angle_increment * every, 6),
+            "range_max": self.spec.range_max,
+            "ranges": [round(float(v), 3) for v in self.true_ranges[::every]],
+        }
+
 
 class Laser:
     """A laser scanner of a given spec looking at one occupancy grid.
@@ -120,16 +131,9 @@ class Laser:
         occ = np.pad(grid.occupied, 1, constant_values=True)
         # distance (cells) from each cell centre to the nearest occupied cell centre; a
         # point anywhere in its cell is then at least (d - sqrt 2) cells from any occupied square
-        edt = ndimage.distance_transform_edt(~occ)
-        self._edt = edt
-        step = np.maximum((edt - math.sqrt(2.0)) * res, res * _MIN_STEP)
-        step[occ] = 0.0
-        self._step = step.ravel()
-        self._cols = occ.shape[1]
-        self._border = np.zeros_like(occ)
-        self._border[0, :] = self._border[-1, :] = True
-        self._border[:, 0] = self._border[:, -1] = True
-        self._border = self._border.ravel()
+        self._occ = np.ascontiguousarray(occ)
+        # distance (cells) from each cell centre to the nearest occupied cell centre
+        self._edt = ndimage.distance_transform_edt(~occ)
         self._inv = 1.0 / res
         self._res = res
         self._rot = (math.cos(grid.origin[2]), math.sin(grid.origin[2]))
@@ -190,14 +194,9 @@ class Laser:
         if not (0.0 <= gx < (g.cols + 2) * res and 0.0 <= gy < (g.rows + 2) * res):
             return np.full(rel.shape[0], sp.range_min)  # off the map: inside a wall
         a = rel + (yaw - g.origin[2])
-        ux, uy = np.cos(a), np.sin(a)
         cap = sp.range_max if max_range is None else min(max_range, sp.range_max)
-        if rel.shape[0] * cap / (res * _MARCH_STRIDE) <= _MARCH_BUDGET:
-            t = self._march(gx, gy, ux, uy, cap)
-        else:
-            t = self._trace(gx, gy, ux, uy, cap)
-        if cap < sp.range_max:
-            t[t >= cap] = sp.range_max
+        t = cast_beams(self._occ, gx * self._inv, gy * self._inv, a, cap * self._inv) * res
+        t[t >= cap] = sp.range_max
         if people is not None and len(people):
             t = np.minimum(t, _circle_hits(x, y, rel + yaw, people, sp.range_max))
         out: np.ndarray = np.clip(t, sp.range_min, sp.range_max)
@@ -210,88 +209,6 @@ class Laser:
         if not g.in_bounds(r, c):
             return 0.0
         return float(self._edt[r + 1, c + 1]) * self._res
-
-    def _march(
-        self, gx: float, gy: float, ux: np.ndarray, uy: np.ndarray, rmax: float
-    ) -> np.ndarray:
-        """Fixed-stride march of a few short beams at once (one 2D array, no Python loop)."""
-        cols, inv, res = self._cols, self._inv, self._res
-        stride = res * _MARCH_STRIDE
-        tk = (np.arange(math.ceil(rmax / stride)) + 1.0) * stride
-        px = gx + ux[:, None] * tk[None, :]
-        py = gy + uy[:, None] * tk[None, :]
-        ci = (py * inv).astype(np.intp) * cols + (px * inv).astype(np.intp)
-        hit = np.take(self._step, ci, mode="clip") == 0.0
-        first = hit.argmax(axis=1)
-        rows = np.arange(ux.shape[0])
-        found = hit[rows, first]
-        t_end = np.where(found, tk[first], rmax)
-        hx, hy = gx + t_end * ux, gy + t_end * uy
-        out = _cell_entry(gx, gy, ux, uy, t_end, hx, hy, res, inv)
-        # the entry lies after the last free sample
-        out = np.asarray(np.maximum(out, np.where(first > 0, tk[np.maximum(first - 1, 0)], 0.0)))
-        cj = (hy * inv).astype(np.intp) * cols + (hx * inv).astype(np.intp)
-        out[~found | np.take(self._border, cj, mode="clip")] = rmax
-        return out
-
-    def _trace(
-        self, gx: float, gy: float, ux: np.ndarray, uy: np.ndarray, rmax: float
-    ) -> np.ndarray:
-        """Sphere-trace every beam from grid point ``(gx, gy)`` (metres, padded grid)."""
-        cols, inv, res = self._cols, self._inv, self._res
-        step = self._step
-        n = ux.shape[0]
-        t_end = np.empty(n)
-        idx = np.arange(n)
-        t = np.zeros(n)
-        cx, cy = gx * inv, gy * inv  # cell units
-        vx, vy = ux * inv, uy * inv
-        for it in range(_MAX_ITER):
-            ci = (cy + t * vy).astype(np.intp) * cols + (cx + t * vx).astype(np.intp)
-            s = step[ci]
-            if it % 4 == 3:  # drop finished beams now and then (cheaper than every time)
-                done = (s == 0.0) | (t >= rmax)
-                if done.any():
-                    t_end[idx[done]] = t[done]
-                    keep = ~done
-                    idx, t, vx, vy, s = idx[keep], t[keep], vx[keep], vy[keep], s[keep]
-                    if idx.shape[0] == 0:
-                        break
-            elif not s.any():
-                t_end[idx] = t
-                break
-            t += s
-        else:
-            t_end[idx] = rmax
-        hx, hy = gx + t_end * ux, gy + t_end * uy
-        ci = (hy * inv).astype(np.intp) * cols + (hx * inv).astype(np.intp)
-        out = _cell_entry(gx, gy, ux, uy, t_end, hx, hy, res, inv)
-        out[self._border[ci] | (t_end >= rmax)] = rmax
-        return out
-
-def _cell_entry(
-    gx: float,
-    gy: float,
-    ux: np.ndarray,
-    uy: np.ndarray,
-    t: np.ndarray,
-    px: np.ndarray,
-    py: np.ndarray,
-    res: float,
-    inv: float,
-) -> np.ndarray:
-    """Where each ray enters the occupied cell containing ``(px, py)`` (slab method)."""
-    # the near side of the cell along each axis (ray direction decides which side); an
-    # axis the ray runs parallel to gives a huge negative time and never wins the max
-    x0 = (np.floor(px * inv) + (ux < 0)) * res
-    y0 = (np.floor(py * inv) + (uy < 0)) * res
-    tx = (x0 - gx) / np.where(np.abs(ux) < 1e-12, 1e-12, ux)
-    ty = (y0 - gy) / np.where(np.abs(uy) < 1e-12, 1e-12, uy)
-    tx[np.abs(ux) < 1e-12] = -np.inf
-    ty[np.abs(uy) < 1e-12] = -np.inf
-    entry = np.maximum(tx, ty)
-    # the entry lies at most one step behind; never report beyond the sample that hit
-    return np.clip(entry, 0.0, t)
 
 
 def _circle_hits(x: float, y: float, a: np.ndarray, circles: np.ndarray, rmax: float) -> np.ndarray:
