@@ -170,7 +170,7 @@ def _suite(f: Fields, base: Path | None, default_name: str) -> Suite:
             raise UnknownNameError(f.where("planners", i), "planner", p, planner_names())
     raw_seeds = f.raw("seeds", 1)
     if isinstance(raw_seeds, int) and not isinstance(raw_seeds, bool):
-        seeds = tuple(range(f.integer("seeds", low=1)))
+        seeds = tuple(range(f.integer("seeds", 1, low=1)))
     elif isinstance(raw_seeds, list) and all(
         isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in raw_seeds
     ):
