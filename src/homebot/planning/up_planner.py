@@ -12,15 +12,17 @@ Two registry entries, both optimal by default:
   domains without conditional effects and negative preconditions, which the
   Kejia domain has, so there it is refused with a clear message).
 
-Search: A* with the h^max heuristic (``astar(hmax(),bound=...)``).
-h^max is admissible and, unlike LM-cut (unified-planning's
-``fast-downward-opt``), supports conditional effects, so with unit action
-costs the plans are shortest: the same length as the ASP planner's plain
-encoding. ``Limits.max_horizon`` becomes Fast Downward's exclusive cost
-bound (``max_horizon + 1``), so "no plan within the bound" is a
-``horizon`` NoPlan and a proven dead end is ``unsatisfiable``;
-``Limits.timeout`` is a wall-clock limit on the whole call (the planner
-process is killed) and gives ``timeout``.
+Search: A* with the h^max heuristic (``astar(hmax())``). h^max is
+admissible and, unlike LM-cut (unified-planning's ``fast-downward-opt``),
+supports conditional effects, so with unit action costs the plans are
+shortest: the same length as the ASP planner's plain encoding. The search
+has no depth bound, so a dead end is *proven* (``unsatisfiable``, where the
+ASP planner can only say ``horizon``); an optimal plan longer than
+``Limits.max_horizon`` gives ``horizon``. A search string may still carry
+``{bound}`` (replaced by ``max_horizon + 1``, Fast Downward's exclusive cost
+bound); then "none within the bound" is ``horizon`` too. ``Limits.timeout``
+is a wall-clock limit on the whole call (the planner process is killed) and
+gives ``timeout``.
 
 Open-world goals need nothing special: ``assume_*`` predicates are
 ordinary PDDL predicates, and :meth:`~homebot.planning.planner.Planner.plan`
@@ -59,8 +61,8 @@ __all__ = [
     "fast_downward_script",
 ]
 
-#: The Fast Downward search both planners use by default (``{bound}`` is filled in).
-OPTIMAL_SEARCH = "astar(hmax(),bound={bound})"  # no spaces: unified-planning splits on them
+#: The Fast Downward search both planners use by default (optimal; see the module docstring).
+OPTIMAL_SEARCH = "astar(hmax())"  # no spaces: unified-planning splits on them
 
 
 class ClassicalPlannerError(HomebotError):
@@ -102,8 +104,8 @@ class FastDownwardPlanner(Planner):
     """Optimal classical planning: Fast Downward run on the exported PDDL files.
 
     Args:
-        search: a Fast Downward ``--search`` string; ``{bound}`` is replaced by
-            ``max_horizon + 1``. The default is optimal (A* with h^max).
+        search: a Fast Downward ``--search`` string; ``{bound}`` in it is
+            replaced by ``max_horizon + 1``. The default is optimal (A* with h^max).
         prune: drop objects the goal cannot need first (as the ASP planner does).
     """
 
@@ -143,7 +145,8 @@ class FastDownwardPlanner(Planner):
                     0.0,
                 )
             if code == 0 and plan_file.exists():
-                return decoder.lines(plan_file.read_text(encoding="utf-8"))
+                steps = decoder.lines(plan_file.read_text(encoding="utf-8"))
+                return _within(steps, limits, self.name, "Fast Downward")
         reason = _FD_NO_PLAN.get(code)
         if reason is None:
             tail = "\n".join(log.strip().splitlines()[-8:])
@@ -168,6 +171,20 @@ def _run(cmd: list[str], cwd: str, timeout: float) -> tuple[int | None, str]:
         out, _ = proc.communicate()
         return None, out or ""
     return proc.returncode, out or ""
+
+
+def _within(
+    steps: tuple[GroundAction, ...], limits: Limits, planner: str, who: str
+) -> tuple[GroundAction, ...] | NoPlan:
+    """``steps``, or a ``horizon`` NoPlan when they are more than ``max_horizon``."""
+    if len(steps) <= limits.max_horizon:
+        return steps
+    return NoPlan(
+        NoPlanReason.HORIZON,
+        f"{who}: the shortest plan found has {len(steps)} steps, more than {limits.max_horizon}",
+        planner,
+        0.0,
+    )
 
 
 def _message(reason: NoPlanReason, limits: Limits, who: str) -> str:
@@ -257,14 +274,7 @@ class UnifiedPlanner(Planner):
                 decoder.step(a.action.name, [str(p) for p in a.actual_parameters])
                 for a in result.plan.actions
             )
-            if len(steps) > limits.max_horizon:
-                return NoPlan(
-                    NoPlanReason.HORIZON,
-                    f"{who} found a plan of {len(steps)} steps, more than {limits.max_horizon}",
-                    self.name,
-                    0.0,
-                )
-            return steps
+            return _within(steps, limits, self.name, who)
         reason = {
             Status.TIMEOUT: NoPlanReason.TIMEOUT,
             Status.UNSOLVABLE_PROVEN: NoPlanReason.UNSATISFIABLE,

@@ -1,0 +1,166 @@
+"""The classical planners ("fd", "up"): valid, shortest plans that run in the simulator."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+
+from homebot.executive.loop import Executive
+from homebot.knowledge.policies import make_beliefs
+from homebot.language.frames import Frame, FrameAction
+from homebot.outcome import Status
+from homebot.planning.atoms import parse_atom
+from homebot.planning.clingo_planner import ClingoPlanner
+from homebot.planning.lang.ast import Domain
+from homebot.planning.plan import NoPlan, NoPlanReason, Plan, validate_plan
+from homebot.planning.planner import _REGISTRY, Limits, get_planner, planner_names, register_planner
+from homebot.planning.problem import Problem
+from homebot.planning.semantics import Model
+from homebot.planning.up_planner import FastDownwardPlanner, UnifiedPlanner
+from homebot.session import DEMO_COMMAND, Episode, run_episode
+from homebot.sim.symbolic import SymbolicBackend
+from homebot.tasks.goals import SubGoal, Task
+from homebot.world.model import World
+
+A = parse_atom
+CLASSICAL = ["fd", "up"]
+
+TABLE3 = [
+    "moveIn(corridor1,study,study_corridor1)",
+    "moveIn(living_room,corridor1,living_room_corridor1)",
+    "moveIn(kitchen,living_room,living_room_kitchen)",
+    "moveTo(kitchen_table,kitchen)",
+    "findObj(o_a3_1,kitchen_table)",
+    "pickup(o_a3_1,kitchen_table,gripper)",
+    "moveIn(living_room,kitchen,living_room_kitchen)",
+    "moveIn(corridor1,living_room,living_room_corridor1)",
+    "moveIn(study,corridor1,study_corridor1)",
+    "moveTo(jamie,study)",
+    "give(o_a3_1,jamie,gripper)",
+]
+
+
+@pytest.fixture(scope="module")
+def omniscient(kejia_home: World) -> Problem:
+    """Every object known where it is; the goal needs no assumption."""
+    return make_beliefs(kejia_home, "omniscient").problem([A("isHeld(beer1,jamie)")])
+
+
+@pytest.fixture(scope="module")
+def table3(kejia_home: World) -> Problem:
+    """The paper's Table 3 beliefs: a beer assumed on the kitchen table."""
+    beliefs = make_beliefs(kejia_home).assume("o_a3_1", "beer", "kitchen_table")
+    return beliefs.problem([A("isHeld(o_a3_1,jamie)")])
+
+
+def test_classical_planners_are_registered() -> None:
+    names = planner_names()
+    assert {"asp", "fd", "up"} <= set(names)
+    assert isinstance(get_planner("fd"), FastDownwardPlanner)
+    assert isinstance(get_planner("up"), UnifiedPlanner)
+
+
+@pytest.mark.parametrize("name", CLASSICAL)
+def test_plan_without_assumptions_validates_and_is_shortest(
+    name: str, kejia_domain: Domain, omniscient: Problem
+) -> None:
+    plan = get_planner(name).plan(kejia_domain, omniscient)
+    assert isinstance(plan, Plan) and plan.planner == name
+    # Planner.plan replays every plan already; check it here too, independently
+    model = Model(kejia_domain, omniscient.statics)
+    assert validate_plan(model, omniscient.init, plan.steps, omniscient.goal).ok
+    assert plan.actions[4] == "pickup(beer1,cupboard,gripper)"
+    exact = ClingoPlanner(compress_routes=False).plan(kejia_domain, omniscient)
+    routes = ClingoPlanner().plan(kejia_domain, omniscient)
+    assert isinstance(exact, Plan) and isinstance(routes, Plan)
+    assert len(plan) == len(exact) == len(routes) == 10
+
+
+@pytest.mark.parametrize("name", CLASSICAL)
+def test_open_world_assumptions_are_ordinary_predicates(
+    name: str, kejia_domain: Domain, table3: Problem
+) -> None:
+    plan = get_planner(name).plan(kejia_domain, table3)
+    assert isinstance(plan, Plan)
+    assert len(plan) == len(TABLE3)
+    assert "findObj(o_a3_1,kitchen_table)" in plan.actions
+    assert plan.actions[-1] == TABLE3[-1]
+
+
+@pytest.mark.parametrize("name", CLASSICAL)
+def test_plan_runs_to_success_in_the_symbolic_simulator(
+    name: str, kejia_home: World, kejia_domain: Domain
+) -> None:
+    beliefs = make_beliefs(kejia_home, "omniscient")
+    goal = frozenset([A("isHeld(beer1,jamie)")])
+    task = Task(
+        (Frame(FrameAction.GET, "beer1", None, "jamie"),),
+        (SubGoal(Frame(FrameAction.GET, "beer1", None, "jamie"), goal),),
+        (),
+    )
+    backend = SymbolicBackend(kejia_home, seed=0)
+    result = Executive(kejia_domain, get_planner(name), backend).run(task, beliefs)
+    assert result.status is Status.SUCCESS, result.reason
+    assert result.trace.plans[0][-1] == "give(beer1,jamie,gripper)"
+    assert len(result.trace.plans[0]) == 10
+    assert result.beliefs.holds("isHeld(beer1,jamie)")
+
+
+@pytest.mark.parametrize("name", CLASSICAL)
+def test_no_plan_within_the_horizon(name: str, kejia_domain: Domain, omniscient: Problem) -> None:
+    res = get_planner(name).plan(kejia_domain, omniscient, Limits(max_horizon=6))
+    assert isinstance(res, NoPlan) and not res
+    assert res.reason is NoPlanReason.HORIZON and res.planner == name
+    assert "10 steps, more than 6" in res.message
+
+
+def test_a_bounded_search_says_horizon(kejia_domain: Domain, omniscient: Problem) -> None:
+    planner = FastDownwardPlanner(search="astar(blind(),bound={bound})")
+    res = planner.plan(kejia_domain, omniscient, Limits(max_horizon=6))
+    assert isinstance(res, NoPlan) and res.reason is NoPlanReason.HORIZON
+    assert "at most 6 steps" in res.message
+    assert isinstance(planner.plan(kejia_domain, omniscient, Limits(max_horizon=10)), Plan)
+
+
+@pytest.mark.parametrize("name", CLASSICAL)
+def test_unreachable_goal_is_unsatisfiable(
+    name: str, kejia_domain: Domain, omniscient: Problem
+) -> None:
+    # the oven is no placement: nothing can be put there
+    p = Problem(omniscient.statics, omniscient.init, frozenset([A("isPlaced(beer1,oven)")]))
+    res = get_planner(name).plan(kejia_domain, p)
+    assert isinstance(res, NoPlan) and res.reason is NoPlanReason.UNSATISFIABLE
+
+
+@pytest.mark.parametrize("name", CLASSICAL)
+def test_timeout_is_respected(name: str, kejia_domain: Domain, omniscient: Problem) -> None:
+    res = get_planner(name).plan(kejia_domain, omniscient, Limits(timeout=0.0))
+    assert isinstance(res, NoPlan) and res.reason is NoPlanReason.TIMEOUT
+
+
+@pytest.fixture
+def user_planner() -> Iterator[str]:
+    """A planner a user adds by registering a class (taken out of the registry afterwards)."""
+
+    @register_planner
+    class BlindFastDownward(FastDownwardPlanner):
+        """Fast Downward with uninformed A*, registered by 'the user'."""
+
+        name = "user_blind_fd"
+
+        def __init__(self) -> None:
+            super().__init__(search="astar(blind(),bound={bound})")
+
+    yield BlindFastDownward.name
+    _REGISTRY.pop(BlindFastDownward.name, None)
+
+
+def test_a_user_registered_planner_runs_an_episode(kejia_home: World, user_planner: str) -> None:
+    assert user_planner in planner_names()
+    result, _ = run_episode(Episode(kejia_home, DEMO_COMMAND, planner=user_planner))
+    assert result.status is Status.SUCCESS, result.reason
+    first = result.trace.plans[0]
+    assert len(first) == len(TABLE3) and first[4] == TABLE3[4] and first[-1] == TABLE3[-1]
+    planners = {e.get("planner") for e in result.trace.to_json()["events"] if "planner" in e}
+    assert planners == {user_planner}
