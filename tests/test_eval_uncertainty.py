@@ -10,6 +10,7 @@ import pytest
 from homebot.eval.episode import EpisodeSpec, run_one
 from homebot.eval.expect import Expect
 from homebot.eval.scenario import Limits, Scenario
+from homebot.knowledge.observations import ObjectSeen
 from homebot.outcome import Status
 from homebot.planning.plan import GroundAction
 from homebot.sim.backend import ActionContext
@@ -82,8 +83,8 @@ def test_a_false_detection_binds_the_wrong_object(kejia_home: World) -> None:
     assert out.status is Status.SUCCESS
     wrong = str(out.details["bound"])
     assert kejia_home.object(wrong).category != "beer"
-    seen = [o for o in out.observations if getattr(o, "obj", "") == wrong]
-    assert seen and all(getattr(o, "category") == "beer" for o in seen)
+    seen = [o for o in out.observations if isinstance(o, ObjectSeen) and o.obj == wrong]
+    assert seen and all(o.category == "beer" for o in seen)
     clean = SymbolicBackend(kejia_home)
     clean.near = "kitchen_table"
     out = clean.execute(GroundAction("findObj", ("o_a3_1", "kitchen_table")), ctx)
