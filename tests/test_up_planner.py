@@ -5,7 +5,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
+from tests.test_pddl import TINY
 
+from homebot.errors import InputError, UnknownNameError
 from homebot.executive.loop import Executive
 from homebot.knowledge.policies import make_beliefs
 from homebot.language.frames import Frame, FrameAction
@@ -13,6 +15,8 @@ from homebot.outcome import Status
 from homebot.planning.atoms import parse_atom
 from homebot.planning.clingo_planner import ClingoPlanner
 from homebot.planning.lang.ast import Domain
+from homebot.planning.lang.check import checked
+from homebot.planning.lang.parser import parse_domain
 from homebot.planning.plan import NoPlan, NoPlanReason, Plan, validate_plan
 from homebot.planning.planner import _REGISTRY, Limits, get_planner, planner_names, register_planner
 from homebot.planning.problem import Problem
@@ -164,3 +168,20 @@ def test_a_user_registered_planner_runs_an_episode(kejia_home: World, user_plann
     assert len(first) == len(TABLE3) and first[4] == TABLE3[4] and first[-1] == TABLE3[-1]
     planners = {e.get("planner") for e in result.trace.to_json()["events"] if "planner" in e}
     assert planners == {user_planner}
+
+
+def test_a_named_engine_plans_a_strips_domain_and_refuses_what_it_cannot(
+    kejia_domain: Domain, omniscient: Problem
+) -> None:
+    tiny = checked(parse_domain(TINY, "tiny.hbd"))
+    p = Problem(
+        frozenset(A(s) for s in ("spot(s1)", "spot(s2)", "spot(s3)", "link(s1,s2)", "link(s2,s3)")),
+        frozenset([A("at(r,s1)")]),
+        frozenset([A("visited(s3)")]),
+    )
+    plan = UnifiedPlanner(engine="pyperplan").plan(tiny, p)
+    assert isinstance(plan, Plan) and plan.actions == ["go(s2)", "go(s3)"]
+    with pytest.raises(InputError, match="conditional_effects"):
+        UnifiedPlanner(engine="pyperplan").plan(kejia_domain, omniscient)
+    with pytest.raises(UnknownNameError, match="unified-planning engine 'nosuch'"):
+        UnifiedPlanner(engine="nosuch").plan(kejia_domain, omniscient)

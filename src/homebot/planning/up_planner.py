@@ -38,6 +38,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import warnings
 from collections.abc import Iterator
 from contextlib import contextmanager
 from importlib import resources
@@ -46,7 +47,7 @@ from typing import Any
 
 import unified_planning  # noqa: F401 - without the library these planners do not register
 
-from homebot.errors import HomebotError, InputError
+from homebot.errors import HomebotError, InputError, UnknownNameError
 from homebot.planning.lang.ast import Domain
 from homebot.planning.pddl import PlanDecoder, domain_to_pddl, problem_to_pddl, write_pddl
 from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason
@@ -256,6 +257,10 @@ class UnifiedPlanner(Planner):
                 domain_to_pddl(domain), problem_to_pddl(domain, problem)
             )
             params = {k: v.format(bound=limits.max_horizon + 1) for k, v in self.params.items()}
+            if self.engine not in _engine_names():
+                raise UnknownNameError(
+                    "--planner up", "unified-planning engine", self.engine, _engine_names()
+                )
             with OneshotPlanner(name=self.engine, params=params) as engine:
                 if not engine.supports(up_problem.kind):
                     raise InputError(
@@ -264,7 +269,10 @@ class UnifiedPlanner(Planner):
                         "use the default engine fast-downward",
                     )
                 left = max(deadline - time.perf_counter(), 0.01)
-                result = engine.solve(up_problem, timeout=left)
+                with warnings.catch_warnings():
+                    # pyperplan ignores timeouts and says so on every call
+                    warnings.filterwarnings("ignore", "(?i).*does not support timeout")
+                    result = engine.solve(up_problem, timeout=left)
         bounded = "{bound}" in "".join(self.params.values())
         status = result.status
         who = f"unified-planning/{self.engine}"
@@ -290,11 +298,11 @@ class UnifiedPlanner(Planner):
 
 def _kind_gap(engine: Any, problem: Any) -> str:
     """The features of ``problem`` that ``engine`` does not support, as text."""
-    kind = problem.kind
-    supported = engine.supported_kind()
-    missing = (
-        [f for f in kind.features if not supported.has_feature(f)]
-        if hasattr(kind, "features")
-        else []
-    )
+    missing = set(problem.kind.features) - set(engine.supported_kind().features)
     return ", ".join(sorted(str(f).lower() for f in missing)) or "unsupported features"
+
+
+def _engine_names() -> list[str]:
+    from unified_planning.shortcuts import get_environment
+
+    return sorted(get_environment().factory.engines)
