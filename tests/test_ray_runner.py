@@ -11,7 +11,6 @@ import ray  # a dependency of the test extra: the test fails, never skips, witho
 from homebot.eval.bench import bench, episodes_of
 from homebot.eval.runner import run_local
 
-
 pytestmark = pytest.mark.ray
 
 
