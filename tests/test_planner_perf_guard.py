@@ -191,8 +191,9 @@ def test_no_room_pruning_without_its_premises(kejia_domain: Domain, kejia_home: 
     assert relevant_rooms(kejia_domain, negated) is None
     doors = Problem(problem.statics, problem.init, frozenset({Atom("open", ("study_corridor1",))}))
     assert relevant_rooms(kejia_domain, doors) is None
-    other = replace(kejia_domain, name="kejia_variant")
-    assert relevant_rooms(other, problem) is None
+    assert relevant_rooms(replace(kejia_domain, name="kejia_copy"), problem) is not None
+    edited = replace(kejia_domain, actions=kejia_domain.actions[:-1])  # no open(D)
+    assert relevant_rooms(edited, problem) is None
 
 
 def test_restricted_route_tables_keep_whole_graph_paths(kejia_domain: Domain, home: World) -> None:

@@ -47,17 +47,20 @@ class Problem:
     def validate_names(self) -> None:
         """Raise :class:`InputError` for a name ASP cannot carry, or a goal name no fact knows."""
         known = self.names()
-        for a in self.statics | self.init | self.goal | self.goal_not:
-            for n in a.names:
-                if not _NAME.match(n):
-                    raise InputError(
-                        f"fact {a}",
-                        f"the name {n!r} is not a plain lower-case identifier",
-                        "use letters, digits and '_' and start with a lower-case letter",
-                    )
+        goal_names = {n for a in self.goal | self.goal_not for n in a.names}
+        bad = {n for n in known | goal_names if not _NAME.match(n)}
+        if bad:
+            for a in sorted(self.statics | self.init | self.goal | self.goal_not, key=str):
+                for n in a.names:
+                    if n in bad:
+                        raise InputError(
+                            f"fact {a}",
+                            f"the name {n!r} is not a plain lower-case identifier",
+                            "use letters, digits and '_' and start with a lower-case letter",
+                        )
         from homebot.errors import did_you_mean
 
-        for a in self.goal | self.goal_not:
+        for a in sorted(self.goal | self.goal_not, key=str):
             for n in a.names:
                 if n not in known:
                     raise InputError(f"goal {a}", f"unknown name {n!r}", did_you_mean(n, known))

@@ -38,8 +38,8 @@ Hence the rooms a shortest plan enters are the robot's room, the rooms the
 goal names, and the rooms of the places the goal's names and the kept
 objects' facts mention. When the premises fail (a gripper holds something,
 a goal predicate other than ``isHeld``/``isPlaced``/``inRoom``/``isNear``,
-a ``goal_not``, a domain that is not the bundled Kejia one) there is no
-pruning. The argument is about solver steps (the planner's first
+a ``goal_not``, a domain whose actions are not exactly the bundled Kejia
+ones) there is no pruning. The argument is about solver steps (the planner's first
 criterion); among plans with the fewest solver steps the planner minimises
 the real length over the kept rooms, and a route through any room still
 takes the shortest path of the whole door graph.
@@ -48,16 +48,12 @@ takes the shortest path of the whole door graph.
 from __future__ import annotations
 
 from homebot.planning.atoms import Atom
+from homebot.planning.domain import load_domain
 from homebot.planning.lang.ast import Domain
 from homebot.planning.problem import Problem
 
-__all__ = ["relevant_problem", "relevant_rooms", "restrict_to_rooms", "KEJIA_ACTIONS"]
+__all__ = ["relevant_problem", "relevant_rooms", "restrict_to_rooms", "is_bundled_kejia"]
 
-#: The actions (name, arity) the room argument is about.
-KEJIA_ACTIONS = frozenset({
-    ("pickup", 3), ("putdown", 3), ("give", 3), ("findObj", 2), ("findPerson", 2),
-    ("moveIn", 3), ("moveTo", 2), ("open", 1),
-})
 #: Goal predicates the room argument covers.
 _GOALS = frozenset({"isHeld", "isPlaced", "inRoom", "isNear"})
 
@@ -90,14 +86,26 @@ def relevant_problem(domain: Domain, problem: Problem) -> Problem:
     )
 
 
+def is_bundled_kejia(domain: Domain) -> bool:
+    """True when ``domain`` has the bundled Kejia domain's types, predicates and actions.
+
+    The room argument is about those actions' exact preconditions and
+    effects, so an edited copy (even one that keeps the names) is not pruned.
+    """
+    ref = load_domain("kejia")
+    return domain is ref or (
+        domain.actions == ref.actions and domain.predicates == ref.predicates
+        and domain.types == ref.types and domain.constants == ref.constants
+    )
+
+
 def relevant_rooms(domain: Domain, problem: Problem) -> frozenset[str] | None:
     """The rooms a plan with the fewest solver steps may enter, or ``None`` (no bound known).
 
     ``problem`` should already be :func:`relevant_problem`'s (only kept
     objects); the module docstring gives the argument and its premises.
     """
-    actions = frozenset((a.name, len(a.params)) for a in domain.actions)
-    if domain.name != "kejia" or actions != KEJIA_ACTIONS or problem.goal_not:
+    if problem.goal_not or not is_bundled_kejia(domain):
         return None
     if any(g.pred not in _GOALS for g in problem.goal):
         return None

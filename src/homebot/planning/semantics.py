@@ -8,7 +8,7 @@ the current beliefs. States are frozensets of ground fluent atoms.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Collection, Iterable, Iterator
 from dataclasses import dataclass
 
 from homebot.planning.atoms import Atom, is_variable
@@ -54,7 +54,7 @@ class Model:
         self.statics = frozenset(closed)
         self._static_index = _by_pred(self.statics)
         # states met lately → their atoms by predicate (states are values, so this is safe)
-        self._state_index: dict[State, dict[str, list[Atom]]] = {}
+        self._state_index: dict[State, dict[str, Collection[Atom]]] = {}
         self._fluent = {p.name for p in domain.predicates if p.fluent} | {ASSUME}
 
     # ---- public API -----------------------------------------------------
@@ -94,7 +94,36 @@ class Model:
         for eff in decl.effects:
             for b in self.solutions(eff.condition, pre_b, state):
                 (adds if eff.add else dels).add(eff.atom.substitute(b))
-        return frozenset((state - dels) | adds)
+        dels &= state
+        adds = {a for a in adds if a in dels or a not in state}
+        if not adds and not dels:
+            return state
+        after = frozenset((state - dels) | adds)
+        self._derive_index(state, after, adds, dels)
+        return after
+
+    def _derive_index(self, before: State, after: State, adds: set[Atom], dels: set[Atom]) -> None:
+        """Index ``after`` from ``before``'s index: only the predicates a step changed are rebuilt.
+
+        Replaying a plan in a state of thousands of facts otherwise re-indexes
+        the whole state at every step. Index entries are never mutated, so the
+        unchanged ones are shared.
+        """
+        old = self._state_index.get(before)
+        if old is None or after in self._state_index:
+            return
+        index = dict(old)
+        for pred in {a.pred for a in adds} | {a.pred for a in dels}:
+            gone = frozenset(a for a in dels if a.pred == pred)
+            new = frozenset(a for a in adds if a.pred == pred)
+            kept = (frozenset(old.get(pred, ())) - gone) | new
+            if kept:
+                index[pred] = kept
+            else:
+                index.pop(pred, None)
+        if len(self._state_index) > 64:
+            self._state_index.clear()
+        self._state_index[after] = index
 
     def holds(self, atom: Atom, state: State) -> bool:
         """True when the ground ``atom`` holds (fluent in ``state``, static in the facts)."""
@@ -107,7 +136,7 @@ class Model:
             if index is None:
                 if len(self._state_index) > 64:
                     self._state_index.clear()
-                index = self._state_index[state] = _by_pred(state)
+                index = self._state_index[state] = dict(_by_pred(state))
             return index.get(atom.pred, ())
         return self._static_index.get(atom.pred, ())
 
