@@ -32,6 +32,7 @@ from typing import Any
 
 from homebot.knowledge.observations import (
     DoorObserved,
+    LocationSearched,
     ObjectSeen,
     Observation,
     PersonAbsent,
@@ -44,7 +45,7 @@ from homebot.planning.plan import GroundAction
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.backend import ActionContext
 from homebot.sim.body import KinematicBody, NavConfig
-from homebot.sim.camera import people_seen
+from homebot.sim.camera import camera_pose, people_seen
 from homebot.sim.faults import DoorEvent, Faults
 from homebot.sim.symbolic import Durations, SymbolicBackend
 from homebot.skills.geometry import object_point
@@ -401,8 +402,13 @@ class KinematicBackend(SymbolicBackend):
         self.upper = motion.body
         dt = motion.duration
         obs: list[Observation] = list(look.objects)
-        if look.searched is not None:
-            obs.append(look.searched)
+        searched = look.searched
+        if searched is None and look.objects:
+            # the centre of the top was hidden (by an object on it), but seeing what stands
+            # there means the camera saw the top: the search counts
+            searched = LocationSearched(self._t(dt), loc, tuple(o.obj for o in look.objects), obj)
+        if searched is not None:
+            obs.append(searched)
         target = context.resolve(obj)
         kind = context.kinds.get(obj)
         taken = set(context.bindings.values())
@@ -418,12 +424,23 @@ class KinematicBackend(SymbolicBackend):
         details: dict[str, Any] = {"motion": look.motion}
         if not match:
             what = kind or target
-            why = (
-                f"no {what} seen on {loc}"
-                if look.searched is not None
-                else f"cannot see the top of {loc}"
+            if searched is not None:
+                return Outcome(
+                    Status.NOT_FOUND, f"no {what} seen on {loc}", tuple(obs), dt, details
+                )
+            eye = camera_pose(
+                self.body.pose, 0.0, 0.0, elevator=motion.body.elevator, spec=self.spec
+            ).position[2]
+            top = w.location(loc).height
+            if top >= eye:
+                # no looking again from anywhere helps: as far as the robot can ever tell,
+                # nothing is there, so the search counts (and the executive looks elsewhere)
+                why = f"cannot see the top of {loc}: it is {top:.2f} m high, the camera {eye:.2f} m"
+                obs.append(LocationSearched(self._t(dt), loc, (), obj))
+                return Outcome(Status.NOT_FOUND, why, tuple(obs), dt, details)
+            return Outcome(
+                Status.NOT_FOUND, f"cannot see the top of {loc}", tuple(obs), dt, details
             )
-            return Outcome(Status.NOT_FOUND, why, tuple(obs), dt, details)
         return Outcome(Status.SUCCESS, "", tuple(obs), dt, {"bound": match, **details})
 
     def _do_findPerson(self, person: str, loc: str, *, context: ActionContext) -> Outcome:

@@ -5,8 +5,8 @@ centre is half their height above the top. The base frame has x forward,
 y left and z up from the floor (as :mod:`homebot.robot.arm` expects).
 
 >>> from homebot.world.model import Rect
->>> to_base(Pose(1.0, 0.0, math.pi / 2), (1.0, 2.0, 0.8))
-(2.0, 0.0, 0.8)
+>>> [round(v, 6) for v in to_base(Pose(1.0, 0.0, math.pi / 2), (1.0, 2.0, 0.8))]
+[2.0, 0.0, 0.8]
 >>> round(ray_to_rect(Pose(0.0, 0.0, 0.0), Rect(1.0, -1.0, 2.0, 1.0)), 3)
 1.0
 """

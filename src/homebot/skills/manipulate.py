@@ -36,10 +36,16 @@ from homebot.outcome import Outcome, Status
 from homebot.robot.arm import IKFailureCode
 from homebot.robot.gripper import close_on, grasp_width, open_gripper
 from homebot.robot.joints import ELEVATOR, GRIPPER, rest_pose
-from homebot.sim.camera import people_seen, surface_point
+from homebot.sim.camera import people_seen
 from homebot.skills.geometry import free_spots, object_point, ray_to_rect
 from homebot.skills.motion import Motion
-from homebot.skills.perceive import LOOK_TIME, aim, look_at_location, look_for_object
+from homebot.skills.perceive import (
+    LOOK_TIME,
+    aim,
+    look_at_location,
+    look_for_object,
+    sweep_points,
+)
 from homebot.skills.reach import ReachFailure, ReachPlan, plan_reach
 from homebot.skills.rig import Rig
 from homebot.world.model import Pose, Rect
@@ -194,7 +200,9 @@ def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outco
     world = rig.world_now()
     o = world.object(obj)
     truth = object_point(world, o)
-    seen = look_for_object(rig, s.motion, obj, surface_point(world.location(location)))
+    seen = look_for_object(
+        rig, s.motion, obj, sweep_points(world.location(location), rig.pose), looks=6
+    )
     if seen is None:
         # the map says how high the top is: beyond the arm's heights it is unreachable
         top = world.location(location)
@@ -207,7 +215,7 @@ def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outco
         )
         if not high.ok and high.code is IKFailureCode.ELEVATOR:
             return s.finish(*_reach_fail(high, f"{obj} on {location}"))
-        return s.finish(Status.NOT_FOUND, f"{obj} not seen on {location} (looked 3 times)")
+        return s.finish(Status.NOT_FOUND, f"{obj} not seen on {location} (looked 6 times)")
     s.obs.append(seen)
     point = seen.pose or truth
     if not world.categories.graspable(o.category):
@@ -225,7 +233,7 @@ def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outco
     s.align((point[0], point[1]), world.location(location).rect)
     s.approach()
     # c) observe the object from here and compute translation, elevator and arm angles
-    again = look_for_object(rig, s.motion, obj, point, looks=1)
+    again = look_for_object(rig, s.motion, obj, [point], looks=1)
     if again is not None:
         s.obs.append(again)
         point = again.pose or point

@@ -125,7 +125,19 @@ class Motion:
             cur = JointTrajectory(
                 cur.joints, (*cur.times, traj.start_time), (*cur.positions, cur.positions[-1])
             )
-        self.trajectory = cur.then(traj)
+        joined = cur.then(traj)
+        keep = [
+            k
+            for k in range(len(joined.times))
+            if k == 0
+            or joined.times[k] != joined.times[k - 1]
+            or joined.positions[k] != joined.positions[k - 1]
+        ]
+        self.trajectory = JointTrajectory(
+            joined.joints,
+            tuple(joined.times[k] for k in keep),
+            tuple(joined.positions[k] for k in keep),
+        )
 
     def move(self, phase: str, goal: Mapping[str, float]) -> None:
         """Move the joints of ``goal`` together (synchronised, at their speed limits).

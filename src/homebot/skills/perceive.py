@@ -9,6 +9,8 @@ costs sim time; the joint trajectory goes into the outcome's details.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -18,6 +20,7 @@ from homebot.sim.camera import look_at, observe, people_seen, search_location, s
 from homebot.skills.geometry import Vec3
 from homebot.skills.motion import Motion
 from homebot.skills.rig import Rig
+from homebot.world.model import Location, Pose
 
 __all__ = [
     "LOOK_TIME",
@@ -27,6 +30,7 @@ __all__ = [
     "look_at_location",
     "look_for_object",
     "look_for_person",
+    "sweep_points",
 ]
 
 LOOK_TIME = 0.5
@@ -80,16 +84,32 @@ def look_at_location(rig: Rig, motion: Motion, location: str, looked_for: str = 
     return Look(tuple(seen), searched, (), motion.record())
 
 
-def look_for_object(
-    rig: Rig, motion: Motion, obj: str, point: Vec3, *, looks: int = 3
-) -> ObjectSeen | None:
-    """Look at ``point`` up to ``looks`` times until ``obj`` is seen; its detection or ``None``.
+def sweep_points(location: Location, base: Pose, n: int = 5) -> list[Vec3]:
+    """Where to point the camera to cover ``location``'s top: its centre, then the nearest
+    points of a 3 × 3 grid over it (a near object can lie below the view of the centre)."""
+    r = location.rect
+    z = location.height + 0.02
+    grid = [
+        (r.x1 + fx * r.width, r.y1 + fy * r.depth, z)
+        for fy in (0.25, 0.5, 0.75)
+        for fx in (0.25, 0.5, 0.75)
+        if (fx, fy) != (0.5, 0.5)
+    ]
+    grid.sort(key=lambda p: (math.hypot(p[0] - base.x, p[1] - base.y), p))
+    return [surface_point(location), *grid][: max(1, n)]
 
-    This is pickup's "confirm its position": the search is not reported as a
-    search of the location (a miss here says nothing about the beliefs).
+
+def look_for_object(
+    rig: Rig, motion: Motion, obj: str, points: Sequence[Vec3], *, looks: int = 3
+) -> ObjectSeen | None:
+    """Look at ``points`` in turn (``looks`` looks in all) until ``obj`` is seen.
+
+    Returns its detection or ``None``. This is pickup's "confirm its
+    position": the search is not reported as a search of the location (a miss
+    here says nothing about the beliefs).
     """
-    for _ in range(max(1, looks)):
-        pan, tilt = aim(rig, motion, point)
+    for k in range(max(1, looks)):
+        pan, tilt = aim(rig, motion, points[k % len(points)])
         motion.wait("observe", LOOK_TIME)
         seen = observe(
             rig.world_now(),
