@@ -108,20 +108,32 @@ class FastDownwardPlanner(Planner):
         search: a Fast Downward ``--search`` string; ``{bound}`` in it is
             replaced by ``max_horizon + 1``. The default is optimal (A* with h^max).
         prune: drop objects the goal cannot need first (as the ASP planner does).
+        pddl_dir: when set, every call keeps its files in ``pddl_dir/plan_NNN/``
+            (``domain.pddl``, ``problem.pddl``, and Fast Downward's ``sas_plan``
+            when it found one): the per-plan problem files of a run.
     """
 
     name = "fd"
 
-    def __init__(self, *, search: str = OPTIMAL_SEARCH, prune: bool = True) -> None:
+    def __init__(
+        self,
+        *,
+        search: str = OPTIMAL_SEARCH,
+        prune: bool = True,
+        pddl_dir: str | Path | None = None,
+    ) -> None:
         self.search = search
         self.prune = prune
+        self.pddl_dir = pddl_dir
+        self.calls = 0
 
     def _plan(
         self, domain: Domain, problem: Problem, limits: Limits
     ) -> tuple[GroundAction, ...] | NoPlan:
         problem = _prune(domain, problem, self.prune)
         decoder = PlanDecoder(domain, problem)
-        with tempfile.TemporaryDirectory(prefix="homebot-fd-") as tmp:
+        self.calls += 1
+        with _folder(self.pddl_dir, self.calls) as tmp:
             dom, prob = write_pddl(domain, problem, tmp)
             assert prob is not None
             plan_file = Path(tmp) / "sas_plan"
@@ -153,6 +165,18 @@ class FastDownwardPlanner(Planner):
             tail = "\n".join(log.strip().splitlines()[-8:])
             raise ClassicalPlannerError(f"Fast Downward failed (exit code {code}):\n{tail}")
         return NoPlan(reason, _message(reason, limits, "Fast Downward"), self.name, 0.0)
+
+
+@contextmanager
+def _folder(keep: str | Path | None, call: int) -> Iterator[str]:
+    """``keep/plan_NNN`` (made, and kept) when ``keep`` is set, else a temporary folder."""
+    if keep is None:
+        with tempfile.TemporaryDirectory(prefix="homebot-pddl-") as tmp:
+            yield tmp
+        return
+    folder = Path(keep) / f"plan_{call:03d}"
+    folder.mkdir(parents=True, exist_ok=True)
+    yield str(folder)
 
 
 def _run(cmd: list[str], cwd: str, timeout: float) -> tuple[int | None, str]:
@@ -226,6 +250,8 @@ class UnifiedPlanner(Planner):
             search for ``fast-downward`` (``{bound}`` in a string is replaced
             by ``max_horizon + 1``) and the engine's defaults otherwise.
         prune: drop objects the goal cannot need first (as the ASP planner does).
+        pddl_dir: when set, every call writes ``pddl_dir/plan_NNN/domain.pddl``
+            and ``problem.pddl`` (the files unified-planning reads).
     """
 
     name = "up"
@@ -236,8 +262,11 @@ class UnifiedPlanner(Planner):
         engine: str = "fast-downward",
         params: dict[str, str] | None = None,
         prune: bool = True,
+        pddl_dir: str | Path | None = None,
     ) -> None:
         self.engine = engine
+        self.pddl_dir = pddl_dir
+        self.calls = 0
         if params is None and engine == "fast-downward":
             params = {"fast_downward_search_config": OPTIMAL_SEARCH}
         self.params = dict(params or {})
@@ -252,6 +281,9 @@ class UnifiedPlanner(Planner):
 
         deadline = time.perf_counter() + limits.timeout
         problem = _prune(domain, problem, self.prune)
+        self.calls += 1
+        if self.pddl_dir is not None:
+            write_pddl(domain, problem, Path(self.pddl_dir) / f"plan_{self.calls:03d}")
         with _quiet_environment() as env:
             up_problem = PDDLReader(environment=env).parse_problem_string(
                 domain_to_pddl(domain), problem_to_pddl(domain, problem)
