@@ -13,6 +13,12 @@ Prints one JSON object (times in milliseconds) and writes nothing else::
   or two hypothetical beers assumed on the placement furniture farthest
   from the robot (two different rooms for two), each to be handed to the
   speaker. Median of ``--home-repeat`` calls.
+* ``homes_unpruned``: the largest home's goals again without the room
+  pruning (``prune_rooms=False``, the search over every room), median of 3.
+* ``cpu_median_ms`` is the process CPU time (the solver runs in this
+  thread): on a shared machine it moves less than the wall time.
+* ``first_ms`` is the first call on a problem: the route tables and the
+  replay's model are cached per problem facts, so later calls skip them.
 """
 
 from __future__ import annotations
@@ -47,18 +53,24 @@ GOAL = Atom("isHeld", ("o_a3_1", "jamie"))
 
 
 def _time(planner: ClingoPlanner, domain: Domain, problem: Problem, n: int) -> dict[str, object]:
+    t0 = time.perf_counter()
     first = planner.plan(domain, problem)
+    first_ms = (time.perf_counter() - t0) * 1000.0
     if not isinstance(first, Plan):
         return {"error": first.message}
     times: list[float] = []
+    cpu: list[float] = []
     for _ in range(n):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         planner.plan(domain, problem)
         times.append((time.perf_counter() - t) * 1000.0)
+        cpu.append((time.process_time() - c) * 1000.0)
     return {
         "median_ms": round(statistics.median(times), 2),
+        "cpu_median_ms": round(statistics.median(cpu), 2),
         "min_ms": round(min(times), 2),
         "max_ms": round(max(times), 2),
+        "first_ms": round(first_ms, 2),
         "n": n,
         "steps": len(first.steps),
     }
@@ -134,6 +146,13 @@ def main(argv: list[str] | None = None) -> int:
             row.update(_time(planner, domain, problem, home_repeat))
             homes.append(row)
     out["homes"] = homes
+    rooms, objects = (QUICK_SIZES if args.quick else SIZES)[-1]
+    unpruned = ClingoPlanner(prune_rooms=False)
+    out["homes_unpruned"] = [
+        {"rooms": rooms, "objects": objects, "goals": n_goals,
+         **_time(unpruned, domain, home_problem(rooms, objects, n_goals), 1 if args.quick else 3)}
+        for n_goals in (1, 2)
+    ]
     out["targets"] = _targets(out)
     print(json.dumps(out, indent=1))
     return 0

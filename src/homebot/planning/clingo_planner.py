@@ -44,6 +44,7 @@ from collections.abc import Iterable, Sequence
 from functools import lru_cache
 
 import clingo
+import clingo.ast
 
 from homebot.planning.asp import AspProgram, facts_to_asp, route_term, translate_domain
 from homebot.planning.atoms import Atom, parse_atom
@@ -59,8 +60,12 @@ __all__ = ["ClingoPlanner", "decode_answer", "relevant_problem"]
 
 
 @lru_cache(maxsize=32)
-def _program(domain: Domain, compress: bool) -> AspProgram:
-    return translate_domain(domain, compress_routes=compress)
+def _program(domain: Domain, compress: bool) -> tuple[AspProgram, tuple[clingo.ast.AST, ...]]:
+    """The translated domain and its statements, parsed once (adding parsed ones is cheaper)."""
+    prog = translate_domain(domain, compress_routes=compress)
+    statements: list[clingo.ast.AST] = []
+    clingo.ast.parse_string(prog.text() + "\n#show occ/2.\n#show route/4.\n", statements.append)
+    return prog, tuple(statements)
 
 
 def decode_answer(
@@ -151,14 +156,15 @@ def _solve(
     deadline: float,
     routes: dict[str, RouteTable] | None,
 ) -> tuple[GroundAction, ...] | NoPlan:
-    prog = _program(domain, routes is not None)
+    _, statements = _program(domain, routes is not None)
     reach = {name: t.costs() for name, t in (routes or {}).items()}
     costly = any(c > 1 for table in reach.values() for c in table.values())
     args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore", *SOLVER_OPTIONS]
     ctl = clingo.Control(args)
-    ctl.add("base", [], prog.base + facts_to_asp(problem, reach) + "#show occ/2.\n#show route/4.\n")
-    ctl.add("step", ["t"], prog.step)
-    ctl.add("check", ["t"], prog.check)
+    with clingo.ast.ProgramBuilder(ctl) as builder:
+        for stm in statements:
+            builder.add(stm)
+    ctl.add("base", [], facts_to_asp(problem, reach))
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
     goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
     horizons = _Horizons(ctl, goal)
