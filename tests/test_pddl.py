@@ -22,7 +22,9 @@ from homebot.planning.pddl import (
     problem_to_pddl,
     write_pddl,
 )
+from homebot.planning.plan import GroundAction, validate_plan
 from homebot.planning.problem import Problem
+from homebot.planning.semantics import Model
 from homebot.planning.up_planner import fast_downward_script
 from homebot.world.model import World
 
@@ -220,3 +222,45 @@ def test_plan_decoder_restores_homebot_spelling(
     ]
     with pytest.raises(ValueError, match="unknown action"):
         dec.step("fly", ["study"])
+
+
+def _up_valid(up_problem, steps: list[str]) -> bool:  # type: ignore[no-untyped-def]
+    from unified_planning.plans import ActionInstance, SequentialPlan
+    from unified_planning.shortcuts import PlanValidator, get_environment
+
+    get_environment().credits_stream = None
+    plan = SequentialPlan(
+        [
+            ActionInstance(
+                up_problem.action(g.name.lower()), [up_problem.object(a) for a in g.args]
+            )
+            for g in map(GroundAction.parse, steps)
+        ]
+    )
+    with PlanValidator(name="sequential_plan_validator") as validator:
+        return bool(validator.validate(up_problem, plan).status.name == "VALID")
+
+
+def test_pddl_semantics_agree_with_homebot_semantics(
+    kejia_domain: Domain, table3_problem: Problem
+) -> None:
+    """The paper's plan is valid in unified-planning's reading of the export; broken ones aren't."""
+    from tests.test_paper_plans import TABLE3
+
+    up = _up_read(domain_to_pddl(kejia_domain), problem_to_pddl(kejia_domain, table3_problem))
+    assert _up_valid(up, TABLE3)
+    model = Model(kejia_domain, table3_problem.statics)
+    broken = [
+        TABLE3[:4] + TABLE3[5:],  # pickup without findObj: the beer is only assumed
+        TABLE3[:3] + TABLE3[4:],  # findObj without moveTo
+        TABLE3[:-1],  # the goal is not reached
+        TABLE3[:3] + ["moveTo(kitchen_table,kitchen)"] + TABLE3[3:],  # already near it
+    ]
+    for steps in broken:
+        ours = validate_plan(
+            model,
+            table3_problem.init,
+            tuple(map(GroundAction.parse, steps)),
+            table3_problem.goal,
+        )
+        assert not ours.ok and not _up_valid(up, steps), steps
