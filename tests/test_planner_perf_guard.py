@@ -129,6 +129,15 @@ def _goal_problem(world: World, goals: list[tuple[str, str]], policy: str = "omn
     return beliefs.problem(goal)
 
 
+def _holding(problem: Problem, obj: str) -> Problem:
+    """``problem`` with ``obj`` in the robot's gripper instead of wherever it was."""
+    init = frozenset(
+        f for f in problem.init
+        if f != Atom("empty", ("gripper",)) and obj not in f.names
+    ) | {Atom("inHand", (obj, "gripper")), Atom("isHeld", (obj, "robot"))}
+    return Problem(problem.statics, init, problem.goal, problem.goal_not, problem.hypotheses)
+
+
 def _far_places(world: World) -> list[str]:
     return sorted(loc.name for loc in world.locations
                   if loc.placement and loc.room != world.robot_room)
@@ -155,8 +164,9 @@ def test_room_pruning_keeps_plans_shortest(
         [(far[1], far[-2])],  # fetch and put down on other furniture
         [(far[2], people[-1]), (far[-3], world.speaker)],  # two different people
     ]
-    for goals in cases:
-        problem = _goal_problem(world, goals)
+    problems = [_goal_problem(world, goals) for goals in cases]
+    problems.append(_holding(problems[1], "h0"))  # replanning with a goal object in hand
+    for goals, problem in zip([*cases, cases[1]], problems, strict=True):
         assert relevant_rooms(kejia_domain, relevant_problem(kejia_domain, problem)) is not None
         plain_calls.clear()
         pruned = ClingoPlanner().plan(kejia_domain, problem)
@@ -179,13 +189,10 @@ def test_relevant_rooms_are_where_the_task_happens(kejia_domain: Domain, kejia_h
 def test_no_room_pruning_without_its_premises(kejia_domain: Domain, kejia_home: World) -> None:
     beliefs = make_beliefs(kejia_home, "map_and_people").assume("o_a3_1", "beer", "kitchen_table")
     problem = relevant_problem(kejia_domain, beliefs.problem([Atom("isHeld", ("o_a3_1", "jamie"))]))
-    held = Problem(
-        problem.statics,
-        (problem.init - {Atom("empty", ("gripper",))})
-        | {Atom("inHand", ("o_a3_1", "gripper")), Atom("isHeld", ("o_a3_1", "robot"))},
-        problem.goal,
-    )
-    assert relevant_rooms(kejia_domain, held) is None  # a held object may be parked anywhere
+    held = _holding(problem, "o_a3_1")
+    assert relevant_rooms(kejia_domain, held) is not None  # the goal's object: never parked
+    other = Problem(held.statics, held.init, frozenset({Atom("inRoom", ("robot", "kitchen"))}))
+    assert relevant_rooms(kejia_domain, other) is None  # a held object may be parked anywhere
     negated = Problem(problem.statics, problem.init, problem.goal,
                       frozenset({Atom("inRoom", ("robot", "study"))}))
     assert relevant_rooms(kejia_domain, negated) is None

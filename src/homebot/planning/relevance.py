@@ -25,24 +25,25 @@ route step, ``moveTo`` and ``open``. In a plan with the fewest solver steps:
   next ``moveTo``/route step deletes it unused and the ``moveTo`` can go):
   ``pickup``/``findObj`` at a place where a kept object is or is assumed,
   ``give``/``findPerson`` at a person, or ``putdown`` at a placement.
-* With every gripper empty at the start, every kept object is a goal
-  object. A ``give`` to a person no goal names, or a ``putdown`` at a place
-  no goal names, only parks the object: a person never hands it back, and
-  picking it up again later adds a ``putdown``, a ``pickup`` and a
-  ``moveTo`` without removing any trip the one gripper has to make (the
-  rooms visited in order are a super-sequence of those of a plan that
-  carries each object straight to its goal), so no plan with the fewest
-  solver steps needs it.
+* With one gripper and every kept object named by the goal (the objects
+  :func:`relevant_problem` keeps are the goal's and the held ones), a
+  ``give`` to a person no goal names, or a ``putdown`` at a place no goal
+  names, only parks an object: a person never hands it back, and picking
+  it up again later adds a ``putdown``, a ``pickup`` and a ``moveTo``
+  without removing any trip the gripper has to make (the rooms visited in
+  order are a super-sequence of those of a plan that carries each object
+  straight to its goal), so no plan with the fewest solver steps needs it.
 
 Hence the rooms a shortest plan enters are the robot's room, the rooms the
 goal names, and the rooms of the places the goal's names and the kept
-objects' facts mention. When the premises fail (a gripper holds something,
-a goal predicate other than ``isHeld``/``isPlaced``/``inRoom``/``isNear``,
-a ``goal_not``, a domain whose actions are not exactly the bundled Kejia
-ones) there is no pruning. The argument is about solver steps (the planner's first
-criterion); among plans with the fewest solver steps the planner minimises
-the real length over the kept rooms, and a route through any room still
-takes the shortest path of the whole door graph.
+objects' facts mention. When the premises fail (a held object the goal
+does not name, not exactly one gripper, a goal predicate other than
+``isHeld``/``isPlaced``/``inRoom``/``isNear``, a ``goal_not``, a domain
+whose actions are not exactly the bundled Kejia ones) there is no pruning.
+The argument is about solver steps (the planner's first criterion); among
+plans with the fewest solver steps the planner minimises the real length
+over the kept rooms, and a route through any room still takes the
+shortest path of the whole door graph.
 """
 
 from __future__ import annotations
@@ -109,9 +110,10 @@ def relevant_rooms(domain: Domain, problem: Problem) -> frozenset[str] | None:
         return None
     if any(g.pred not in _GOALS for g in problem.goal):
         return None
-    grippers = {str(a.args[0]) for a in problem.statics if a.pred == "gripper" and len(a.args) == 1}
-    empty = {str(a.args[0]) for a in problem.init if a.pred == "empty" and len(a.args) == 1}
-    if not grippers or grippers - empty:
+    grippers = [a for a in problem.statics if a.pred == "gripper" and len(a.args) == 1]
+    objects = {str(a.args[0]) for a in problem.statics if a.pred == "object" and len(a.args) == 1}
+    goal_names = {n for g in problem.goal for n in g.names}
+    if len(grippers) != 1 or objects - goal_names:
         return None
     rooms = {str(a.args[0]) for a in problem.statics if a.pred == "room" and len(a.args) == 1}
     where: dict[str, set[str]] = {}
@@ -122,8 +124,7 @@ def relevant_rooms(domain: Domain, problem: Problem) -> frozenset[str] | None:
     start = where.get("robot", set())
     if len(start) != 1:
         return None
-    objects = {str(a.args[0]) for a in problem.statics if a.pred == "object" and len(a.args) == 1}
-    seeds = {n for g in problem.goal for n in g.names} | objects
+    seeds = goal_names | objects
     names = set(seeds)
     for f in problem.init:
         fnames = set(f.names)
