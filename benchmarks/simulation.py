@@ -1,6 +1,8 @@
 """Measure the 2D simulation's speed on kejia_home; prints one JSON object.
 
-Run: ``python benchmarks/simulation.py``. Figures:
+Run: ``PYTHONPATH=src python benchmarks/simulation.py``. Everything is warmed
+up first (the numba kernels are compiled or loaded from their cache, spaCy's
+model loaded), then timed; figures are medians. Figures:
 
 * ``path_query_ms``: median wall time of one global path query
   (:meth:`GlobalPlanner.plan`) over every ordered pair of furniture standoffs.
@@ -13,8 +15,18 @@ Run: ``python benchmarks/simulation.py``. Figures:
   casts when a person is in range (only the beams that can matter).
 * ``rtf``: real-time factor (sim time / wall time) of driving from the study to
   the kitchen table through the paper's doors (three ``move_in`` and one
-  ``go_to``), controller at 10 Hz, laser at the controller rate; plus the sim
-  time, wall time, distance and the median wall time per control tick.
+  ``go_to``), controller at 10 Hz; plus the sim time, wall time, distance and
+  the wall time per control tick (median of 5 runs).
+* ``demo_rtf``: the whole kinematic demo (``homebot demo --backend kinematic``:
+  :func:`homebot.session.run_episode`, parse, plan, replan, drive, search,
+  grasp, hand over), sim time over the wall time of ``run_episode``;
+  ``demo_executive_rtf`` over the executive's own wall time (the trace's
+  ``wall_time``: no command parsing); ``demo_planning_s`` the clingo time in it.
+* The laser runs at 30 Hz in the model, but a scan nobody reads is never cast:
+  the navigator reads it once per control tick (10 Hz), and casts only the
+  beams that could add or clear a mark (none when nothing the map does not
+  explain is in range). ``laser_casts_per_sim_s`` and ``laser_beams_per_cast``
+  count what the demo really cast.
 
 Targets on one core: path query <= 5 ms, scan <= 0.5 ms, real-time factor >= 1000.
 """
@@ -30,6 +42,8 @@ from collections.abc import Callable
 import numpy as np
 
 from homebot.nav.planner import GlobalPlanner
+from homebot.nav.result import NavResult
+from homebot.session import DEMO_COMMAND, Episode, run_episode
 from homebot.sim.body import KinematicBody
 from homebot.sim.laser import mount_pose
 from homebot.world.io import load_world
@@ -96,18 +110,36 @@ def main() -> None:
         200,
     )
 
-    run = KinematicBody(world, np.random.default_rng(2))
     legs = [
         ("study_corridor1", "study", "corridor1"),
         ("living_room_corridor1", "corridor1", "living_room"),
         ("living_room_kitchen", "living_room", "kitchen"),
     ]
-    start = time.perf_counter()
-    results = [run.move_in(d, a, b) for d, a, b in legs]
-    results.append(run.go_to(run.standoff("kitchen_table")))
-    wall = time.perf_counter() - start
+    walls: list[float] = []
+    results: list[NavResult] = []
+    for _ in range(6):  # the first run warms the kernels up and is not counted
+        run = KinematicBody(world, np.random.default_rng(2))
+        start = time.perf_counter()
+        results = [run.move_in(d, a, b) for d, a, b in legs]
+        results.append(run.go_to(run.standoff("kitchen_table")))
+        walls.append(time.perf_counter() - start)
+    wall = statistics.median(walls[1:])
     sim = sum(r.duration for r in results)
     ticks = sum(max(1, len(r.trajectory) - 1) for r in results)
+
+    demo = Episode(world=world, command=DEMO_COMMAND, backend="kinematic")
+    run_episode(demo)  # warm-up: spaCy, clingo, kernels
+    demo_walls: list[float] = []
+    exec_walls: list[float] = []
+    planning: list[float] = []
+    for _ in range(3):
+        start = time.perf_counter()
+        result, backend = run_episode(demo)
+        demo_walls.append(time.perf_counter() - start)
+        exec_walls.append(float(result.trace.metrics["wall_time"]))
+        planning.append(float(result.trace.metrics["planning_time"]))
+    demo_sim = float(result.trace.metrics["sim_time"])
+    laser = backend.body.laser  # type: ignore[attr-defined]
 
     out = {
         "path_query_ms": round(statistics.median(query_times) * 1e3, 3),
@@ -120,6 +152,14 @@ def main() -> None:
         "scan_beams": body.spec.laser.beams,
         "nav_scan_ms": round(nav_scan, 3),
         "nav_scan_beams": int(beams.shape[0]),
+        "demo_status": result.status,
+        "demo_sim_s": round(demo_sim, 2),
+        "demo_wall_s": round(statistics.median(demo_walls), 4),
+        "demo_rtf": round(demo_sim / statistics.median(demo_walls), 1),
+        "demo_executive_rtf": round(demo_sim / statistics.median(exec_walls), 1),
+        "demo_planning_s": round(statistics.median(planning), 4),
+        "laser_casts_per_sim_s": round(laser.casts / demo_sim, 2),
+        "laser_beams_per_cast": round(laser.beams_cast / max(1, laser.casts), 1),
         "rtf": round(sim / wall, 1),
         "nav_sim_s": round(sim, 2),
         "nav_wall_s": round(wall, 4),

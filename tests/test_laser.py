@@ -1,4 +1,4 @@
-"""Laser: sphere-traced ranges against an exact grid traversal, people, noise, laziness."""
+"""Laser: compiled grid traversal against an exact grid traversal, people, noise, laziness."""
 
 from __future__ import annotations
 
@@ -60,10 +60,8 @@ def test_ranges_match_exact_traversal(home_grid: OccupancyGrid, pose: Pose) -> N
     got = laser.cast_from(lp.x, lp.y, lp.yaw)
     want = exact_ranges(home_grid, lp.x, lp.y, laser.angles + lp.yaw)
     err = np.abs(got - want)
-    # sphere tracing may step over the very corner of a cell: such beams end on the
-    # next cell, less than half a cell further; every other beam is exact
-    assert np.mean(err < 1e-6) > 0.9, np.sort(err)[-5:]
-    assert err.max() < 0.5 * home_grid.resolution
+    # exact traversal: every beam ends on the face of the cell the reference finds
+    assert err.max() < 1e-9, np.sort(err)[-5:]
     assert got.shape == (683,)
 
 

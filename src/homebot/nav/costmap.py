@@ -86,6 +86,11 @@ class Costmap:
         self._recompute_static()
 
     @property
+    def dist_pad(self) -> np.ndarray:
+        """The static distance field padded by a ring of zeros, flat (for compiled look-ups)."""
+        return self._dist_pad
+
+    @property
     def static(self) -> np.ndarray:
         """The static obstacle layer (read-only view)."""
         v = self._static.view()

@@ -63,6 +63,7 @@ class DriveLoop:
         self.path: PlannedPath | None = None
         self.ctg: CostToGo | None = None
         self.idx = 0
+        self._along = np.zeros(1)
 
     def _sample(self) -> tuple[float, float, float, float]:
         p = self.b.pose
@@ -71,6 +72,9 @@ class DriveLoop:
     def _end(self, status: Status, reason: str = "", door: str = "") -> NavResult:
         b = self.b
         b.v = b.w = 0.0  # at rest at the end (a success ends slow enough to stop in a tick)
+        # one full scan where the drive ended, for the trace's pictures (noiseless: it
+        # draws nothing from the generator, so the run is the same without it)
+        scan = b.laser.scan(b.pose, b.t, None, b.people_circles())
         return NavResult(
             status,
             reason,
@@ -80,6 +84,7 @@ class DriveLoop:
             door,
             tuple(self.doors),
             self.replans,
+            scan.to_trace(),
         )
 
     def _plan(self) -> PlannedPath | None:
@@ -90,6 +95,8 @@ class DriveLoop:
             self.path = self.ctg = None
             return None
         self.path, self.ctg = found
+        steps = np.hypot(np.diff(self.path.points[:, 0]), np.diff(self.path.points[:, 1]))
+        self._along = np.concatenate(([0.0], np.cumsum(steps)))  # arc length at each point
         return self.path
 
     def _blocked_reason(self) -> tuple[str, str]:
@@ -286,12 +293,13 @@ class DriveLoop:
         lo, hi = self.idx, min(pts.shape[0], self.idx + 30)
         seg = pts[lo:hi]
         d = np.hypot(seg[:, 0] - b.pose.x, seg[:, 1] - b.pose.y)
-        self.idx = lo + int(np.argmin(d))
+        j = int(np.argmin(d))
+        self.idx = lo + j
         rest = pts[self.idx :]
-        steps = np.hypot(np.diff(rest[:, 0]), np.diff(rest[:, 1]))
-        cum = np.concatenate(([0.0], np.cumsum(steps)))
-        remaining = float(cum[-1]) + float(d.min())
-        k = int(np.searchsorted(cum, lookahead))
+        along = self._along
+        s0 = float(along[self.idx])
+        remaining = float(along[-1]) - s0 + float(d[j])
+        k = int(np.searchsorted(along, s0 + lookahead)) - self.idx
         carrot = rest[min(k, rest.shape[0] - 1)]
         return rest, carrot, remaining
 

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from homebot.nav.costmap import Costmap
+from homebot.nav.dwa_kernel import admissible_kernel, score_kernel
 from homebot.nav.planner import CostToGo
 from homebot.robot.spec import BaseSpec
 from homebot.sim.diffdrive import rollout
@@ -93,6 +94,7 @@ class DWA:
         self._fv = fv.ravel()
         self._fw = fw.ravel()
         self._w_step = 1.0 / max(1, cfg.w_samples - 1)
+        self._accel = np.array([base.max_linear_accel, base.max_angular_accel])
         hx, hy = base.length / 2.0, base.width / 2.0
         k = np.linspace(-1.0, 1.0, 5)
         self._outline = np.unique(
@@ -117,10 +119,77 @@ class DWA:
         out: np.ndarray = d.min(axis=1)
         return out
 
+    def _near_marks(self, pose: Pose) -> np.ndarray:
+        """The laser marks a candidate's stop or rollout could come near, ``(m, 2)``."""
+        cm = self.costmap
+        marks = cm.mark_points
+        if marks.shape[0] == 0:
+            return marks
+        reach = self.base.max_linear_speed * self.config.horizon + cm.inflation + 0.3
+        near: np.ndarray = marks[np.hypot(marks[:, 0] - pose.x, marks[:, 1] - pose.y) < reach]
+        return near
+
+    def _need(self, here: float) -> float:
+        """The clearance every stop pose must keep (less when parked inside the inflation)."""
+        cm = self.costmap
+        need = cm.inflation
+        if here < need:
+            need = max(here, self.base.inscribed_radius + cm.grid.resolution)
+        return need
+
     def admissible(
         self, pose: Pose, vs: np.ndarray, ws: np.ndarray, dt: float
     ) -> tuple[np.ndarray, np.ndarray, float]:
-        """Which commands are safe, the clearance along their stops, and the clearance here.
+        """Which commands are safe, the least clearance along their stops, and the clearance here.
+
+        Compiled (:func:`homebot.nav.dwa_kernel.admissible_kernel`) on grids with an
+        unrotated origin; :meth:`admissible_reference` otherwise (same result).
+        """
+        cm = self.costmap
+        if cm.grid.origin[2] != 0.0:
+            return self.admissible_reference(pose, vs, ws, dt)
+        vs = np.ascontiguousarray(vs, dtype=np.float64)
+        ws = np.ascontiguousarray(ws, dtype=np.float64)
+        here = cm.clearance_at(pose.x, pose.y)
+        ok = np.empty(vs.shape[0], dtype=np.bool_)
+        clear = np.empty(vs.shape[0])
+        g = cm.grid
+        admissible_kernel(
+            pose.x,
+            pose.y,
+            pose.yaw,
+            vs,
+            ws,
+            dt,
+            self._brake_steps(dt),
+            self._accel,
+            cm.dist_pad,
+            np.array([g.origin[0], g.origin[1], 1.0 / g.resolution]),
+            g.rows + 2,
+            g.cols + 2,
+            np.ascontiguousarray(self._near_marks(pose)),
+            self._need(here),
+            self.base.circumscribed_radius + 2.0 * g.resolution,
+            1.5 * g.resolution,
+            self._outline,
+            ok,
+            clear,
+        )
+        return ok, clear, here
+
+    def _brake_steps(self, dt: float) -> int:
+        b = self.base
+        longest = max(
+            b.max_linear_speed / b.max_linear_accel, b.max_angular_speed / b.max_angular_accel
+        )
+        return math.ceil(longest / dt) + 1
+
+    def admissible_reference(
+        self, pose: Pose, vs: np.ndarray, ws: np.ndarray, dt: float
+    ) -> tuple[np.ndarray, np.ndarray, float]:
+        """Which commands are safe, the least clearance along their stops, and the clearance here.
+
+        The NumPy formulation (the readable reference of the compiled kernel).
 
         Admissible (Fox et al.): if the robot brakes right after this tick, along the
         same arc, every pose it takes at a tick is clear of the inflated obstacles and
@@ -169,7 +238,7 @@ class DWA:
             limit = min(margin, float(now))
             bad[amb] = self._outline_clearance(bx[amb], by[amb], bth[amb]) < limit
         ok: np.ndarray = np.asarray(~bad.any(axis=1))
-        stops: np.ndarray = np.asarray(clear_k)
+        stops: np.ndarray = np.asarray(clear_k).min(axis=1)
         return ok, stops, here
 
     def window(self, v: float, w: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -208,18 +277,91 @@ class DWA:
             carrot: the point to head for (on the path, ``lookahead`` ahead).
             goal_dist: remaining distance to the goal along the path.
             dt: the control period.
+
+        Compiled (:mod:`homebot.nav.dwa_kernel`) on grids with an unrotated origin;
+        :meth:`command_reference` otherwise (same choice).
+        """
+        cm = self.costmap
+        if cm.grid.origin[2] != 0.0:
+            return self.command_reference(pose, v, w, ctg, path, carrot, goal_dist, dt)
+        cfg = self.config
+        vs, ws = self.window(v, w, dt)
+        ok, clear, here = self.admissible(pose, vs, ws, dt)
+        if not ok.any():
+            return self._brake(v, w, dt, here)
+        final = goal_dist < cfg.lookahead
+        speed_gain = cfg.w_speed * min(1.0, goal_dist / max(cfg.lookahead, 1e-6))
+        weights = np.array(
+            [
+                cfg.w_progress,
+                cfg.w_path,
+                0.0 if final and goal_dist < 0.15 else cfg.w_heading,
+                cfg.w_clearance,
+                speed_gain,
+            ]
+        )
+        pad, (ox, oy, inv), rows, cols = ctg.padded()
+        i = score_kernel(
+            pose.x,
+            pose.y,
+            pose.yaw,
+            vs,
+            ws,
+            ok,
+            clear,
+            self._times,
+            pad,
+            np.array([ox, oy, inv]),
+            rows,
+            cols,
+            float(ctg.at(np.array([pose.x]), np.array([pose.y]))[0]),
+            final,
+            cm.plan_cost_at(pose.x, pose.y),
+            np.asarray(carrot, dtype=np.float64),
+            np.ascontiguousarray(path[:40], dtype=np.float64).reshape(-1, 2),
+            weights,
+            cm.inflation,
+        )
+        return DWACommand(float(vs[i]), float(ws[i]), True, float(clear[i]))
+
+    def _brake(self, v: float, w: float, dt: float, here: float) -> DWACommand:
+        """Brake along the current arc: exactly the stop checked on the last tick."""
+        b = self.base
+        ts = max(abs(v) / b.max_linear_accel, abs(w) / b.max_angular_accel, 1e-9)
+        f = max(0.0, 1.0 - dt / ts)
+        return DWACommand(v * f, w * f, False, here)
+
+    def command_reference(
+        self,
+        pose: Pose,
+        v: float,
+        w: float,
+        ctg: CostToGo,
+        path: np.ndarray,
+        carrot: np.ndarray,
+        goal_dist: float,
+        dt: float,
+    ) -> DWACommand:
+        """The best command for one tick, in NumPy (the compiled kernel's reference).
+
+        Args:
+            pose: the robot's pose.
+            v: current linear speed.
+            w: current yaw rate.
+            ctg: the global planner's cost-to-go field of the goal.
+            path: the remaining global path ``(n, 2)``, nearest part first (its first
+                40 points feed the path-distance term).
+            carrot: the point to head for (on the path, ``lookahead`` ahead).
+            goal_dist: remaining distance to the goal along the path.
+            dt: the control period.
         """
         cfg = self.config
         cm = self.costmap
         vs, ws = self.window(v, w, dt)
-        b = self.base
-        ok, clear_k, here = self.admissible(pose, vs, ws, dt)
+        ok, least, here = self.admissible_reference(pose, vs, ws, dt)
         if not ok.any():
-            # brake along the current arc: exactly the stop checked on the last tick
-            ts = max(abs(v) / b.max_linear_accel, abs(w) / b.max_angular_accel, 1e-9)
-            f = max(0.0, 1.0 - dt / ts)
-            return DWACommand(v * f, w * f, False, here)
-        clear = np.where(ok, clear_k.min(axis=1), 0.0)
+            return self._brake(v, w, dt, here)
+        clear = np.where(ok, least, 0.0)
         # scoring looks further: the constant command over the whole horizon
         xs, ys, th = rollout(pose.x, pose.y, pose.yaw, vs, ws, self._times)
         ex, ey, eth = xs[:, -1], ys[:, -1], th[:, -1]

@@ -56,6 +56,15 @@ class CostToGo:
         self._rows, self._cols = cum.shape
         self._flat = np.pad(cum, 1, constant_values=np.inf).ravel()
 
+    def padded(self) -> tuple[np.ndarray, tuple[float, float, float], int, int]:
+        """The padded flat field, ``(origin x, origin y, 1 / cell size)`` and padded shape.
+
+        For compiled look-ups (:mod:`homebot.nav.dwa_kernel`) on unrotated grids.
+        """
+        g = self._cm.grid
+        inv = 1.0 / (g.resolution * self._cm.factor)
+        return self._flat, (g.origin[0], g.origin[1], inv), self._rows + 2, self._cols + 2
+
     def at(self, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
         """The cost-to-go of each point's planning cell."""
         g = self._cm.grid

@@ -27,6 +27,8 @@ class NavResult:
         door: the door that blocked the way, or "".
         doors: doors whose state the laser observed on the way, in order, with the time.
         replans: how many times the global path was re-planned.
+        scan: the full laser scan at the end, as a trace record
+            (:meth:`homebot.sim.laser.LaserScan.to_trace`), or ``None``.
     """
 
     status: Status
@@ -37,6 +39,7 @@ class NavResult:
     door: str = ""
     doors: tuple[tuple[float, str, DoorState], ...] = field(default=())
     replans: int = 0
+    scan: dict[str, Any] | None = field(default=None, compare=False)
 
     @property
     def ok(self) -> bool:
@@ -50,7 +53,8 @@ class NavResult:
     def details(self, every: int = 5) -> dict[str, Any]:
         """JSON-able details for an :class:`~homebot.outcome.Outcome`.
 
-        The trajectory keeps every ``every``-th sample and the last (enough to draw).
+        The trajectory keeps every ``every``-th sample and the last (enough to draw);
+        the scan at the end is included when there is one.
         """
         traj = list(self.trajectory[::every])
         if self.trajectory and (len(self.trajectory) - 1) % every:
@@ -61,4 +65,5 @@ class NavResult:
             "door": self.door,
             "replans": self.replans,
             "trajectory": [[round(v, 4) for v in p] for p in traj],
+            **({"scan": self.scan} if self.scan is not None else {}),
         }

@@ -28,6 +28,7 @@ from homebot.maps.grid import OccupancyGrid, door_opening, rasterise
 from homebot.nav.costmap import Costmap
 from homebot.nav.drive import DriveLoop
 from homebot.nav.dwa import DWA, DWAConfig
+from homebot.nav.dwa_kernel import beam_cover_kernel
 from homebot.nav.footprint import Footprint
 from homebot.nav.planner import GlobalPlanner
 from homebot.nav.result import NavResult
@@ -189,44 +190,33 @@ class KinematicBody:
         Every other beam ends on the static map within range or beyond
         ``obstacle_range``, so it can neither add nor clear a mark: casting it would
         change nothing the navigation reads. Those that matter point at a person, at a
-        cell where the truth differs from the map (a closed door), or at a mark.
+        cell where the truth differs from the map (a closed door), or at a mark
+        (compiled: :func:`homebot.nav.dwa_kernel.beam_cover_kernel`).
         """
         sp = self.spec.laser
-        n = sp.beams
         reach = self.costmap.obstacle_range + 0.5
-        los: list[np.ndarray] = []
-        his: list[np.ndarray] = []
+        cover = np.zeros(sp.beams, dtype=np.bool_)
         circles = self.people_circles()
-        for pts, radius in (
+        for pts, radii in (
             (circles[:, :2], circles[:, 2]),
             (self._diff_pts, None),
             (self.costmap.mark_points, None),
         ):
             if pts.shape[0] == 0:
                 continue
-            dx, dy = pts[:, 0] - lp.x, pts[:, 1] - lp.y
-            d = np.hypot(dx, dy)
-            r = np.full(d.shape, self.resolution) if radius is None else radius
-            near = d < reach + r
-            if not near.any():
-                continue
-            d, r = d[near], r[near]
-            half = np.where(d > r, np.arcsin(np.minimum(r / np.maximum(d, 1e-9), 1.0)), math.pi)
-            bearing = (np.arctan2(dy[near], dx[near]) - lp.yaw + math.pi) % (2 * math.pi) - math.pi
-            lo = np.floor((bearing - half - sp.angle_min) / sp.angle_increment) - 1
-            hi = np.ceil((bearing + half - sp.angle_min) / sp.angle_increment) + 1
-            lo = np.clip(lo, 0, n).astype(np.intp)
-            hi = np.clip(hi, -1, n - 1).astype(np.intp)
-            ok = lo <= hi
-            los.append(lo[ok])
-            his.append(hi[ok])
-        if not los:
-            return np.zeros(0, dtype=np.intp)
-        lo_all, hi_all = np.concatenate(los), np.concatenate(his)
-        if lo_all.shape[0] == 0:
-            return np.zeros(0, dtype=np.intp)
-        cover = np.bincount(lo_all, minlength=n + 1) - np.bincount(hi_all + 1, minlength=n + 1)
-        return np.flatnonzero(np.cumsum(cover[:n]) > 0)
+            r = np.full(pts.shape[0], self.resolution) if radii is None else radii
+            beam_cover_kernel(
+                lp.x,
+                lp.y,
+                lp.yaw,
+                np.ascontiguousarray(pts, dtype=np.float64),
+                np.ascontiguousarray(r, dtype=np.float64),
+                reach,
+                sp.angle_min,
+                sp.angle_increment,
+                cover,
+            )
+        return np.flatnonzero(cover)
 
     def _sense(self) -> list[str]:
         """Read the laser for navigation; return the doors newly seen closed.

@@ -119,6 +119,10 @@ class Laser:
 
     def __init__(self, spec: LaserSpec, grid: OccupancyGrid) -> None:
         self.spec = spec
+        self.casts = 0
+        """How many times beams were cast (a scan nobody reads is never cast)."""
+        self.beams_cast = 0
+        """How many beams were cast in all."""
         self.angles = spec.angle_min + np.arange(spec.beams) * spec.angle_increment
         self.angles.flags.writeable = False
         self.set_grid(grid)
@@ -193,6 +197,8 @@ class Laser:
         rel = self.angles if beams is None else self.angles[beams]
         if not (0.0 <= gx < (g.cols + 2) * res and 0.0 <= gy < (g.rows + 2) * res):
             return np.full(rel.shape[0], sp.range_min)  # off the map: inside a wall
+        self.casts += 1
+        self.beams_cast += rel.shape[0]
         a = rel + (yaw - g.origin[2])
         cap = sp.range_max if max_range is None else min(max_range, sp.range_max)
         t = cast_beams(self._occ, gx * self._inv, gy * self._inv, a, cap * self._inv) * res

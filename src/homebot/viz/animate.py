@@ -15,6 +15,7 @@ import os
 import tempfile
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -26,10 +27,14 @@ from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
 from matplotlib.artist import Artist  # noqa: E402
 
 from homebot.maps.grid import OccupancyGrid  # noqa: E402
-from homebot.viz.render import draw_world  # noqa: E402
+from homebot.viz.render import NO_POSES, draw_world, trace_segments  # noqa: E402
+from homebot.viz.runs import read_run  # noqa: E402
 from homebot.world.model import World  # noqa: E402
 
-__all__ = ["animate_run"]
+__all__ = ["animate_run", "animate_trace"]
+
+_SQUARE = np.array([[1, 1], [-1, 1], [-1, -1], [1, -1], [1, 1], [0, 0], [1, 0]], dtype=np.float64)
+"""The robot's outline (a square with a heading tick), in half-sizes."""
 
 
 def animate_run(
@@ -92,6 +97,11 @@ def animate_run(
         return trail, body, heading
 
     anim = FuncAnimation(fig, frame, frames=len(idx), blit=False)
+    return _save_gif(anim, fig, out, fps, dpi)
+
+
+def _save_gif(anim: FuncAnimation, fig: Any, out: str | Path, fps: int, dpi: int) -> Path:
+    """Write ``anim`` as a GIF atomically (temporary file in the same folder, then rename)."""
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".gif", dir=path.parent)
@@ -106,3 +116,95 @@ def animate_run(
     finally:
         plt.close(fig)
     return path
+
+
+def animate_trace(
+    world: World,
+    trace: dict[str, Any],
+    out: str | Path,
+    *,
+    grid: OccupancyGrid | None = None,
+    fps: int = 10,
+    max_frames: int = 120,
+    size: tuple[float, float] = (8.0, 5.2),
+    dpi: int = 80,
+) -> Path:
+    """Replay a run from its JSON trace as a GIF (``homebot run ... --animate run.gif``).
+
+    Frames are evenly spaced in sim time over the poses the trace carries (at most
+    ``max_frames``); the trail is coloured by plan step, the current step is in
+    the title, a failed step gets a red cross once it has ended, and the trace's
+    last laser scan appears on the last frame. A trace without poses gives a
+    one-frame GIF of the map with a note saying so.
+
+    Args:
+        world: the world the run started in.
+        trace: the trace dict (``Trace.to_json()``, the CLI's ``--json``).
+        out: GIF path, written atomically.
+        grid: an occupancy grid to draw underneath.
+        fps: frames per second of the GIF.
+        max_frames: at most this many frames.
+        size: figure size in inches.
+        dpi: resolution.
+
+    Returns:
+        The path written.
+
+    Raises:
+        InputError: the trace is malformed (names the event and key).
+    """
+    run = read_run(trace)
+    segs, failed = trace_segments(run)
+    fig, ax = plt.subplots(figsize=size)
+    draw_world(ax, world, grid, labels=True)
+    b = world.bounds
+    ax.set_xlim(b.x1 - 0.3, b.x2 + 0.3)
+    ax.set_ylim(b.y1 - 0.3, b.y2 + 0.3)
+    ax.set_aspect("equal")
+    heading = ax.set_title(run.title, fontsize=8)
+    if not run.has_poses:
+        ax.text(0.01, 0.01, NO_POSES, transform=ax.transAxes, fontsize=7, color="#7f0000")
+        anim = FuncAnimation(fig, lambda k: (heading,), frames=1, blit=False)
+        return _save_gif(anim, fig, out, fps, dpi)
+    cmap = plt.get_cmap("tab10")
+    arrays = [np.asarray(pts, dtype=np.float64).reshape(-1, 4) for _, pts in segs]
+    lines = [
+        ax.plot([], [], "-", color=cmap(i % 10), lw=1.5, label=label, zorder=7)[0]
+        for i, (label, _) in enumerate(segs)
+    ]
+    crosses = [
+        ax.plot([], [], "x", ms=10, mew=2.0, color="red", zorder=9)[0] for _ in range(len(segs))
+    ]
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=5, framealpha=0.8)
+    (body,) = ax.plot([], [], "-", color="black", lw=1.2, zorder=8)
+    (laser,) = ax.plot([], [], ".", ms=1.5, color="#ff7f0e", zorder=4)
+    allpts = run.samples()
+    t0, t1 = float(allpts[0, 0]), float(allpts[-1, 0])
+    n = max(1, min(max_frames, allpts.shape[0]))
+    times = np.linspace(t0, t1, n)
+    failed_set = set(failed)
+    hits = run.scan.hits() if run.scan is not None else np.zeros((0, 2))
+
+    def frame(k: int) -> tuple[Artist, ...]:
+        now = float(times[k])
+        current = ""
+        for (label, _), pts, line, cross in zip(segs, arrays, lines, crosses, strict=True):
+            shown = pts[pts[:, 0] <= now + 1e-9]
+            line.set_data(shown[:, 1], shown[:, 2])
+            if shown.shape[0]:
+                current = label
+            if label in failed_set and shown.shape[0] == pts.shape[0]:
+                cross.set_data([pts[-1, 1]], [pts[-1, 2]])
+        i = max(0, int(np.searchsorted(allpts[:, 0], now, side="right")) - 1)
+        _, x, y, yaw = allpts[i]
+        c, s = math.cos(yaw), math.sin(yaw)
+        pts = _SQUARE * 0.25
+        body.set_data(x + c * pts[:, 0] - s * pts[:, 1], y + s * pts[:, 0] + c * pts[:, 1])
+        if k == n - 1 and hits.shape[0]:
+            laser.set_data(hits[:, 0], hits[:, 1])
+        heading.set_text(f"{run.title}\nt = {now:.1f} s  {current}")
+        return (*lines, *crosses, body, laser, heading)
+
+    fig.tight_layout(rect=(0.0, 0.0, 0.7, 1.0))  # room for the legend
+    anim = FuncAnimation(fig, frame, frames=n, blit=False)
+    return _save_gif(anim, fig, out, fps, dpi)

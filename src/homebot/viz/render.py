@@ -29,9 +29,21 @@ from matplotlib.patches import Circle, Rectangle  # noqa: E402
 from homebot.maps.grid import OccupancyGrid  # noqa: E402
 from homebot.maps.rosmap import write_atomic  # noqa: E402
 from homebot.sim.laser import LaserScan  # noqa: E402
+from homebot.viz.runs import RunPaths, ScanRecord, read_run  # noqa: E402
 from homebot.world.model import DoorState, World  # noqa: E402
 
-__all__ = ["render_world", "draw_world", "save_figure", "Segment"]
+__all__ = [
+    "render_world",
+    "render_trace",
+    "trace_segments",
+    "draw_world",
+    "save_figure",
+    "Segment",
+    "NO_POSES",
+]
+
+NO_POSES = "this trace carries no robot poses (e.g. the symbolic backend): map only"
+"""The note drawn on a picture of a trace without poses."""
 
 Segment = tuple[str, Sequence[Sequence[float]]]
 """A labelled piece of trajectory: ``(label, [(t, x, y, yaw), ...])``."""
@@ -163,9 +175,10 @@ def render_world(
     *,
     trajectory_segments: Sequence[Segment] | None = None,
     failed: Sequence[str] | None = None,
-    scan: LaserScan | None = None,
+    scan: LaserScan | ScanRecord | None = None,
     robot: tuple[float, float, float] | None = None,
     title: str = "",
+    note: str = "",
     out: str | Path | None = None,
     size: tuple[float, float] = (10.0, 6.5),
     dpi: int = 150,
@@ -179,10 +192,11 @@ def render_world(
             (samples are ``(t, x, y, yaw)``), each in its own colour with its label
             in the legend.
         failed: labels of the steps that failed (a red cross at their end).
-        scan: a laser scan to draw (hit points and rays).
+        scan: a laser scan to draw (hit points and rays), live or from a trace.
         robot: the robot's pose ``(x, y, yaw)`` to draw; default: the end of the last
             segment, or the world's start pose.
         title: a title.
+        note: a remark written in the lower left corner of the map.
         out: PNG path, written atomically.
         size: figure size in inches.
         dpi: resolution.
@@ -200,7 +214,8 @@ def render_world(
         if pts.size == 0:
             continue
         colour = cmap(i % 10)
-        ax.plot(pts[:, 1], pts[:, 2], "-", lw=1.6, color=colour, label=label, zorder=7)
+        style = "-" if pts.shape[0] > 1 else "o"
+        ax.plot(pts[:, 1], pts[:, 2], style, ms=4, lw=1.6, color=colour, label=label, zorder=7)
         if label in failed_set:
             ax.plot([pts[-1, 1]], [pts[-1, 2]], "x", ms=12, mew=2.5, color="red", zorder=9)
             ax.text(
@@ -233,6 +248,19 @@ def render_world(
         else:
             robot = (world.robot_pose.x, world.robot_pose.y, world.robot_pose.yaw)
     _draw_robot(ax, *robot)
+    if note:
+        ax.text(
+            0.01,
+            0.01,
+            note,
+            transform=ax.transAxes,
+            fontsize=7,
+            ha="left",
+            va="bottom",
+            color="#7f0000",
+            bbox={"fc": "white", "ec": "#7f0000", "alpha": 0.85},
+            zorder=10,
+        )
     b = world.bounds
     ax.set_xlim(b.x1 - 0.3, b.x2 + 0.3)
     ax.set_ylim(b.y1 - 0.3, b.y2 + 0.3)
@@ -242,7 +270,83 @@ def render_world(
     ax.set_title(title or world.name)
     if segs or scan is not None:
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, framealpha=0.8)
-    fig.tight_layout()
+        fig.tight_layout(rect=(0.0, 0.0, 0.72, 1.0))  # room for the legend on the right
+    else:
+        fig.tight_layout()
     if out is not None:
         save_figure(fig, out, dpi)
     return fig
+
+
+def trace_segments(run: RunPaths) -> tuple[list[Segment], list[str]]:
+    """The trajectory segments (one per step, labelled) and the labels of failed steps.
+
+    A step without poses is drawn only when it failed: as a point where the robot
+    was, so that the failure can be marked.
+    """
+    segs: list[Segment] = []
+    failed: list[str] = []
+    last: tuple[float, float, float, float] | None = None
+    for step in run.steps:
+        samples: Sequence[Sequence[float]] = step.samples
+        if not samples and step.failed and last is not None:
+            samples = [last]
+        if step.samples:
+            last = step.samples[-1]
+        if not samples:
+            continue
+        segs.append((step.label, samples))
+        if step.failed:
+            failed.append(step.label)
+    return segs, failed
+
+
+def render_trace(
+    world: World,
+    trace: dict[str, Any],
+    out: str | Path,
+    *,
+    grid: OccupancyGrid | None = None,
+    size: tuple[float, float] = (10.0, 6.5),
+    dpi: int = 150,
+) -> Path:
+    """Draw a run from its JSON trace as a PNG (``homebot run ... --render run.png``).
+
+    The map (rooms, doors, furniture and objects labelled), the robot's path
+    coloured by plan step (from the ``action_end`` events' poses, see
+    :func:`homebot.viz.runs.read_run`), failed steps marked with a red cross, and
+    the last laser scan the trace carries. A trace without poses (the symbolic
+    backend) gives the map with a note saying so.
+
+    Args:
+        world: the world the run started in.
+        trace: the trace dict (``Trace.to_json()``, the CLI's ``--json``).
+        out: PNG path, written atomically.
+        grid: an occupancy grid to draw underneath (default: none, the world's shapes).
+        size: figure size in inches.
+        dpi: resolution.
+
+    Returns:
+        The path written.
+
+    Raises:
+        InputError: the trace is malformed (names the event and key).
+    """
+    run = read_run(trace)
+    segs, failed = trace_segments(run)
+    fig = render_world(
+        world,
+        grid,
+        trajectory_segments=segs,
+        failed=failed,
+        scan=run.scan,
+        title=run.title,
+        note="" if run.has_poses else NO_POSES,
+        size=size,
+        dpi=dpi,
+    )
+    try:
+        save_figure(fig, out, dpi)
+    finally:
+        plt.close(fig)
+    return Path(out)

@@ -1,0 +1,252 @@
+"""The DWA's per-tick arithmetic, compiled (numba): admissibility and scoring of every sample.
+
+:class:`homebot.nav.dwa.DWA` keeps the NumPy formulation as the readable
+reference (and for grids with a rotated origin); this module computes the same
+quantities sample by sample in one compiled pass, without the ``(n, k)``
+temporaries NumPy needs, which is what makes a 10 Hz control tick cost a few
+tens of microseconds. ``tests/test_dwa_kernel.py`` checks both agree.
+
+Grids are passed as flat arrays padded by one ring (``dist_pad``: static
+clearance in metres, zero on the ring; ``ctg_pad``: the cost-to-go, ``inf`` on
+the ring) together with the origin, inverse cell size and padded shape, so a
+look-up is ``pad[r * cols + c]`` with the indices clamped to the ring.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["admissible_kernel", "score_kernel", "beam_cover_kernel"]
+
+
+@njit(cache=True, inline="always")
+def _look(
+    pad: np.ndarray, ox: float, oy: float, inv: float, rows: int, cols: int, x: float, y: float
+) -> float:  # pragma: no cover - compiled
+    c = int((x - ox) * inv + 1.0)
+    r = int((y - oy) * inv + 1.0)
+    c = min(max(c, 0), cols - 1)
+    r = min(max(r, 0), rows - 1)
+    v: float = pad[r * cols + c]
+    return v
+
+
+@njit(cache=True)
+def _outline_clear(
+    x: float,
+    y: float,
+    th: float,
+    outline: np.ndarray,
+    dist_pad: np.ndarray,
+    grid: np.ndarray,
+    rows: int,
+    cols: int,
+) -> float:  # pragma: no cover - compiled
+    c, s = math.cos(th), math.sin(th)
+    best = math.inf
+    for j in range(outline.shape[0]):
+        ox, oy = outline[j, 0], outline[j, 1]
+        d = _look(
+            dist_pad,
+            grid[0],
+            grid[1],
+            grid[2],
+            rows,
+            cols,
+            x + c * ox - s * oy,
+            y + s * ox + c * oy,
+        )
+        best = min(best, d)
+    return best
+
+
+@njit(cache=True)
+def admissible_kernel(
+    x: float,
+    y: float,
+    yaw: float,
+    vs: np.ndarray,
+    ws: np.ndarray,
+    dt: float,
+    k: int,
+    accel: np.ndarray,
+    dist_pad: np.ndarray,
+    grid: np.ndarray,
+    rows: int,
+    cols: int,
+    marks: np.ndarray,
+    need: float,
+    band: float,
+    margin: float,
+    outline: np.ndarray,
+    ok: np.ndarray,
+    clear: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """Fill ``ok[i]`` and ``clear[i]`` (least clearance along the braking stop) per sample.
+
+    ``accel`` is ``(linear, angular)`` acceleration; ``grid`` is ``(ox, oy, inv)``;
+    ``need`` the clearance every stop pose must keep, ``band`` the clearance below
+    which the footprint outline is checked, ``margin`` the outline's margin.
+    """
+    now = -1.0
+    for i in range(vs.shape[0]):
+        v, w = vs[i], ws[i]
+        t_stop = max(abs(v) / accel[0], abs(w) / accel[1], 1e-9)
+        wsafe = w if abs(w) >= 1e-9 else 1e-9
+        r = v / wsafe
+        s0, c0 = math.sin(yaw), math.cos(yaw)
+        bt = 0.0
+        least = math.inf
+        good = True
+        for m in range(k):
+            f = 1.0 - m * dt / t_stop
+            if f > 0.0:
+                bt += dt * f
+            th = yaw + wsafe * bt
+            px = x + r * (math.sin(th) - s0)
+            py = y - r * (math.cos(th) - c0)
+            d = _look(dist_pad, grid[0], grid[1], grid[2], rows, cols, px, py)
+            for j in range(marks.shape[0]):
+                ddx, ddy = px - marks[j, 0], py - marks[j, 1]
+                dm = math.sqrt(ddx * ddx + ddy * ddy)
+                if dm < d:
+                    d = dm
+            least = min(least, d)
+            if not good:
+                continue
+            if d < need:
+                good = False
+            elif d < band:
+                if now < 0.0:
+                    now = _outline_clear(x, y, yaw, outline, dist_pad, grid, rows, cols)
+                limit = min(margin, now)
+                if _outline_clear(px, py, th, outline, dist_pad, grid, rows, cols) < limit:
+                    good = False
+        ok[i] = good
+        clear[i] = least
+
+
+@njit(cache=True)
+def score_kernel(
+    x: float,
+    y: float,
+    yaw: float,
+    vs: np.ndarray,
+    ws: np.ndarray,
+    ok: np.ndarray,
+    clear: np.ndarray,
+    times: np.ndarray,
+    ctg_pad: np.ndarray,
+    plan_grid: np.ndarray,
+    plan_rows: int,
+    plan_cols: int,
+    c_now: float,
+    use_best: bool,
+    per_m: float,
+    carrot: np.ndarray,
+    path: np.ndarray,
+    weights: np.ndarray,
+    inflation: float,
+) -> int:  # pragma: no cover - compiled
+    """The index of the best admissible sample (lowest score), or -1 when none is.
+
+    ``weights`` is ``(progress, path, heading, clearance, speed_gain)`` with the
+    heading weight already zeroed when the goal is close; ``use_best`` scores the
+    best cost-to-go along a rollout (near the goal) instead of its end's.
+    """
+    n, steps = vs.shape[0], times.shape[0]
+    finite_now = math.isfinite(c_now)
+    if not finite_now:
+        # like NumPy's nanmin(..., initial=0.0) over every finite rollout cost
+        c_now = 0.0
+        for i in range(n):
+            wsafe = ws[i] if abs(ws[i]) >= 1e-9 else 1e-9
+            r = vs[i] / wsafe
+            for j in range(steps):
+                th = yaw + wsafe * times[j]
+                px = x + r * (math.sin(th) - math.sin(yaw))
+                py = y - r * (math.cos(th) - math.cos(yaw))
+                c = _look(
+                    ctg_pad, plan_grid[0], plan_grid[1], plan_grid[2], plan_rows, plan_cols, px, py
+                )
+                if math.isfinite(c) and c < c_now:
+                    c_now = c
+    best_i = -1
+    best = math.inf
+    s0, c0 = math.sin(yaw), math.cos(yaw)
+    for i in range(n):
+        if not ok[i]:
+            continue
+        wsafe = ws[i] if abs(ws[i]) >= 1e-9 else 1e-9
+        r = vs[i] / wsafe
+        c_best = math.inf
+        ex = ey = eth = 0.0
+        for j in range(steps):
+            th = yaw + wsafe * times[j]
+            px = x + r * (math.sin(th) - s0)
+            py = y - r * (math.cos(th) - c0)
+            c = _look(
+                ctg_pad, plan_grid[0], plan_grid[1], plan_grid[2], plan_rows, plan_cols, px, py
+            )
+            if use_best:
+                if c < c_best:
+                    c_best = c
+            else:
+                c_best = c
+            ex, ey, eth = px, py, th
+        progress = (c_best - c_now) / per_m if math.isfinite(c_best) else 1e3
+        head = math.atan2(carrot[1] - ey, carrot[0] - ex) - eth
+        head = abs((head + math.pi) % (2.0 * math.pi) - math.pi)
+        d_path = 0.0
+        if path.shape[0]:
+            dmin = math.inf
+            for j in range(path.shape[0]):
+                ddx, ddy = ex - path[j, 0], ey - path[j, 1]
+                dmin = min(dmin, ddx * ddx + ddy * ddy)
+            d_path = math.sqrt(dmin)
+        score = (
+            weights[0] * progress
+            + weights[1] * d_path
+            + weights[2] * head
+            + weights[3] * math.exp(-(clear[i] - inflation) / 0.1)
+            - weights[4] * vs[i]
+        )
+        if score < best:
+            best, best_i = score, i
+    return best_i
+
+
+@njit(cache=True)
+def beam_cover_kernel(
+    x: float,
+    y: float,
+    yaw: float,
+    pts: np.ndarray,
+    radii: np.ndarray,
+    reach: float,
+    angle_min: float,
+    increment: float,
+    cover: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """Mark in ``cover`` the beams that pass within ``radii[j]`` of any point in reach.
+
+    One beam of margin on each side, as the NumPy version in the body did.
+    """
+    n = cover.shape[0]
+    for j in range(pts.shape[0]):
+        dx, dy = pts[j, 0] - x, pts[j, 1] - y
+        d = math.sqrt(dx * dx + dy * dy)
+        rj = radii[j]
+        if d >= reach + rj:
+            continue
+        half = math.asin(min(rj / max(d, 1e-9), 1.0)) if d > rj else math.pi
+        bearing = (math.atan2(dy, dx) - yaw + math.pi) % (2.0 * math.pi) - math.pi
+        lo = math.floor((bearing - half - angle_min) / increment) - 1
+        hi = math.ceil((bearing + half - angle_min) / increment) + 1
+        lo_i = int(min(max(lo, 0), n))
+        hi_i = int(min(max(hi, -1), n - 1))
+        for b in range(lo_i, hi_i + 1):
+            cover[b] = True

@@ -1,0 +1,94 @@
+"""The compiled DWA agrees with its NumPy reference: admissibility, clearance and the choice."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from homebot.nav.costmap import Costmap
+from homebot.nav.dwa import DWA
+from homebot.nav.planner import GlobalPlanner
+from homebot.robot.spec import DEFAULT_SPEC
+from homebot.sim.body import KinematicBody
+from homebot.world.io import load_world
+from homebot.world.model import Pose
+
+
+@pytest.fixture(scope="module")
+def body() -> KinematicBody:
+    return KinematicBody(load_world("kejia_home"), np.random.default_rng(0))
+
+
+def _states(body: KinematicBody, n: int, seed: int) -> list[tuple[Pose, float, float]]:
+    """Random free poses (many close to obstacles) with random speeds."""
+    rng = np.random.default_rng(seed)
+    cm = body.costmap
+    out: list[tuple[Pose, float, float]] = []
+    b = body.world.bounds
+    while len(out) < n:
+        x, y = rng.uniform(b.x1, b.x2), rng.uniform(b.y1, b.y2)
+        here = cm.clearance_at(x, y)
+        if here < DEFAULT_SPEC.base.inscribed_radius + 0.06 or here > 1.0:
+            continue
+        pose = Pose(x, y, rng.uniform(-math.pi, math.pi))
+        out.append((pose, rng.uniform(-0.1, 0.6), rng.uniform(-1.5, 1.5)))
+    return out
+
+
+def test_admissible_matches_reference_with_and_without_marks(body: KinematicBody) -> None:
+    dwa = body.dwa
+    dt = 0.1
+    checked = rejected = 0
+    for with_marks in (False, True):
+        cm = Costmap(body.map_grid, DEFAULT_SPEC.base)
+        d = DWA(DEFAULT_SPEC.base, cm, dwa.config)
+        if with_marks:  # a person-sized blob of marks in the corridor and the living room
+            for cx, cy in ((0.8, 1.0), (-3.0, 0.8)):
+                rr, cc = cm.grid.world_to_cells(
+                    cx + 0.2 * np.cos(np.linspace(0, 6.28, 40)),
+                    cy + 0.2 * np.sin(np.linspace(0, 6.28, 40)),
+                )
+                cm.marks[rr, cc] = True
+            r, c = np.nonzero(cm.marks)
+            g = cm.grid
+            cm._mark_pts = np.column_stack(
+                (g.origin[0] + (c + 0.5) * g.resolution, g.origin[1] + (r + 0.5) * g.resolution)
+            )
+        for pose, v, w in _states(body, 60, seed=1 + int(with_marks)):
+            vs, ws = d.window(v, w, dt)
+            ok_k, clear_k, here_k = d.admissible(pose, vs, ws, dt)
+            ok_r, clear_r, here_r = d.admissible_reference(pose, vs, ws, dt)
+            assert here_k == here_r
+            np.testing.assert_array_equal(ok_k, ok_r)
+            np.testing.assert_allclose(clear_k, clear_r, rtol=0, atol=1e-9)
+            checked += ok_k.shape[0]
+            rejected += int((~ok_k).sum())
+    assert 0 < rejected < checked  # the states exercise both verdicts
+
+
+def test_command_matches_reference(body: KinematicBody) -> None:
+    cm = body.costmap
+    planner = GlobalPlanner(cm)
+    goal = body.standoff("kitchen_table")
+    dt = 0.1
+    same = braking = 0
+    states = _states(body, 80, seed=7)
+    for pose, v, w in states:
+        found = planner.navigation_function((pose.x, pose.y), (goal.x, goal.y))
+        if found is None:
+            continue
+        path, ctg = found
+        rest = path.points
+        carrot = rest[min(10, rest.shape[0] - 1)]
+        dist = path.length
+        k = body.dwa.command(pose, v, w, ctg, rest, carrot, dist, dt)
+        r = body.dwa.command_reference(pose, v, w, ctg, rest, carrot, dist, dt)
+        assert k.ok == r.ok
+        braking += not r.ok
+        assert k.clearance == pytest.approx(r.clearance, abs=1e-9)
+        # the same sample (ties aside: then the scores agree)
+        same += (k.v, k.w) == pytest.approx((r.v, r.w), abs=1e-12)
+    assert same >= 0.95 * len(states)
+    assert 0 < braking < len(states)  # both the choice and the braking branch
