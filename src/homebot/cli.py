@@ -349,6 +349,105 @@ def domain_check(path: Annotated[str, typer.Argument(help=".hbd file or bundled 
     out.print(f"{label}: ok")
 
 
+@domain_app.command("pddl")
+def domain_pddl(
+    path: Annotated[str, typer.Argument(help=".hbd file or bundled domain name")] = "kejia",
+    out_dir: Annotated[
+        Path | None, typer.Option("--out", help="folder for the .pddl files")
+    ] = None,
+    goal: Annotated[str | None, typer.Option(help="also write a problem for this goal")] = None,
+    world: WorldOpt = "kejia_home",
+    beliefs: BeliefOpt = "map_and_people",
+) -> None:
+    """Export a domain (and, with --goal, the current problem) as PDDL."""
+    from homebot.knowledge.policies import make_beliefs
+    from homebot.planning.domain import load_domain
+    from homebot.planning.pddl import domain_to_pddl, problem_to_pddl, write_pddl
+    from homebot.planning.problem import goal_from_text
+
+    d = load_domain(path)
+    problem = None
+    if goal is not None:
+        problem = make_beliefs(_world(world), beliefs).problem(goal_from_text(goal))
+    if out_dir is None:
+        sys.stdout.write(domain_to_pddl(d))
+        if problem is not None:
+            sys.stdout.write("\n" + problem_to_pddl(d, problem))
+        return
+    dom, prob = write_pddl(d, problem, out_dir)
+    out.print(f"wrote {dom}" + (f" and {prob}" if prob else ""))
+
+
+# ---- evaluation ---------------------------------------------------------------------
+@app.command()
+def bench(
+    suite: Annotated[str, typer.Argument(help="bundled suite (smoke, standard) or a suite file")],
+    planner: Annotated[list[str] | None, typer.Option(help="planner(s) to compare")] = None,
+    workers: Annotated[int, typer.Option(help="local worker processes (0: one per CPU)")] = 1,
+    ray: Annotated[str | None, typer.Option(help="address of a Ray cluster")] = None,
+    out_dir: Annotated[Path | None, typer.Option("--out", help="folder for results")] = None,
+    seeds: Annotated[int | None, typer.Option(help="number of seeds per scenario")] = None,
+    level: Annotated[str | None, typer.Option(help="run every scenario at this level")] = None,
+    backend: Annotated[str | None, typer.Option(help="run every scenario on this backend")] = None,
+    limit: Annotated[int | None, typer.Option(help="only the first N episodes")] = None,
+) -> None:
+    """Run every scenario × planner × seed of a suite and summarise."""
+    from homebot.eval.bench import bench as run_bench
+
+    res = run_bench(
+        suite,
+        planner or (),
+        workers,
+        ray,
+        out_dir,
+        seeds=seeds,
+        level=level,
+        backend=backend,
+        limit=limit,
+        progress=True,
+    )
+    s = res.summary
+    t = Table(
+        title=f"{s['suite']}: {s['episodes']} episodes, {s['wall_time']:.1f} s, "
+        f"{s['episodes_per_hour']:.0f} episodes/h"
+    )
+    for col in (
+        "planner",
+        "episodes",
+        "success rate",
+        "crashed",
+        "hangs",
+        "median planning ms",
+        "median plan length",
+        "mean replans",
+    ):
+        t.add_column(col)
+    for name, v in s["by_planner"].items():
+        t.add_row(
+            name,
+            str(v["episodes"]),
+            f"{v['success_rate']:.2f}",
+            str(v["crashed"]),
+            str(v["hangs"]),
+            f"{1000 * v['median_planning_time']:.1f}",
+            f"{v['median_plan_length']:.0f}",
+            f"{v['mean_replans']:.2f}",
+        )
+    out.print(t)
+    if res.out is not None:
+        out.print(f"results in {res.out}")
+
+
+@app.command()
+def report(
+    directory: Annotated[Path, typer.Argument(help="a folder written by homebot bench --out")],
+) -> None:
+    """Write a Markdown report with plots from a bench folder."""
+    from homebot.eval.report import report as make_report
+
+    out.print(f"wrote {make_report(directory)}")
+
+
 # ---- maps / editor --------------------------------------------------------------------
 @map_app.command("export")
 def map_export(
