@@ -217,3 +217,31 @@ def test_as_short_as_the_asp_planner_on_generated_homes(kejia_domain: Domain, se
     asp = get_planner("asp").plan(kejia_domain, problem)
     assert isinstance(fd, Plan) and isinstance(asp, Plan)
     assert len(fd) == len(asp) > 10
+
+
+MULTI = """
+domain multi
+type a
+type b
+type c < a, b
+fluent marked(b)
+action mark(X: b)
+    pre not marked(X)
+    add marked(X)
+end
+"""
+
+
+def test_a_type_split_off_the_tree_keeps_its_members(tmp_path: Path) -> None:
+    """``c < a, b``: c sits under a in PDDL; b's members (b1 and c1) are found by is_b."""
+    multi = checked(parse_domain(MULTI, "multi.hbd"))
+    statics = frozenset(A(s) for s in ("a(a1)", "b(b1)", "c(c1)"))
+    goal = frozenset([A("marked(c1)"), A("marked(b1)")])
+    planner = FastDownwardPlanner(pddl_dir=tmp_path)
+    plan = planner.plan(multi, Problem(statics, frozenset(), goal))
+    assert isinstance(plan, Plan) and sorted(plan.actions) == ["mark(b1)", "mark(c1)"]
+    text = (tmp_path / "plan_001" / "domain.pddl").read_text()
+    assert "c_t - a_t" in text and ":parameters (?x - object)" in text
+    assert ":precondition (and (is_b ?x) (not (marked ?x)))" in text
+    res = planner.plan(multi, Problem(statics, frozenset(), frozenset([A("marked(a1)")])))
+    assert isinstance(res, NoPlan) and res.reason is NoPlanReason.UNSATISFIABLE

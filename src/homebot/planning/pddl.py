@@ -45,7 +45,7 @@ from __future__ import annotations
 
 import os
 import tempfile
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -89,16 +89,17 @@ class Encoding:
             for PDDL's root).
         pddl: every homebot type → its PDDL name.
         tested: the types that get a static ``is_T`` predicate.
-        cover: every homebot type → the homebot type whose PDDL type parameters
-            of it get (itself unless the tree split its members), or ``""`` for the root.
+        cover: every homebot type → the homebot type whose PDDL type its
+            parameters are declared with: itself, unless the tree split its
+            members, then their lowest common tree ancestor (``""``: PDDL's root).
         preds: every declared predicate → its PDDL name.
     """
 
-    parent: dict[str, str]
-    pddl: dict[str, str]
+    parent: Mapping[str, str]
+    pddl: Mapping[str, str]
     tested: frozenset[str]
-    cover: dict[str, str]
-    preds: dict[str, str]
+    cover: Mapping[str, str]
+    preds: Mapping[str, str]
 
     @classmethod
     def of(cls, domain: Domain) -> Encoding:
