@@ -4,13 +4,14 @@ Two registry entries, both optimal by default:
 
 * ``"fd"`` (:class:`FastDownwardPlanner`) writes :func:`~homebot.planning.pddl.domain_to_pddl`
   and :func:`~homebot.planning.pddl.problem_to_pddl` to a temporary folder
-  and runs the Fast Downward build that ``up-fast-downward`` ships on *those
+  (or ``pddl_dir/plan_NNN`` to keep every call's files) and runs the Fast Downward build that ``up-fast-downward`` ships on *those
   files*: homebot's own PDDL goes through a real planner.
 * ``"up"`` (:class:`UnifiedPlanner`) reads the same PDDL with
   unified-planning's ``PDDLReader`` and solves it with a ``OneshotPlanner``
-  of a named engine (default ``fast-downward``; ``pyperplan`` works for
-  domains without conditional effects and negative preconditions, which the
-  Kejia domain has, so there it is refused with a clear message).
+  of a named engine (default ``fast-downward``). ``pyperplan`` works for
+  STRIPS domains only: the Kejia domain has conditional effects and negative
+  preconditions, so there it is refused with a message naming them; it
+  also ignores the timeout.
 
 Search: A* with the h^max heuristic (``astar(hmax())``). h^max is
 admissible and, unlike LM-cut (unified-planning's ``fast-downward-opt``),
