@@ -256,3 +256,39 @@ def test_object_seen_poses_come_from_the_camera(kejia_home: World) -> None:
     assert [p["phase"] for p in phases] == ["look", "observe"]
     assert out.duration == pytest.approx(phases[-1]["t1"] - phases[0]["t0"], abs=1e-3)
     assert b.time == pytest.approx(phases[-1]["t1"], abs=1e-3)
+
+
+def test_every_bundled_object_is_picked_and_put_back_or_refused_honestly(
+    kejia_home: World,
+) -> None:
+    refused = {}
+    for o in kejia_home.objects:
+        room = kejia_home.location(o.location).room
+        b = KinematicBackend(at_location(kejia_home, o.location), seed=0)
+        assert act(b, f"moveTo({o.location},{room})").ok
+        up = act(b, f"pickup({o.name},{o.location},gripper)")
+        if not up.ok:
+            refused[o.name] = up.status
+            continue
+        down = act(b, f"putdown({o.name},{o.location},gripper)")
+        assert down.ok, (o.name, down.reason)
+        assert b.truth.object(o.name).location == o.location
+    assert refused == {"juice1": Status.UNREACHABLE, "plate1": Status.EXECUTION_FAILED}
+
+
+def test_same_seed_same_manipulation(kejia_home: World) -> None:
+    def run() -> list[object]:
+        b = KinematicBackend(
+            at_location(kejia_home, "cupboard"), seed=5, faults=Faults(miss_prob=0.3)
+        )
+        outs = [
+            act(b, s)
+            for s in (
+                "moveTo(cupboard,kitchen)",
+                "pickup(beer1,cupboard,gripper)",
+                "putdown(beer1,cupboard,gripper)",
+            )
+        ]
+        return [(o.status, o.reason, o.duration, json.dumps(o.details)) for o in outs]
+
+    assert run() == run()

@@ -30,6 +30,8 @@ from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
+import numpy as np
+
 from homebot.knowledge.observations import (
     DoorObserved,
     LocationSearched,
@@ -274,11 +276,34 @@ class KinematicBackend(SymbolicBackend):
             self.body.run_due_events()
 
     def _collides(self, pose: Pose) -> bool:
+        return self._first_collision(pose, np.zeros(1)) == 0
+
+    def _first_collision(self, p0: Pose, shifts: np.ndarray) -> int:
+        """Index of the first shift along the heading whose footprint hits something, or -1.
+
+        One vectorised look-up for all shifts: the true grid (walls, furniture,
+        closed doors) and the people's circles.
+        """
         fp = self.body.footprint
-        if fp.hits_grid(self.body.truth_grid, pose):
-            return True
-        circles = self.body.people_circles()
-        return len(circles) > 0 and fp.hits_circles(pose, circles) >= 0
+        c, s = math.cos(p0.yaw), math.sin(p0.yaw)
+        px = fp.points[None, :, 0] + shifts[:, None]
+        py = np.broadcast_to(fp.points[None, :, 1], px.shape)
+        xs, ys = p0.x + c * px - s * py, p0.y + s * px + c * py
+        grid = self.body.truth_grid
+        rows, cols = grid.world_to_cells(xs.ravel(), ys.ravel())
+        inside = (rows >= 0) & (cols >= 0) & (rows < grid.rows) & (cols < grid.cols)
+        hit = ~inside
+        hit[inside] = grid.blocked[rows[inside], cols[inside]]
+        bad = hit.reshape(px.shape).any(axis=1)
+        hx, hy = fp.half
+        for cx, cy, r in self.body.people_circles():
+            lx = c * (cx - p0.x) + s * (cy - p0.y) - shifts
+            ly = -s * (cx - p0.x) + c * (cy - p0.y)
+            ex = np.maximum(np.abs(lx) - hx, 0.0)
+            ey = max(abs(ly) - hy, 0.0)
+            bad |= np.hypot(ex, ey) < r
+        idx = np.flatnonzero(bad)
+        return int(idx[0]) if idx.size else -1
 
     def _ahead(self, pose: Pose, d: float) -> Pose:
         return Pose(pose.x + d * math.cos(pose.yaw), pose.y + d * math.sin(pose.yaw), pose.yaw)
@@ -288,17 +313,13 @@ class KinematicBackend(SymbolicBackend):
         if not math.isfinite(distance):
             return f"bad translation {distance}"
         p0 = self.body.pose
-        step = 0.01 if distance >= 0 else -0.01
         n = int(abs(distance) / 0.01)
-        done, why = 0.0, ""
-        for k in range(1, n + 2):
-            d = min(k * abs(step), abs(distance)) * (1 if distance >= 0 else -1)
-            if self._collides(self._ahead(p0, d)):
-                why = f"stopped after {abs(done):.2f} of {abs(distance):.2f} m: in the way"
-                break
-            done = d
-            if abs(d) >= abs(distance):
-                break
+        steps = np.append(np.arange(1, n + 1) * 0.01, abs(distance)) * math.copysign(1.0, distance)
+        first = self._first_collision(p0, steps)
+        done, why = distance, ""
+        if first >= 0:
+            done = float(steps[first - 1]) if first > 0 else 0.0
+            why = f"stopped after {abs(done):.2f} of {abs(distance):.2f} m: in the way"
         a = self.spec.base.max_linear_accel
         v = APPROACH_SPEED
         dt = abs(done) / v + v / a if abs(done) > 1e-6 else 0.0
@@ -341,13 +362,11 @@ class KinematicBackend(SymbolicBackend):
 
     def forward_room(self, gap: float, limit: float = 0.6) -> float:
         """Metres the base can drive ahead and stay ``gap`` clear of walls, furniture, people."""
-        p0 = self.body.pose
-        room = 0.0
-        for k in range(1, int(limit / 0.01) + 1):
-            if self._collides(self._ahead(p0, k * 0.01 + gap)):
-                break
-            room = k * 0.01
-        return room
+        steps = np.arange(1, int(limit / 0.01) + 1) * 0.01
+        first = self._first_collision(self.body.pose, steps + gap)
+        if first < 0:
+            return float(steps[-1])
+        return float(steps[first - 1]) if first > 0 else 0.0
 
     def held_object(self, name: str) -> Object:
         """The held object ``name``."""

@@ -230,7 +230,8 @@ def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outco
             f"{rig.spec.gripper.max_opening:.3f} m",
         )
     # b) adjust the base for observation and grasping
-    s.align((point[0], point[1]), world.location(location).rect)
+    if not _plan(s, point).ok:  # from here the arm cannot: move along the furniture first
+        s.align((point[0], point[1]), world.location(location).rect)
     s.approach()
     # c) observe the object from here and compute translation, elevator and arm angles
     again = look_for_object(rig, s.motion, obj, [point], looks=1)
@@ -301,11 +302,12 @@ def putdown(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outc
         return s.finish(Status.EXECUTION_FAILED, f"no free spot on {location} for {obj}")
     p0 = rig.pose
     spots.sort(key=lambda q: (math.hypot(q[0] - p0.x, q[1] - p0.y), q))
-    s.align(spots[0], loc.rect)
+    z = loc.height + held.size[2] / 2.0 + 0.005
+    if not _plan(s, (*spots[0], z)).ok:
+        s.align(spots[0], loc.rect)
     s.approach()
     p1 = rig.pose
     spots.sort(key=lambda q: (math.hypot(q[0] - p1.x, q[1] - p1.y), q))
-    z = loc.height + held.size[2] / 2.0 + 0.005
     plan: ReachPlan | ReachFailure | None = None
     first_fail: ReachFailure | None = None
     for x, y in spots[:_SPOTS_TRIED]:
