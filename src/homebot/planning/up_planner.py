@@ -4,8 +4,9 @@ Two registry entries, both optimal by default:
 
 * ``"fd"`` (:class:`FastDownwardPlanner`) writes :func:`~homebot.planning.pddl.domain_to_pddl`
   and :func:`~homebot.planning.pddl.problem_to_pddl` to a temporary folder
-  (or ``pddl_dir/plan_NNN`` to keep every call's files) and runs the Fast Downward build that ``up-fast-downward`` ships on *those
-  files*: homebot's own PDDL goes through a real planner.
+  (or ``pddl_dir/plan_NNN`` to keep every call's files) and runs the Fast
+  Downward build that ``up-fast-downward`` ships on *those files*: homebot's
+  own PDDL goes through a real planner.
 * ``"up"`` (:class:`UnifiedPlanner`) reads the same PDDL with
   unified-planning's ``PDDLReader`` and solves it with a ``OneshotPlanner``
   of a named engine (default ``fast-downward``). ``pyperplan`` works for
