@@ -33,15 +33,31 @@ one with the fewest real steps. What this is, honestly:
   route mode. If route mode finds no plan the planner falls back to the plain
   encoding, which may open doors; if it finds a plan through open doors
   while opening a closed one would be shorter, the longer plan is returned.
+* Room pruning (``prune_rooms``, the default, Kejia domain only): route
+  steps may only enter the rooms a plan with the fewest solver steps can
+  need (the robot's, the goal's, those of the kept objects' places), and
+  the solver sees no place in the other rooms; routes between kept rooms
+  still follow the shortest path of the whole door graph.
+  :mod:`homebot.planning.relevance` gives the argument and its premises
+  (one gripper, no held object the goal does not name, goals about
+  ``isHeld``/``isPlaced``/``inRoom``/``isNear`` only, no ``goal_not``);
+  outside them nothing is pruned. This is what makes two-object goals in
+  large homes fast: the unsatisfiable horizons are proved over a handful
+  of rooms instead of all of them.
 * With several shortest plans the one returned is whichever clingo finds
   first; the tests pin the paper's exact plans.
+
+Caches (keyed on values, so replanning with the same facts reuses them):
+the translated and parsed domain program, the route tables per (statics,
+the facts the routes read, kept rooms), and the replay's
+:class:`~homebot.planning.semantics.Model` per statics. The replay itself
+always runs (:meth:`Planner.plan <homebot.planning.planner.Planner.plan>`).
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Iterable, Sequence
-from functools import lru_cache
 
 import clingo
 import clingo.ast
@@ -59,12 +75,24 @@ from homebot.planning.semantics import model_for
 __all__ = ["ClingoPlanner", "decode_answer", "relevant_problem"]
 
 
-@lru_cache(maxsize=32)
+_PROGRAMS: dict[tuple[int, bool], tuple[Domain, AspProgram, tuple[clingo.ast.AST, ...]]] = {}
+
+
 def _program(domain: Domain, compress: bool) -> tuple[AspProgram, tuple[clingo.ast.AST, ...]]:
-    """The translated domain and its statements, parsed once (adding parsed ones is cheaper)."""
+    """The translated domain and its statements, parsed once (adding parsed ones is cheaper).
+
+    Cached per domain object (by identity: hashing a domain costs more than
+    the lookup saves; the entry keeps the domain alive, so its id stays its).
+    """
+    hit = _PROGRAMS.get((id(domain), compress))
+    if hit is not None and hit[0] is domain:
+        return hit[1], hit[2]
     prog = translate_domain(domain, compress_routes=compress)
     statements: list[clingo.ast.AST] = []
     clingo.ast.parse_string(prog.text() + "\n#show occ/2.\n#show route/4.\n", statements.append)
+    if len(_PROGRAMS) >= 32:
+        _PROGRAMS.pop(next(iter(_PROGRAMS)))
+    _PROGRAMS[(id(domain), compress)] = (domain, prog, tuple(statements))
     return prog, tuple(statements)
 
 
@@ -111,7 +139,17 @@ def decode_answer(
 
 @register_planner
 class ClingoPlanner(Planner):
-    """Shortest plans by incremental ASP solving with clingo (the paper's planner)."""
+    """Shortest plans by incremental ASP solving with clingo (the paper's planner).
+
+    Args:
+        compress_routes: one solver step per chain of ``@route`` steps
+            (see the module docstring for what is exact).
+        prune: drop objects the goal cannot need
+            (:func:`~homebot.planning.relevance.relevant_problem`).
+        prune_rooms: in route mode, let route steps enter only the rooms a
+            shortest plan can need
+            (:func:`~homebot.planning.relevance.relevant_rooms`).
+    """
 
     name = "asp"
 

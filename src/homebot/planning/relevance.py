@@ -48,6 +48,8 @@ shortest path of the whole door graph.
 
 from __future__ import annotations
 
+from functools import cache
+
 from homebot.planning.atoms import Atom
 from homebot.planning.domain import load_domain
 from homebot.planning.lang.ast import Domain
@@ -87,13 +89,18 @@ def relevant_problem(domain: Domain, problem: Problem) -> Problem:
     )
 
 
+@cache
+def _bundled_kejia() -> Domain:
+    return load_domain("kejia")
+
+
 def is_bundled_kejia(domain: Domain) -> bool:
     """True when ``domain`` has the bundled Kejia domain's types, predicates and actions.
 
     The room argument is about those actions' exact preconditions and
     effects, so an edited copy (even one that keeps the names) is not pruned.
     """
-    ref = load_domain("kejia")
+    ref = _bundled_kejia()
     return domain is ref or (
         domain.actions == ref.actions and domain.predicates == ref.predicates
         and domain.types == ref.types and domain.constants == ref.constants

@@ -45,7 +45,7 @@ class RouteTable:
 
 
 #: Cached tables: key → tables (a few entries; a key names its statics and facts).
-_CACHE: dict[tuple[object, ...], dict[str, RouteTable]] = {}
+_CACHE: dict[tuple[object, ...], tuple[Domain, dict[str, RouteTable]]] = {}
 _CACHE_SIZE = 16
 
 
@@ -63,17 +63,17 @@ def route_tables(
     fluents = model.fluent_predicates
     used = {lit.atom.pred for a in domain.actions if a.route is not None for lit in a.pre}
     read = frozenset(f for f in init if f.pred in used and f.pred in fluents)
-    key = (domain, model.statics, read, places)
+    key = (id(domain), model.statics, read, places)  # the domain by identity, checked below
     hit = _CACHE.get(key)
-    if hit is not None:
-        return dict(hit)
+    if hit is not None and hit[0] is domain:
+        return dict(hit[1])
     out: dict[str, RouteTable] = {}
     for a in domain.actions:
         if a.route is not None:
             out[a.name] = _table(a, model, init, places)
     if len(_CACHE) >= _CACHE_SIZE:
         _CACHE.pop(next(iter(_CACHE)))
-    _CACHE[key] = out
+    _CACHE[key] = (domain, out)
     return dict(out)
 
 

@@ -179,7 +179,7 @@ class Model:
         return out or ["the preconditions cannot hold together"]
 
 
-_MODELS: dict[tuple[Domain, frozenset[Atom]], Model] = {}
+_MODELS: dict[tuple[int, frozenset[Atom]], Model] = {}
 _MODELS_SIZE = 8
 
 
@@ -189,10 +189,12 @@ def model_for(domain: Domain, statics: frozenset[Atom]) -> Model:
     A model is a value in all that it answers (its state index is a cache of
     values), so planning and validation can share one; replanning with the
     same statics skips closing the type hierarchy and indexing the facts.
+    The domain is matched by identity (hashing a whole domain costs more
+    than the lookup saves); the model keeps it alive, so the id stays its.
     """
-    key = (domain, statics)
+    key = (id(domain), statics)
     model = _MODELS.get(key)
-    if model is None:
+    if model is None or model.domain is not domain:
         if len(_MODELS) >= _MODELS_SIZE:
             _MODELS.pop(next(iter(_MODELS)))
         model = _MODELS[key] = Model(domain, statics)
