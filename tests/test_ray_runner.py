@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 from collections.abc import Iterator
 from typing import Any
 
@@ -14,8 +15,17 @@ from homebot.eval.runner import run_local
 pytestmark = pytest.mark.ray
 
 
+_TIMEOUT = 180  # seconds: the whole Ray test fails rather than hangs
+
+
+def _too_long(signum: int, frame: Any) -> None:
+    raise TimeoutError(f"the Ray test took more than {_TIMEOUT} s")
+
+
 @pytest.fixture(scope="module")
 def local_ray() -> Iterator[Any]:
+    old = signal.signal(signal.SIGALRM, _too_long)
+    signal.alarm(_TIMEOUT)
     ray.init(
         num_cpus=2,
         include_dashboard=False,
@@ -26,6 +36,8 @@ def local_ray() -> Iterator[Any]:
     try:
         yield ray
     finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
         ray.shutdown()
 
 

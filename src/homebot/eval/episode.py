@@ -115,13 +115,17 @@ def _wall_guard(seconds: float) -> Iterator[None]:
     def _alarm(signum: int, frame: Any) -> None:
         raise _WallClock()
 
+    outer, _interval = signal.getitimer(signal.ITIMER_REAL)  # an enclosing timer, kept running
+    t0 = time.monotonic()
     old = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    signal.setitimer(signal.ITIMER_REAL, seconds if outer <= 0 else min(seconds, outer))
     try:
         yield
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0.0)
         signal.signal(signal.SIGALRM, old)
+        if outer > 0:
+            signal.setitimer(signal.ITIMER_REAL, max(1e-3, outer - (time.monotonic() - t0)))
 
 
 @lru_cache(maxsize=4)
