@@ -286,8 +286,13 @@ class KinematicBackend(SymbolicBackend):
         """
         fp = self.body.footprint
         c, s = math.cos(p0.yaw), math.sin(p0.yaw)
-        px = fp.points[None, :, 0] + shifts[:, None]
-        py = np.broadcast_to(fp.points[None, :, 1], px.shape)
+        pts = fp.points
+        if shifts.size > 1 and (np.all(shifts > 0) or np.all(shifts < 0)):
+            # a straight move from a free pose sweeps only what its leading edge crosses
+            lead = pts[:, 0].max() if shifts[0] > 0 else pts[:, 0].min()
+            pts = pts[np.isclose(pts[:, 0], lead)]
+        px = pts[None, :, 0] + shifts[:, None]
+        py = np.broadcast_to(pts[None, :, 1], px.shape)
         xs, ys = p0.x + c * px - s * py, p0.y + s * px + c * py
         grid = self.body.truth_grid
         rows, cols = grid.world_to_cells(xs.ravel(), ys.ravel())
