@@ -16,6 +16,7 @@ from homebot.session import Episode, run_episode
 from homebot.sim.backend import ActionContext
 from homebot.sim.faults import Faults
 from homebot.sim.kinematic import KinematicBackend
+from homebot.skills import SKILLS
 from homebot.skills.geometry import object_point
 from homebot.world.model import Object, World
 
@@ -292,3 +293,41 @@ def test_same_seed_same_manipulation(kejia_home: World) -> None:
         return [(o.status, o.reason, o.duration, json.dumps(o.details)) for o in outs]
 
     assert run() == run()
+
+
+def test_every_registered_skill_runs_and_the_person_ends_up_holding(kejia_home: World) -> None:
+    b = KinematicBackend(at_location(kejia_home, "desk"), seed=0)
+    steps = [
+        "moveTo(desk,study)",
+        "pickup(water1,desk,gripper)",
+        "putdown(water1,desk,gripper)",
+        "pickup(water1,desk,gripper)",
+        "give(water1,jamie,gripper)",  # not near jamie yet
+        "moveTo(jamie,study)",
+        "give(water1,jamie,gripper)",
+    ]
+    used = set()
+    outs = [act(b, s) for s in steps]
+    assert outs[4].status is Status.PRECONDITION_FAILED and "not near jamie" in outs[4].reason
+    for text, out in zip(steps, outs, strict=True):
+        name = text.split("(")[0]
+        if out is outs[4]:
+            continue
+        assert out.ok, (text, out.reason)
+        if name in SKILLS:
+            used.add(name)
+            assert out.details["motion"]["phases"]
+    assert used == set(SKILLS)
+    assert b.holders == {"water1": "jamie"}
+    jamie = kejia_home.person("jamie").pose
+    assert b.object_pose("water1") == pytest.approx((jamie.x, jamie.y, 1.0))
+    released = outs[-1].details["object"]["released_at"]
+    stand = b.body.pose
+    # the hand was held out between the robot and jamie, at the handover height
+    assert math.dist(released[:2], (jamie.x, jamie.y)) < math.dist(
+        (stand.x, stand.y), (jamie.x, jamie.y)
+    )
+    assert released[2] == pytest.approx(1.0, abs=1e-3)
+    phases = [p["phase"] for p in outs[-1].details["motion"]["phases"]]
+    assert phases.index("announce") < phases.index("release") < phases.index("tuck")
+    assert b.upper.gripper.attached is None

@@ -50,8 +50,8 @@ from homebot.sim.body import KinematicBody, NavConfig
 from homebot.sim.camera import camera_pose, people_seen
 from homebot.sim.faults import DoorEvent, Faults
 from homebot.sim.symbolic import Durations, SymbolicBackend
+from homebot.skills import SKILLS
 from homebot.skills.geometry import object_point
-from homebot.skills.manipulate import handover, pickup, putdown
 from homebot.skills.motion import Motion, UpperBody
 from homebot.skills.perceive import look_at_location, look_for_person
 from homebot.skills.reach import APPROACH_SPEED
@@ -510,7 +510,7 @@ class KinematicBackend(SymbolicBackend):
                 motion.duration,
                 {"motion": look.motion},
             )
-        return pickup(self, real, loc, gripper)
+        return SKILLS["pickup"](self, real, loc, gripper)
 
     def _do_putdown(self, obj: str, loc: str, gripper: str, *, context: ActionContext) -> Outcome:
         real = context.resolve(obj)
@@ -520,7 +520,7 @@ class KinematicBackend(SymbolicBackend):
             return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {loc}")
         if not self._world.location(loc).placement:
             return Outcome(Status.PRECONDITION_FAILED, f"nothing can be put on {loc}")
-        return putdown(self, real, loc, gripper)
+        return SKILLS["putdown"](self, real, loc, gripper)
 
     def _do_give(self, obj: str, person: str, gripper: str, *, context: ActionContext) -> Outcome:
         real = context.resolve(obj)
@@ -528,4 +528,4 @@ class KinematicBackend(SymbolicBackend):
             return Outcome(Status.PRECONDITION_FAILED, f"the robot does not hold {real}")
         if self.near != person:
             return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {person}")
-        return handover(self, real, person, gripper)
+        return SKILLS["give"](self, real, person, gripper)
