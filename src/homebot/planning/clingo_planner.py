@@ -185,6 +185,11 @@ FIRST_CHUNK = 8
 CHUNK = 4
 #: Extra clingo options (measured in benchmarks/planning.py).
 SOLVER_OPTIONS: tuple[str, ...] = ()
+#: Options for goals of several atoms, whose solving is dominated by the
+#: unsatisfiable horizons: SAT preprocessing took a fifth to a third off
+#: the two-object homes and cost ~2 ms on Table 3 (CPU time, see
+#: docs/benchmarks.md), so one-atom goals go without it.
+MULTI_GOAL_OPTIONS: tuple[str, ...] = ("--sat-prepro=2",)
 
 
 def _solve(
@@ -198,6 +203,8 @@ def _solve(
     reach = {name: t.costs() for name, t in (routes or {}).items()}
     costly = any(c > 1 for table in reach.values() for c in table.values())
     args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore", *SOLVER_OPTIONS]
+    if len(problem.goal) + len(problem.goal_not) > 1:
+        args += MULTI_GOAL_OPTIONS
     ctl = clingo.Control(args)
     with clingo.ast.ProgramBuilder(ctl) as builder:
         for stm in statements:
