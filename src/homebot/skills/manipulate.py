@@ -33,7 +33,7 @@ from homebot.knowledge.observations import (
     PersonSeen,
 )
 from homebot.outcome import Outcome, Status
-from homebot.robot.arm import IKFailureCode
+from homebot.robot.arm import ArmJoints, IKFailureCode
 from homebot.robot.gripper import close_on, grasp_width, open_gripper
 from homebot.robot.joints import ELEVATOR, GRIPPER, rest_pose
 from homebot.sim.camera import people_seen
@@ -65,9 +65,8 @@ def _rnd(p: tuple[float, ...]) -> list[float]:
     return [round(v, 4) for v in p]
 
 
-def _arm(plan: ReachPlan, pose: str) -> dict[str, float]:
-    q: dict[str, float] = dict(getattr(plan, pose).as_dict())
-    return q
+def _arm(joints: ArmJoints) -> dict[str, float]:
+    return joints.as_dict()
 
 
 def _tuck(motion: Motion, rig: Rig) -> None:
@@ -93,7 +92,8 @@ class _Session:
             self.rig.advance_to(self.motion.t)
         self.rig.upper = self.motion.body
 
-    def _clock_to_motion(self) -> None:
+    def catch_up(self) -> None:
+        """Bring the motion's clock up to the rig's (after a base motion)."""
         if self.rig.time > self.motion.t:
             self.motion.t = self.rig.time
 
@@ -109,7 +109,7 @@ class _Session:
         )
         self.forward += moved
         self.motion.base(phase, self.rig.time - t0, distance=round(moved, 4))
-        self._clock_to_motion()
+        self.catch_up()
         self.base.append({"phase": phase, "distance": round(moved, 4)})
         return why
 
@@ -143,7 +143,7 @@ class _Session:
             t0 = self.rig.time
             r = self.rig.go_to(goal)
             self.motion.base("align", self.rig.time - t0, ok=r.ok)
-            self._clock_to_motion()
+            self.catch_up()
             self.base.append(
                 {"phase": "align", "to": _rnd((goal.x, goal.y, goal.yaw)), "depth": round(depth, 3)}
             )
@@ -186,6 +186,24 @@ def _plan(s: _Session, target: tuple[float, float, float]) -> ReachPlan | ReachF
         start=s.motion.body.arm,
         spec=s.rig.spec,
     )
+
+
+def _shift(
+    s: _Session, plan: ReachPlan, target: tuple[float, float, float]
+) -> ReachPlan | ReachFailure:
+    """Translate the base by the plan's shift; if it stops short, re-plan from where it is."""
+    if not s.translate("shift", plan.shift):
+        return plan
+    again = plan_reach(
+        s.rig.pose,
+        target,
+        elevator=s.motion.body.elevator,
+        start=s.motion.body.arm,
+        spec=s.rig.spec,
+    )
+    if again.ok:
+        return again
+    return ReachFailure(again.code, f"the base stopped short of the grasping pose: {again.reason}")
 
 
 def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outcome:
@@ -242,12 +260,14 @@ def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outco
     if not plan.ok:
         return s.finish(*_reach_fail(plan, f"{obj} on {location}"))
     # d) move base and arm, grasp, lift, retract
-    s.translate("shift", plan.shift)
+    plan = _shift(s, plan, point)
+    if not plan.ok:
+        return s.finish(*_reach_fail(plan, f"{obj} on {location}"))
     m = s.motion
-    m.move("reach_pre", {ELEVATOR: plan.elevator, **_arm(plan, "pre")})
+    m.move("reach_pre", {ELEVATOR: plan.elevator, **_arm(plan.pre)})
     if m.body.gripper.opening < width:
         m.grip("open", open_gripper(m.body.gripper, spec=rig.spec, t0=m.t))
-    m.move("reach", _arm(plan, "at"))
+    m.move("reach", _arm(plan.at))
     grasp = close_on(m.body.gripper, obj, width, spec=rig.spec, t0=m.t)
     if not grasp.ok:
         _tuck(m, rig)
@@ -256,8 +276,8 @@ def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outco
     s.sync()
     grasped_at = m.body.hand(rig.pose, rig.spec)
     rig.attach(obj)
-    m.move("lift", _arm(plan, "lifted"))
-    m.move("retract", _arm(plan, "pre_lifted"))
+    m.move("lift", _arm(plan.lifted))
+    m.move("retract", _arm(plan.pre_lifted))
     _tuck(m, rig)
     out = s.finish(Status.SUCCESS)
     out.details["object"] = {
@@ -310,8 +330,10 @@ def putdown(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outc
     spots.sort(key=lambda q: (math.hypot(q[0] - p1.x, q[1] - p1.y), q))
     plan: ReachPlan | ReachFailure | None = None
     first_fail: ReachFailure | None = None
+    target = (0.0, 0.0, z)
     for x, y in spots[:_SPOTS_TRIED]:
-        plan = _plan(s, (x, y, z))
+        target = (x, y, z)
+        plan = _plan(s, target)
         if plan.ok:
             break
         first_fail = first_fail or plan
@@ -319,18 +341,20 @@ def putdown(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outc
         assert first_fail is not None
         status, why = _reach_fail(first_fail, f"every free spot on {location}")
         return s.finish(status, why)
-    s.translate("shift", plan.shift)
+    plan = _shift(s, plan, target)
+    if not plan.ok:
+        return s.finish(*_reach_fail(plan, f"the spot on {location}"))
     m = s.motion
-    m.move("reach_pre", {ELEVATOR: plan.elevator, **_arm(plan, "pre_lifted")})
-    m.move("over", _arm(plan, "lifted"))
-    m.move("lower", _arm(plan, "at"))
+    m.move("reach_pre", {ELEVATOR: plan.elevator, **_arm(plan.pre_lifted)})
+    m.move("over", _arm(plan.lifted))
+    m.move("lower", _arm(plan.at))
     s.sync()
     hx, hy, _ = m.body.hand(rig.pose, rig.spec)
     m.grip("release", open_gripper(m.body.gripper, spec=rig.spec, t0=m.t))
     cx, cy = loc.rect.center
     offset = (hx - cx, hy - cy)
     rig.place(obj, location, offset)
-    m.move("retract", _arm(plan, "pre"))
+    m.move("retract", _arm(plan.pre))
     _tuck(m, rig)
     out = s.finish(Status.SUCCESS)
     out.details["object"] = {
@@ -363,7 +387,7 @@ def handover(rig: Rig, obj: str, person: str, gripper: str = "gripper") -> Outco
         s.motion.base(
             "face", rig.time - t0, angle=round(bearing, 4), **({"stopped": why} if why else {})
         )
-        s._clock_to_motion()
+        s.catch_up()
     p = rig.pose
     pan, tilt = aim(rig, s.motion, (who.pose.x, who.pose.y, 1.5))
     s.motion.wait("observe", LOOK_TIME)
@@ -389,7 +413,7 @@ def handover(rig: Rig, obj: str, person: str, gripper: str = "gripper") -> Outco
     if not plan.ok:
         return s.finish(*_reach_fail(plan, f"handing over to {person}"))
     m = s.motion
-    m.move("extend", {ELEVATOR: plan.elevator, **_arm(plan, "at")})
+    m.move("extend", {ELEVATOR: plan.elevator, **_arm(plan.at)})
     said = f"{person}, please take the {held.category}."
     m.wait("announce", HANDOVER_WAIT, said=said)
     s.sync()
