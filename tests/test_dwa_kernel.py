@@ -92,3 +92,69 @@ def test_command_matches_reference(body: KinematicBody) -> None:
         same += (k.v, k.w) == pytest.approx((r.v, r.w), abs=1e-12)
     assert same >= 0.95 * len(states)
     assert 0 < braking < len(states)  # both the choice and the braking branch
+
+
+def test_marks_update_matches_reference(body: KinematicBody) -> None:
+    """Marking and clearing from noisy partial scans, people walking: both layers agree."""
+    spec = DEFAULT_SPEC.laser
+    fast = Costmap(body.map_grid, DEFAULT_SPEC.base)
+    ref = Costmap(body.map_grid, DEFAULT_SPEC.base)
+    rng = np.random.default_rng(5)
+    changes = 0
+    for step in range(40):
+        px, py = 0.8, 0.2 + 0.05 * step  # a person walking up the corridor
+        pose = Pose(0.75 + rng.normal(0, 0.05), -1.0 + rng.normal(0, 0.05), 1.57)
+        ranges = body.laser.cast_from(pose.x, pose.y, pose.yaw, np.array([[px, py, 0.25]]))
+        ranges = ranges + rng.normal(0, 0.01, ranges.shape[0])
+        ranges[rng.random(ranges.shape[0]) < 0.3] = np.nan  # beams not cast
+        a = fast.update_beams(pose.x, pose.y, pose.yaw, ranges, spec)
+        b = ref.update_beams_reference(pose.x, pose.y, pose.yaw, ranges, spec)
+        assert (a > 0) == (b > 0)
+        changes += a > 0
+        np.testing.assert_array_equal(fast.marks, ref.marks)
+        np.testing.assert_array_equal(fast.mark_points, ref.mark_points)
+        np.testing.assert_array_equal(fast.unexplained, ref.unexplained)
+        assert fast.version == ref.version
+    assert changes > 5 and fast.marks.any()
+
+
+def test_local_plan_cost_matches_the_planning_grid(body: KinematicBody) -> None:
+    cm = Costmap(body.map_grid, DEFAULT_SPEC.base)
+    rr, cc = cm.grid.world_to_cells(np.array([0.8, 0.85, -3.0]), np.array([1.0, 1.0, 0.8]))
+    cm.marks[rr, cc] = True
+    g = cm.grid
+    r, c = np.nonzero(cm.marks)
+    cm._mark_pts = np.column_stack(
+        (g.origin[0] + (c + 0.5) * g.resolution, g.origin[1] + (r + 0.5) * g.resolution)
+    )
+    cm.version += 1
+    costs = cm.plan_costs()
+    rng = np.random.default_rng(0)
+    b = body.world.bounds
+    for x, y in zip(rng.uniform(b.x1, b.x2, 2000), rng.uniform(b.y1, b.y2, 2000), strict=True):
+        r0, c0 = cm.plan_cell(x, y)
+        want = float(costs[r0, c0])
+        assert cm.plan_cost_at(x, y) == pytest.approx(want if math.isfinite(want) else 1.0)
+
+
+def test_dijkstra_matches_skimage_mcp(body: KinematicBody) -> None:
+    from skimage.graph import MCP_Geometric
+
+    from homebot.nav.dijkstra import OFFSETS, dijkstra
+
+    costs = body.costmap.plan_costs().copy()
+    costs[40:44, 100:180] = np.inf  # a wall across, so some cells are reached the long way
+    free = np.argwhere(np.isfinite(costs))
+    rng = np.random.default_rng(3)
+    for i in rng.integers(0, free.shape[0], 4):
+        src = (int(free[i, 0]), int(free[i, 1]))
+        mcp = MCP_Geometric(costs, fully_connected=True)
+        want_cum, want_trace = mcp.find_costs([src])
+        np.testing.assert_array_equal(np.asarray(mcp.offsets), OFFSETS)
+        cum, trace = dijkstra(costs, src)
+        np.testing.assert_allclose(cum, want_cum, rtol=1e-12, atol=0)
+        reached = np.isfinite(cum)
+        assert reached.sum() > 1000
+        # the same predecessor wherever the shortest path is unique (ties may differ)
+        assert (trace[reached] == np.asarray(want_trace)[reached]).mean() > 0.99
+        assert (trace[~np.isfinite(costs)] == -2).all() and trace[src] == -1

@@ -25,6 +25,7 @@ import numpy as np
 from scipy import ndimage
 
 from homebot.maps.grid import OccupancyGrid
+from homebot.nav.dwa_kernel import plan_cost_kernel, update_marks_kernel
 from homebot.robot.spec import BaseSpec, LaserSpec
 from homebot.sim.laser import LaserScan
 from homebot.world.model import Rect
@@ -70,6 +71,10 @@ class Costmap:
         self._mark_pts = np.zeros((0, 2))
         self.unexplained = np.zeros((0, 2))
         """Hits of the last update the static map does not explain, ``(k, 2)``."""
+        yaw = grid.origin[2]
+        self._frame = np.array(
+            [grid.origin[0], grid.origin[1], math.cos(yaw), math.sin(yaw), grid.resolution]
+        )
         self._recompute_static()
 
     # ---- static layer ------------------------------------------------------
@@ -146,6 +151,41 @@ class Costmap:
         self, x: float, y: float, yaw: float, ranges: np.ndarray, spec: LaserSpec
     ) -> int:
         """Fold laser ranges into the marks layer; returns how many marks changed.
+
+        Compiled (:func:`homebot.nav.dwa_kernel.update_marks_kernel`); the same as
+        :meth:`update_beams_reference`, which documents the rules.
+        """
+        g = self.grid
+        unexplained = np.empty((ranges.shape[0], 2))
+        changed, k = update_marks_kernel(
+            x,
+            y,
+            yaw,
+            np.ascontiguousarray(ranges, dtype=np.float64),
+            spec.angle_min,
+            spec.angle_increment,
+            self.obstacle_range,
+            spec.range_max,
+            np.ascontiguousarray(self._mark_pts, dtype=np.float64).reshape(-1, 2),
+            self.marks,
+            self.static_dist,
+            self._frame,
+            unexplained,
+        )
+        self.unexplained = unexplained[:k]
+        if changed:
+            r, c = np.nonzero(self.marks)
+            res = g.resolution
+            self._mark_pts = np.column_stack(
+                (g.origin[0] + (c + 0.5) * res, g.origin[1] + (r + 0.5) * res)
+            )
+            self.version += 1
+        return int(changed)
+
+    def update_beams_reference(
+        self, x: float, y: float, yaw: float, ranges: np.ndarray, spec: LaserSpec
+    ) -> int:
+        """Fold laser ranges into the marks layer; returns how many marks changed (NumPy).
 
         ``ranges`` has one entry per beam of ``spec``; ``nan`` marks a beam that was
         not cast (it neither marks nor clears). A hit within ``obstacle_range``
@@ -234,12 +274,32 @@ class Costmap:
         return cost
 
     def plan_cost_at(self, x: float, y: float) -> float:
-        """The planning cost per metre at a point (1 in open space; 1 off the grid or lethal)."""
-        costs = self.plan_costs()
+        """The planning cost per metre at a point (1 in open space; 1 off the grid or lethal).
+
+        The value :meth:`plan_costs` holds for the point's planning cell, computed
+        for that cell alone (the local planner asks every tick, and marks change
+        often: rebuilding the whole grid each time would cost a millisecond).
+        """
+        g = self.grid
         r, c = self.plan_cell(x, y)
-        if 0 <= r < costs.shape[0] and 0 <= c < costs.shape[1] and np.isfinite(costs[r, c]):
-            return float(costs[r, c])
-        return 1.0
+        f = self.factor
+        r0, c0 = r * f, c * f
+        if not (0 <= r0 < g.rows and 0 <= c0 < g.cols):
+            return 1.0
+        r1, c1 = min(r0 + f, g.rows), min(c0 + f, g.cols)
+        return float(
+            plan_cost_kernel(
+                self.static_dist,
+                r0,
+                r1,
+                c0,
+                c1,
+                np.ascontiguousarray(self._mark_pts, dtype=np.float64).reshape(-1, 2),
+                self._frame,
+                self.inflation,
+                self.wall_bias,
+            )
+        )
 
     def plan_cell(self, x: float, y: float) -> tuple[int, int]:
         """The planning-grid cell of a map point."""

@@ -95,6 +95,8 @@ class DWA:
         self._fw = fw.ravel()
         self._w_step = 1.0 / max(1, cfg.w_samples - 1)
         self._accel = np.array([base.max_linear_accel, base.max_angular_accel])
+        g = costmap.grid
+        self._geom = np.array([g.origin[0], g.origin[1], 1.0 / g.resolution])
         hx, hy = base.length / 2.0, base.width / 2.0
         k = np.linspace(-1.0, 1.0, 5)
         self._outline = np.unique(
@@ -164,7 +166,7 @@ class DWA:
             self._brake_steps(dt),
             self._accel,
             cm.dist_pad,
-            np.array([g.origin[0], g.origin[1], 1.0 / g.resolution]),
+            self._geom,
             g.rows + 2,
             g.cols + 2,
             np.ascontiguousarray(self._near_marks(pose)),
@@ -300,7 +302,7 @@ class DWA:
                 speed_gain,
             ]
         )
-        pad, (ox, oy, inv), rows, cols = ctg.padded()
+        pad, geom, rows, cols = ctg.padded()
         i = score_kernel(
             pose.x,
             pose.y,
@@ -311,10 +313,9 @@ class DWA:
             clear,
             self._times,
             pad,
-            np.array([ox, oy, inv]),
+            geom,
             rows,
             cols,
-            float(ctg.at(np.array([pose.x]), np.array([pose.y]))[0]),
             final,
             cm.plan_cost_at(pose.x, pose.y),
             np.asarray(carrot, dtype=np.float64),

@@ -19,7 +19,13 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["admissible_kernel", "score_kernel", "beam_cover_kernel"]
+__all__ = [
+    "admissible_kernel",
+    "score_kernel",
+    "beam_cover_kernel",
+    "update_marks_kernel",
+    "plan_cost_kernel",
+]
 
 
 @njit(cache=True, inline="always")
@@ -109,11 +115,15 @@ def admissible_kernel(
             px = x + r * (math.sin(th) - s0)
             py = y - r * (math.cos(th) - c0)
             d = _look(dist_pad, grid[0], grid[1], grid[2], rows, cols, px, py)
-            for j in range(marks.shape[0]):
-                ddx, ddy = px - marks[j, 0], py - marks[j, 1]
-                dm = math.sqrt(ddx * ddx + ddy * ddy)
-                if dm < d:
-                    d = dm
+            if marks.shape[0]:
+                d2 = d * d
+                for j in range(marks.shape[0]):
+                    ddx, ddy = px - marks[j, 0], py - marks[j, 1]
+                    dm2 = ddx * ddx + ddy * ddy
+                    if dm2 < d2:
+                        d2 = dm2
+                if d2 < d * d:
+                    d = math.sqrt(d2)
             least = min(least, d)
             if not good:
                 continue
@@ -143,7 +153,6 @@ def score_kernel(
     plan_grid: np.ndarray,
     plan_rows: int,
     plan_cols: int,
-    c_now: float,
     use_best: bool,
     per_m: float,
     carrot: np.ndarray,
@@ -158,8 +167,8 @@ def score_kernel(
     best cost-to-go along a rollout (near the goal) instead of its end's.
     """
     n, steps = vs.shape[0], times.shape[0]
-    finite_now = math.isfinite(c_now)
-    if not finite_now:
+    c_now = _look(ctg_pad, plan_grid[0], plan_grid[1], plan_grid[2], plan_rows, plan_cols, x, y)
+    if not math.isfinite(c_now):
         # like NumPy's nanmin(..., initial=0.0) over every finite rollout cost
         c_now = 0.0
         for i in range(n):
@@ -250,3 +259,110 @@ def beam_cover_kernel(
         hi_i = int(min(max(hi, -1), n - 1))
         for b in range(lo_i, hi_i + 1):
             cover[b] = True
+
+
+@njit(cache=True)
+def update_marks_kernel(
+    x: float,
+    y: float,
+    yaw: float,
+    ranges: np.ndarray,
+    angle_min: float,
+    increment: float,
+    obstacle_range: float,
+    range_max: float,
+    mark_pts: np.ndarray,
+    marks: np.ndarray,
+    static_dist: np.ndarray,
+    frame: np.ndarray,
+    unexplained: np.ndarray,
+) -> tuple[int, int]:  # pragma: no cover - compiled
+    """Fold laser ranges into ``marks`` in place (see ``Costmap.update_beams``).
+
+    ``frame`` is the grid's ``(origin x, origin y, cos, sin, resolution)``; ``nan``
+    ranges were not cast. Returns how many marks changed and how many hits were
+    written to ``unexplained`` (the hits the static map does not explain).
+    """
+    ox, oy, co, si, res = frame[0], frame[1], frame[2], frame[3], frame[4]
+    inv = 1.0 / res
+    rows, cols = marks.shape
+    n = ranges.shape[0]
+    changed = 0
+    for j in range(mark_pts.shape[0]):
+        dx, dy = mark_pts[j, 0] - x, mark_pts[j, 1] - y
+        dist = math.sqrt(dx * dx + dy * dy)
+        if not dist < obstacle_range:
+            continue
+        bearing = (math.atan2(dy, dx) - yaw + math.pi) % (2.0 * math.pi) - math.pi
+        beam = int(np.rint((bearing - angle_min) / increment))
+        if beam < 0 or beam >= n:
+            continue
+        read = math.nan
+        for b in (max(beam - 1, 0), beam, min(beam + 1, n - 1)):
+            r = ranges[b]
+            if not math.isnan(r) and (math.isnan(read) or r < read):
+                read = r
+        if read > dist + 2.0 * res:
+            gx = co * (mark_pts[j, 0] - ox) + si * (mark_pts[j, 1] - oy)
+            gy = -si * (mark_pts[j, 0] - ox) + co * (mark_pts[j, 1] - oy)
+            marks[int(math.floor(gy * inv)), int(math.floor(gx * inv))] = False
+            changed += 1
+    near = min(obstacle_range, range_max)
+    k = 0
+    for i in range(n):
+        r = ranges[i]
+        if not r < near:
+            continue
+        a = angle_min + i * increment + yaw
+        hx, hy = x + r * math.cos(a), y + r * math.sin(a)
+        dx, dy = hx - ox, hy - oy
+        c = int(math.floor((co * dx + si * dy) * inv))
+        rr = int(math.floor((-si * dx + co * dy) * inv))
+        if rr < 0 or c < 0 or rr >= rows or c >= cols:
+            continue
+        if static_dist[rr, c] > 2.0 * res:
+            unexplained[k, 0] = hx
+            unexplained[k, 1] = hy
+            k += 1
+            if not marks[rr, c]:
+                marks[rr, c] = True
+                changed += 1
+    return changed, k
+
+
+@njit(cache=True)
+def plan_cost_kernel(
+    static_dist: np.ndarray,
+    r0: int,
+    r1: int,
+    c0: int,
+    c1: int,
+    mark_pts: np.ndarray,
+    frame: np.ndarray,
+    inflation: float,
+    wall_bias: float,
+) -> float:  # pragma: no cover - compiled
+    """The planning cost of the block ``[r0:r1, c0:c1]`` (see ``Costmap.plan_cost_at``).
+
+    The block's greatest clearance (static or from the marks' cell centres) gives
+    its least cost (min-pooled); 1 when even that is lethal.
+    """
+    ox, oy, res = frame[0], frame[1], frame[4]
+    best = -1.0
+    for r in range(r0, r1):
+        cy = oy + (r + 0.5) * res
+        for c in range(c0, c1):
+            d = static_dist[r, c]
+            if mark_pts.shape[0]:
+                cx = ox + (c + 0.5) * res
+                d2 = d * d
+                for j in range(mark_pts.shape[0]):
+                    dx, dy = cx - mark_pts[j, 0], cy - mark_pts[j, 1]
+                    if dx * dx + dy * dy < d2:
+                        d2 = dx * dx + dy * dy
+                if d2 < d * d:
+                    d = math.sqrt(d2)
+            best = max(best, d)
+    if best < inflation:
+        return 1.0
+    return 1.0 + wall_bias * math.exp(-(best - inflation) / 0.3)

@@ -1,8 +1,9 @@
 """The global planner: Dijkstra's algorithm on the costmap's planning grid.
 
-Dijkstra runs in compiled code (``skimage.graph.MCP_Geometric``, 8-connected,
-edge cost = mean cell cost × step length) on the costmap's planning grid (the
-map's own cells by default). The search runs from the goal over the whole grid,
+Dijkstra runs in compiled code (:func:`homebot.nav.dijkstra.dijkstra`, the
+graph of ``skimage.graph.MCP_Geometric``: 8-connected, edge cost = mean cell
+cost × step length) on the costmap's planning grid (the map's own cells by
+default). The search runs from the goal over the whole grid,
 which gives the cost-to-go of every cell (a navigation function for the local
 planner) and a predecessor for every cell; both are cached per goal until the
 costmap changes, so a path query to a known goal is a walk along predecessors. A start or
@@ -17,9 +18,9 @@ from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
-from skimage.graph import MCP_Geometric
 
 from homebot.nav.costmap import Costmap
+from homebot.nav.dijkstra import OFFSETS, dijkstra
 
 __all__ = ["GlobalPlanner", "PlannedPath", "CostToGo"]
 
@@ -55,15 +56,15 @@ class CostToGo:
         self._cm = costmap
         self._rows, self._cols = cum.shape
         self._flat = np.pad(cum, 1, constant_values=np.inf).ravel()
+        g = costmap.grid
+        self._geom = np.array([g.origin[0], g.origin[1], 1.0 / (g.resolution * costmap.factor)])
 
-    def padded(self) -> tuple[np.ndarray, tuple[float, float, float], int, int]:
-        """The padded flat field, ``(origin x, origin y, 1 / cell size)`` and padded shape.
+    def padded(self) -> tuple[np.ndarray, np.ndarray, int, int]:
+        """The padded flat field, ``[origin x, origin y, 1 / cell size]`` and padded shape.
 
         For compiled look-ups (:mod:`homebot.nav.dwa_kernel`) on unrotated grids.
         """
-        g = self._cm.grid
-        inv = 1.0 / (g.resolution * self._cm.factor)
-        return self._flat, (g.origin[0], g.origin[1], inv), self._rows + 2, self._cols + 2
+        return self._flat, self._geom, self._rows + 2, self._cols + 2
 
     def at(self, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
         """The cost-to-go of each point's planning cell."""
@@ -95,10 +96,9 @@ class GlobalPlanner:
         self.costmap = costmap
         self.snap = snap
         self.cache_size = cache_size
-        self._mcp: MCP_Geometric | None = None
-        self._mcp_version = -1
+        self._fields_version = -1
         self._fields: OrderedDict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = OrderedDict()
-        self._offsets = np.asarray(MCP_Geometric(np.ones((3, 3)), fully_connected=True).offsets)
+        self._offsets = OFFSETS
 
     def _snap(self, costs: np.ndarray, cell: tuple[int, int]) -> tuple[int, int] | None:
         r, c = cell
@@ -126,18 +126,14 @@ class GlobalPlanner:
         to the same goal only walk the predecessors.
         """
         cm = self.costmap
-        if self._mcp is None or self._mcp_version != cm.version:
-            # one graph per costmap version: building it costs about as much as a query
-            self._mcp = MCP_Geometric(costs, fully_connected=True)
-            self._mcp_version = cm.version
+        if self._fields_version != cm.version:
+            self._fields_version = cm.version
             self._fields.clear()
         hit = self._fields.get(g)
         if hit is not None:
             self._fields.move_to_end(g)
             return hit
-        cum, trace = self._mcp.find_costs([g])
-        # copies: the MCP object reuses its buffers on the next search
-        field = (np.array(cum, dtype=np.float64), np.array(trace, dtype=np.intp))
+        field = dijkstra(costs, g)
         self._fields[g] = field
         if len(self._fields) > self.cache_size:
             self._fields.popitem(last=False)

@@ -24,7 +24,7 @@ from scipy import ndimage
 
 from homebot.maps.grid import OccupancyGrid
 from homebot.robot.spec import LaserSpec
-from homebot.sim.raycast import cast_beams
+from homebot.sim.raycast import cast_beams, circle_ranges
 from homebot.world.model import Pose
 
 __all__ = ["Laser", "LaserScan", "mount_pose", "no_people"]
@@ -204,7 +204,7 @@ class Laser:
         t = cast_beams(self._occ, gx * self._inv, gy * self._inv, a, cap * self._inv) * res
         t[t >= cap] = sp.range_max
         if people is not None and len(people):
-            t = np.minimum(t, _circle_hits(x, y, rel + yaw, people, sp.range_max))
+            t = np.minimum(t, circle_ranges(x, y, rel + yaw, people, sp.range_max))
         out: np.ndarray = np.clip(t, sp.range_min, sp.range_max)
         return out
 
@@ -215,22 +215,3 @@ class Laser:
         if not g.in_bounds(r, c):
             return 0.0
         return float(self._edt[r + 1, c + 1]) * self._res
-
-
-def _circle_hits(x: float, y: float, a: np.ndarray, circles: np.ndarray, rmax: float) -> np.ndarray:
-    """Distance along each beam to the nearest circle, or ``rmax``."""
-    ux, uy = np.cos(a), np.sin(a)
-    out = np.full(a.shape[0], rmax)
-    for cx, cy, r in np.asarray(circles, dtype=np.float64):
-        ox, oy = x - cx, y - cy
-        b = ux * ox + uy * oy
-        c = ox * ox + oy * oy - r * r
-        disc = b * b - c
-        ok = disc >= 0.0
-        if c <= 0.0:  # the laser is inside the person: everything is blocked at once
-            out[:] = 0.0
-            continue
-        tt = np.where(ok, -b - np.sqrt(np.where(ok, disc, 0.0)), rmax)
-        tt = np.where(tt > 0.0, tt, rmax)
-        out = np.minimum(out, tt)
-    return out

@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["cast_beams"]
+__all__ = ["cast_beams", "circle_ranges"]
 
 
 @njit(cache=True, fastmath=False, nogil=True)
@@ -83,5 +83,51 @@ def cast_beams(
     out = np.empty(angles.shape[0])
     _cast(
         occ_padded, float(gx), float(gy), np.ascontiguousarray(angles, dtype=np.float64), cap, out
+    )
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _circles(
+    x: float, y: float, angles: np.ndarray, circles: np.ndarray, rmax: float, out: np.ndarray
+) -> None:  # pragma: no cover - compiled; exercised through circle_ranges
+    for i in range(angles.shape[0]):
+        ux, uy = math.cos(angles[i]), math.sin(angles[i])
+        best = rmax
+        for j in range(circles.shape[0]):
+            ox, oy = x - circles[j, 0], y - circles[j, 1]
+            c = ox * ox + oy * oy - circles[j, 2] * circles[j, 2]
+            if c <= 0.0:  # the laser is inside this circle: everything is blocked at once
+                best = 0.0
+                break
+            b = ux * ox + uy * oy
+            disc = b * b - c
+            if disc >= 0.0:
+                t = -b - math.sqrt(disc)
+                if 0.0 < t < best:
+                    best = t
+        out[i] = best
+
+
+def circle_ranges(
+    x: float, y: float, angles: np.ndarray, circles: np.ndarray, rmax: float
+) -> np.ndarray:
+    """Distance along each beam from ``(x, y)`` (map frame) to the nearest circle, or ``rmax``.
+
+    Args:
+        x: beam origin x.
+        y: beam origin y.
+        angles: beam directions in the map frame (rad).
+        circles: ``(n, 3)`` rows of ``(x, y, radius)``.
+        rmax: the value for a beam that meets no circle.
+    """
+    out = np.empty(angles.shape[0])
+    _circles(
+        float(x),
+        float(y),
+        np.ascontiguousarray(angles, dtype=np.float64),
+        np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, 3),
+        float(rmax),
+        out,
     )
     return out
