@@ -9,16 +9,17 @@ from dataclasses import replace
 import pytest
 
 from homebot.cli import main
+from homebot.errors import InputError
 from homebot.knowledge.observations import ObjectHeld, ObjectPlaced, ObjectSeen, PersonSeen
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
 from homebot.session import Episode, run_episode
 from homebot.sim.backend import ActionContext
-from homebot.sim.faults import Faults
+from homebot.sim.faults import DoorEvent, Faults
 from homebot.sim.kinematic import KinematicBackend
 from homebot.skills import SKILLS
 from homebot.skills.geometry import object_point
-from homebot.world.model import Object, World
+from homebot.world.model import DoorState, Object, World
 
 CTX = ActionContext()
 PAPER_PLANS = [
@@ -331,3 +332,39 @@ def test_every_registered_skill_runs_and_the_person_ends_up_holding(kejia_home: 
     phases = [p["phase"] for p in outs[-1].details["motion"]["phases"]]
     assert phases.index("announce") < phases.index("release") < phases.index("tuck")
     assert b.upper.gripper.attached is None
+
+
+def test_putting_a_cup_on_the_tea_table_end_to_end(kejia_home: World) -> None:
+    ep = Episode(kejia_home, "Put the cup on the tea table", backend="kinematic", seed=0)
+    result, backend = run_episode(ep)
+    assert result.status is Status.SUCCESS, result.reason
+    truth = backend.truth
+    cup = truth.object("cup1")
+    assert cup.location == "tea_table" and cup.offset != (0.0, 0.0)
+    x, y, _ = object_point(truth, cup)
+    for other in truth.objects_on("tea_table"):
+        if other.name != "cup1":  # clear of the biscuits and the chips
+            ox, oy, _ = object_point(truth, other)
+            assert (
+                abs(x - ox) >= (cup.size[0] + other.size[0]) / 2
+                or abs(y - oy) >= (cup.size[1] + other.size[1]) / 2
+            )
+
+
+def test_a_putdown_on_the_oven_is_refused_with_a_hint(kejia_home: World) -> None:
+    with pytest.raises(InputError, match="nothing can be put on oven"):
+        run_episode(Episode(kejia_home, "Put the cup on the oven", backend="kinematic"))
+
+
+def test_a_door_closes_while_the_arm_works(kejia_home: World) -> None:
+    world = at_location(kejia_home, "cupboard")
+    b = KinematicBackend(world, seed=0)
+    assert act(b, "moveTo(cupboard,kitchen)").ok
+    t = b.time
+    event = DoorEvent(t + 5.0, "living_room_kitchen", DoorState.CLOSED)
+    b = KinematicBackend(world, seed=0, faults=Faults(door_events=(event,)))
+    assert act(b, "moveTo(cupboard,kitchen)").ok
+    assert b.truth.door("living_room_kitchen").state is DoorState.OPEN
+    out = act(b, "pickup(beer1,cupboard,gripper)")
+    assert out.ok and out.duration > 5.0
+    assert b.truth.door("living_room_kitchen").state is DoorState.CLOSED  # at its time
