@@ -164,11 +164,12 @@ class ClingoPlanner(Planner):
         self, domain: Domain, problem: Problem, limits: Limits
     ) -> tuple[GroundAction, ...] | NoPlan:
         deadline = time.perf_counter() + limits.timeout
+        # the routes read doors only; the whole problem's model is the one the replay shares
+        model = model_for(domain, problem.statics)
         if self.prune:
             problem = relevant_problem(domain, problem)
         has_routes = any(a.route is not None for a in domain.actions)
         if self.compress_routes and has_routes:
-            model = model_for(domain, problem.statics)
             rooms = relevant_rooms(domain, problem) if self.prune_rooms else None
             routes = route_tables(domain, model, problem.init, places=rooms)
             solver_problem = problem if rooms is None else restrict_to_rooms(problem, rooms)

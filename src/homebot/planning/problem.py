@@ -40,8 +40,13 @@ class Problem:
     def names(self) -> frozenset[str]:
         """Every name that appears in the facts."""
         out: set[str] = set()
-        for a in self.statics | self.init:
-            out.update(a.names)
+        for facts in (self.statics, self.init):
+            for a in facts:
+                for x in a.args:
+                    if isinstance(x, str):
+                        out.add(x)
+                    else:
+                        out.update(x.names)
         return frozenset(out)
 
     def validate_names(self) -> None:

@@ -63,30 +63,39 @@ _GOALS = frozenset({"isHeld", "isPlaced", "inRoom", "isNear"})
 
 def relevant_problem(domain: Domain, problem: Problem) -> Problem:
     """Drop objects the goal cannot need: not in the goal, not held, not assumed for the goal."""
-    objects = {a.args[0] for a in problem.statics if a.pred == "object" and len(a.args) == 1}
+    objects = {str(a.args[0]) for a in problem.statics if a.pred == "object" and len(a.args) == 1}
     if not objects:
         return problem
     keep = {n for g in problem.goal | problem.goal_not for n in g.names}
     grippers = {a.args[0] for a in problem.statics if a.pred == "gripper" and len(a.args) == 1}
     holders = grippers | {"robot"}
     for f in problem.init:
-        names = set(f.names)
-        if names & holders and f.pred in ("inHand", "isHeld"):
-            keep |= names & objects
+        if f.pred in ("inHand", "isHeld"):
+            names = set(f.names)
+            if names & holders:
+                keep |= names & objects
     drop = objects - keep
     if not drop:
         return problem
 
-    def uses(a: Atom) -> bool:
-        return bool(drop & set(a.names))
-
     return Problem(
-        frozenset(a for a in problem.statics if not uses(a)),
-        frozenset(a for a in problem.init if not uses(a)),
+        frozenset(a for a in problem.statics if not _mentions(a, drop)),
+        frozenset(a for a in problem.init if not _mentions(a, drop)),
         problem.goal,
         problem.goal_not,
         problem.hypotheses,
     )
+
+
+def _mentions(atom: Atom, names: set[str]) -> bool:
+    """True when ``atom`` (nested atoms included) names one of ``names``."""
+    for x in atom.args:
+        if isinstance(x, str):
+            if x in names:
+                return True
+        elif _mentions(x, names):
+            return True
+    return False
 
 
 @cache
@@ -163,12 +172,9 @@ def restrict_to_rooms(problem: Problem, keep: frozenset[str]) -> Problem:
     goal_names = {n for g in problem.goal for n in g.names}
     gone -= goal_names
 
-    def uses(a: Atom) -> bool:
-        return any(n in gone for n in a.names)
-
     return Problem(
-        frozenset(a for a in problem.statics if not uses(a)),
-        frozenset(a for a in problem.init if not uses(a)),
+        frozenset(a for a in problem.statics if not _mentions(a, gone)),
+        frozenset(a for a in problem.init if not _mentions(a, gone)),
         problem.goal,
         problem.goal_not,
         problem.hypotheses,

@@ -53,8 +53,9 @@ class Model:
                 closed.add(Atom(sup, (c.name,)))
         self.statics = frozenset(closed)
         self._static_index = _by_pred(self.statics)
-        # states met lately → their atoms by predicate (states are values, so this is safe)
-        self._state_index: dict[State, dict[str, Collection[Atom]]] = {}
+        # states met lately → their atoms by predicate; keyed by identity (the entry keeps the
+        # state alive): comparing equal states of thousands of atoms costs more than indexing
+        self._state_index: dict[int, tuple[State, dict[str, Collection[Atom]]]] = {}
         self._fluent = {p.name for p in domain.predicates if p.fluent} | {ASSUME}
 
     # ---- public API -----------------------------------------------------
@@ -109,8 +110,8 @@ class Model:
         the whole state at every step. Index entries are never mutated, so the
         unchanged ones are shared.
         """
-        old = self._state_index.get(before)
-        if old is None or after in self._state_index:
+        old = self._index_of(before)
+        if old is None or self._index_of(after) is not None:
             return
         index = dict(old)
         for pred in {a.pred for a in adds} | {a.pred for a in dels}:
@@ -121,22 +122,28 @@ class Model:
                 index[pred] = kept
             else:
                 index.pop(pred, None)
-        if len(self._state_index) > 64:
-            self._state_index.clear()
-        self._state_index[after] = index
+        self._remember(after, index)
 
     def holds(self, atom: Atom, state: State) -> bool:
         """True when the ground ``atom`` holds (fluent in ``state``, static in the facts)."""
         return atom in state or atom in self.statics
 
     # ---- matching ---------------------------------------------------------
+    def _index_of(self, state: State) -> dict[str, Collection[Atom]] | None:
+        hit = self._state_index.get(id(state))
+        return hit[1] if hit is not None and hit[0] is state else None
+
+    def _remember(self, state: State, index: dict[str, Collection[Atom]]) -> None:
+        if len(self._state_index) > 64:
+            self._state_index.clear()
+        self._state_index[id(state)] = (state, index)
+
     def _candidates(self, atom: Atom, state: State) -> Iterable[Atom]:
         if atom.pred in self._fluent:
-            index = self._state_index.get(state)
+            index = self._index_of(state)
             if index is None:
-                if len(self._state_index) > 64:
-                    self._state_index.clear()
-                index = self._state_index[state] = dict(_by_pred(state))
+                index = dict(_by_pred(state))
+                self._remember(state, index)
             return index.get(atom.pred, ())
         return self._static_index.get(atom.pred, ())
 
@@ -157,7 +164,12 @@ class Model:
                 if self._ground_holds(atom, state):
                     yield from rec(i + 1, b)
                 return
-            for cand in self._candidates(atom, state):
+            cands = self._candidates(atom, state)
+            first = atom.args[0] if atom.args else None
+            if isinstance(first, str) and not is_variable(first):
+                # a cheap filter before unifying: inRoom(robot,R) among a thousand inRoom facts
+                cands = [c for c in cands if c.args and c.args[0] == first]
+            for cand in cands:
                 nb = unify(atom, cand, b)
                 if nb is not None:
                     yield from rec(i + 1, nb)
