@@ -13,15 +13,17 @@ model loaded), then timed; figures are medians. Figures:
 * ``scan_ms``: median wall time of one full 683-beam laser scan (ray cast plus
   noise) from every standoff; ``nav_scan_ms`` is the partial scan the navigator
   casts when a person is in range (only the beams that can matter).
-* ``rtf``: real-time factor (sim time / wall time) of driving from the study to
-  the kitchen table through the paper's doors (three ``move_in`` and one
-  ``go_to``), controller at 10 Hz; plus the sim time, wall time, distance and
-  the wall time per control tick (median of 5 runs).
+* ``rtf``: real-time factor (sim time / CPU time of this process, i.e. on one
+  core) of driving from the study to the kitchen table through the paper's
+  doors (three ``move_in`` and one ``go_to``), controller at 10 Hz; median of 7
+  runs (``rtf_best`` the fastest, ``rtf_wall`` over wall time, which a shared
+  machine inflates); plus the sim time, distance and CPU time per control tick.
 * ``demo_rtf``: the whole kinematic demo (``homebot demo --backend kinematic``:
-  :func:`homebot.session.run_episode`, parse, plan, replan, drive, search,
-  grasp, hand over), sim time over the wall time of ``run_episode``;
-  ``demo_executive_rtf`` over the executive's own wall time (the trace's
-  ``wall_time``: no command parsing); ``demo_planning_s`` the clingo time in it.
+  :func:`homebot.session.run_episode`: parse, plan, replan, drive, search,
+  grasp, hand over), sim time over the CPU time of ``run_episode`` (median of
+  5); ``demo_rtf_wall`` over its wall time; ``demo_executive_rtf_wall`` over
+  the executive's own wall time (the trace's ``wall_time``: no command
+  parsing); ``demo_planning_s`` the clingo time in it.
 * The laser runs at 30 Hz in the model, but a scan nobody reads is never cast:
   the navigator reads it once per control tick (10 Hz), and casts only the
   beams that could add or clear a mark (none when nothing the map does not
@@ -35,6 +37,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import os
 import statistics
 import time
 from collections.abc import Callable
@@ -116,26 +119,31 @@ def main() -> None:
         ("living_room_kitchen", "living_room", "kitchen"),
     ]
     walls: list[float] = []
+    cpus: list[float] = []
     results: list[NavResult] = []
-    for _ in range(6):  # the first run warms the kernels up and is not counted
+    for _ in range(8):  # the first run warms the kernels up and is not counted
         run = KinematicBody(world, np.random.default_rng(2))
-        start = time.perf_counter()
+        start, cpu0 = time.perf_counter(), time.process_time()
         results = [run.move_in(d, a, b) for d, a, b in legs]
         results.append(run.go_to(run.standoff("kitchen_table")))
         walls.append(time.perf_counter() - start)
+        cpus.append(time.process_time() - cpu0)
     wall = statistics.median(walls[1:])
+    cpu = statistics.median(cpus[1:])
     sim = sum(r.duration for r in results)
     ticks = sum(max(1, len(r.trajectory) - 1) for r in results)
 
     demo = Episode(world=world, command=DEMO_COMMAND, backend="kinematic")
     run_episode(demo)  # warm-up: spaCy, clingo, kernels
     demo_walls: list[float] = []
+    demo_cpus: list[float] = []
     exec_walls: list[float] = []
     planning: list[float] = []
-    for _ in range(3):
-        start = time.perf_counter()
+    for _ in range(5):
+        start, cpu0 = time.perf_counter(), time.process_time()
         result, backend = run_episode(demo)
         demo_walls.append(time.perf_counter() - start)
+        demo_cpus.append(time.process_time() - cpu0)
         exec_walls.append(float(result.trace.metrics["wall_time"]))
         planning.append(float(result.trace.metrics["planning_time"]))
     demo_sim = float(result.trace.metrics["sim_time"])
@@ -154,18 +162,27 @@ def main() -> None:
         "nav_scan_beams": int(beams.shape[0]),
         "demo_status": result.status,
         "demo_sim_s": round(demo_sim, 2),
+        "demo_cpu_s": round(statistics.median(demo_cpus), 4),
         "demo_wall_s": round(statistics.median(demo_walls), 4),
-        "demo_rtf": round(demo_sim / statistics.median(demo_walls), 1),
-        "demo_executive_rtf": round(demo_sim / statistics.median(exec_walls), 1),
+        "demo_rtf": round(demo_sim / statistics.median(demo_cpus), 1),
+        "demo_rtf_wall": round(demo_sim / statistics.median(demo_walls), 1),
+        "demo_rtf_best": round(demo_sim / min(demo_cpus), 1),
+        "demo_executive_rtf_wall": round(demo_sim / statistics.median(exec_walls), 1),
         "demo_planning_s": round(statistics.median(planning), 4),
         "laser_casts_per_sim_s": round(laser.casts / demo_sim, 2),
         "laser_beams_per_cast": round(laser.beams_cast / max(1, laser.casts), 1),
-        "rtf": round(sim / wall, 1),
+        "rtf": round(sim / cpu, 1),
+        "rtf_wall": round(sim / wall, 1),
+        "rtf_best": round(sim / min(cpus[1:]), 1),
         "nav_sim_s": round(sim, 2),
+        "nav_cpu_s": round(cpu, 4),
         "nav_wall_s": round(wall, 4),
         "nav_distance_m": round(sum(r.distance for r in results), 2),
         "nav_status": [str(r.status) for r in results],
-        "tick_ms": round(wall / ticks * 1e3, 4),
+        "tick_ms": round(cpu / ticks * 1e3, 4),
+        "ticks": ticks,
+        "load_average_1min": round(os.getloadavg()[0], 2),
+        "cpus": os.cpu_count(),
         "targets": {"path_query_ms": 5.0, "scan_ms": 0.5, "rtf": 1000.0},
     }
     print(json.dumps(out, indent=2))

@@ -144,8 +144,9 @@ class DWA:
     ) -> tuple[np.ndarray, np.ndarray, float]:
         """Which commands are safe, the least clearance along their stops, and the clearance here.
 
-        Compiled (:func:`homebot.nav.dwa_kernel.admissible_kernel`) on grids with an
-        unrotated origin; :meth:`admissible_reference` otherwise (same result).
+        The clearance of an inadmissible command's stop is reported as 0. Compiled
+        (:func:`homebot.nav.dwa_kernel.admissible_kernel`) on grids with an unrotated
+        origin; :meth:`admissible_reference` otherwise (same result).
         """
         cm = self.costmap
         if cm.grid.origin[2] != 0.0:
@@ -240,7 +241,7 @@ class DWA:
             limit = min(margin, float(now))
             bad[amb] = self._outline_clearance(bx[amb], by[amb], bth[amb]) < limit
         ok: np.ndarray = np.asarray(~bad.any(axis=1))
-        stops: np.ndarray = np.asarray(clear_k).min(axis=1)
+        stops: np.ndarray = np.where(ok, np.asarray(clear_k).min(axis=1), 0.0)
         return ok, stops, here
 
     def window(self, v: float, w: float, dt: float) -> tuple[np.ndarray, np.ndarray]:

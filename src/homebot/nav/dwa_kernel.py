@@ -93,6 +93,8 @@ def admissible_kernel(
 ) -> None:  # pragma: no cover - compiled
     """Fill ``ok[i]`` and ``clear[i]`` (least clearance along the braking stop) per sample.
 
+    ``clear[i]`` is 0 for an inadmissible sample (its check stops at the first bad pose).
+
     ``accel`` is ``(linear, angular)`` acceleration; ``grid`` is ``(ox, oy, inv)``;
     ``need`` the clearance every stop pose must keep, ``band`` the clearance below
     which the footprint outline is checked, ``margin`` the outline's margin.
@@ -125,8 +127,6 @@ def admissible_kernel(
                 if d2 < d * d:
                     d = math.sqrt(d2)
             least = min(least, d)
-            if not good:
-                continue
             if d < need:
                 good = False
             elif d < band:
@@ -135,8 +135,10 @@ def admissible_kernel(
                 limit = min(margin, now)
                 if _outline_clear(px, py, th, outline, dist_pad, grid, rows, cols) < limit:
                     good = False
+            if not good:
+                break  # inadmissible: the rest of its stop does not matter
         ok[i] = good
-        clear[i] = least
+        clear[i] = least if good else 0.0
 
 
 @njit(cache=True)

@@ -120,11 +120,14 @@ class KinematicBody:
         self.people: dict[str, tuple[float, float, float]] = {
             p.name: (p.pose.x, p.pose.y, PERSON_RADIUS) for p in world.people
         }
+        self._circles_of: dict[str, tuple[float, float, float]] | None = None
+        self._circles = np.zeros((0, 3))
         self.last_scan: LaserScan | None = None
         self.doors_seen: dict[str, DoorState] = {}
         self._events: list[tuple[float, int, Callable[[KinematicBody], None]]] = []
         self._event_seq = 0
         self._diff_pts = np.zeros((0, 2))
+        self._cell_radii = np.full(64, resolution)
         self._update_diff()
 
     # ---- the world changing ---------------------------------------------------
@@ -172,10 +175,17 @@ class KinematicBody:
         )
 
     def people_circles(self) -> np.ndarray:
-        """The people as circles ``(n, 3)`` of ``(x, y, radius)``."""
-        if not self.people:
-            return np.zeros((0, 3))
-        return np.array([self.people[k] for k in sorted(self.people)], dtype=np.float64)
+        """The people as circles ``(n, 3)`` of ``(x, y, radius)``, sorted by name (read-only).
+
+        Rebuilt only when :attr:`people` changed (it is read several times a tick).
+        """
+        if self.people != self._circles_of:
+            self._circles_of = dict(self.people)
+            rows = [self.people[k] for k in sorted(self.people)]
+            circles = np.array(rows, dtype=np.float64).reshape(-1, 3)
+            circles.flags.writeable = False
+            self._circles = circles
+        return self._circles
 
     # ---- sensing ------------------------------------------------------------------
     def scan(self) -> LaserScan:
@@ -204,7 +214,12 @@ class KinematicBody:
         ):
             if pts.shape[0] == 0:
                 continue
-            r = np.full(pts.shape[0], self.resolution) if radii is None else radii
+            if radii is None:
+                if self._cell_radii.shape[0] < pts.shape[0]:
+                    self._cell_radii = np.full(2 * pts.shape[0], self.resolution)
+                r = self._cell_radii[: pts.shape[0]]
+            else:
+                r = radii
             beam_cover_kernel(
                 lp.x,
                 lp.y,
