@@ -313,8 +313,12 @@ class KinematicBackend(SymbolicBackend):
     def _ahead(self, pose: Pose, d: float) -> Pose:
         return Pose(pose.x + d * math.cos(pose.yaw), pose.y + d * math.sin(pose.yaw), pose.yaw)
 
-    def translate(self, distance: float) -> str:
-        """Drive straight by ``distance`` at the approach speed, stopping before a collision."""
+    def translate(self, distance: float, speed: float | None = None) -> str:
+        """Drive straight by ``distance``, stopping before a collision.
+
+        ``speed`` defaults to the approach speed; it is capped by the base's top speed
+        (half of it backwards), with the base's acceleration at both ends.
+        """
         if not math.isfinite(distance):
             return f"bad translation {distance}"
         p0 = self.body.pose
@@ -326,7 +330,8 @@ class KinematicBackend(SymbolicBackend):
             done = float(steps[first - 1]) if first > 0 else 0.0
             why = f"stopped after {abs(done):.2f} of {abs(distance):.2f} m: in the way"
         a = self.spec.base.max_linear_accel
-        v = APPROACH_SPEED
+        top = self.spec.base.max_linear_speed * (1.0 if distance >= 0 else 0.5)
+        v = min(APPROACH_SPEED if speed is None else max(float(speed), 1e-3), top)
         dt = abs(done) / v + v / a if abs(done) > 1e-6 else 0.0
         self.body.pose = self._ahead(p0, done)
         self.body.odometer += abs(done)

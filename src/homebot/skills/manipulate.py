@@ -50,7 +50,15 @@ from homebot.skills.reach import ReachFailure, ReachPlan, plan_reach
 from homebot.skills.rig import Rig
 from homebot.world.model import Pose, Rect
 
-__all__ = ["pickup", "putdown", "handover", "HANDOVER_WAIT", "APPROACH_GAP", "ALIGN_MIN"]
+__all__ = [
+    "pickup",
+    "putdown",
+    "handover",
+    "HANDOVER_WAIT",
+    "APPROACH_GAP",
+    "ALIGN_MIN",
+    "SLIDE_SPEED",
+]
 
 HANDOVER_WAIT = 3.0
 """Seconds between announcing a handover and opening the gripper."""
@@ -58,6 +66,8 @@ APPROACH_GAP = 0.04
 """Closest the chassis comes to furniture (m)."""
 ALIGN_MIN = 0.08
 """Lateral offsets (m) smaller than this are left to the arm's yaw."""
+SLIDE_SPEED = 0.3
+"""Base speed (m/s) of a slide along the furniture at the standoff distance."""
 _SPOTS_TRIED = 24
 
 
@@ -139,6 +149,15 @@ class _Session:
                 return
             if not self.rig.free_to_stand(goal):
                 continue
+            if _same_yaw(goal, p) and self.slide(goal):
+                self.base.append(
+                    {
+                        "phase": "slide",
+                        "to": _rnd((goal.x, goal.y, goal.yaw)),
+                        "depth": round(depth, 3),
+                    }
+                )
+                return
             self.sync()
             t0 = self.rig.time
             r = self.rig.go_to(goal)
@@ -149,6 +168,27 @@ class _Session:
             )
             if r.ok:
                 return
+
+    def slide(self, goal: Pose) -> bool:
+        """Along the same side: turn a quarter, drive, turn back (no path planning needed,
+        the standoff distance leaves room to turn). False, undone, if anything is in the way."""
+        p = self.rig.pose
+        left = (-math.sin(p.yaw), math.cos(p.yaw))
+        lateral = (goal.x - p.x) * left[0] + (goal.y - p.y) * left[1]
+        quarter = math.copysign(math.pi / 2, lateral)
+        self.sync()
+        t0 = self.rig.time
+        ok = not self.rig.turn(quarter)
+        if ok:
+            stopped = self.rig.translate(abs(lateral), SLIDE_SPEED)
+            ok = not stopped
+            if stopped:  # go back to where the slide started
+                q = self.rig.pose
+                self.rig.translate(-math.hypot(q.x - p.x, q.y - p.y), SLIDE_SPEED)
+            self.rig.turn(-quarter)
+        self.motion.base("slide", self.rig.time - t0, lateral=round(lateral, 4), ok=ok)
+        self.catch_up()
+        return ok
 
     def approach(self) -> None:
         """Step b: drive forward until the chassis is :data:`APPROACH_GAP` from the furniture."""

@@ -58,8 +58,11 @@ class Rig(Protocol):
         """Run the clock up to ``t`` (the end of a timed joint motion), with due events."""
         ...
 
-    def translate(self, distance: float) -> str:
-        """Drive straight along the heading (negative = back); ``""`` or why it stopped short."""
+    def translate(self, distance: float, speed: float | None = None) -> str:
+        """Drive straight along the heading (negative = back); ``""`` or why it stopped short.
+
+        ``speed`` (m/s) defaults to the slow approach speed near furniture.
+        """
         ...
 
     def turn(self, angle: float) -> str:
