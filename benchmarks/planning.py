@@ -159,23 +159,28 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _targets(out: dict[str, object]) -> dict[str, object]:
-    """The issue's targets: Table 3 ≤ 20 ms; 50 rooms one object ≤ 0.5 s, two ≤ 1 s."""
-    def median(pick: Callable[[dict[str, object]], bool]) -> float | None:
+    """The issue's targets: Table 3 ≤ 20 ms; 50 rooms one object ≤ 0.5 s, two ≤ 1 s.
+
+    Each on the wall-time median and, as ``..._cpu``, on the CPU-time median
+    (what a shared machine disturbs least).
+    """
+    def median(pick: Callable[[dict[str, object]], bool], key: str) -> float | None:
         for row in out["homes"]:  # type: ignore[attr-defined]
             if pick(row):
-                value = row.get("median_ms")
+                value = row.get(key)
                 return float(value) if value is not None else None
         return None
 
     t3 = out["table3"]
     assert isinstance(t3, dict)
-    one = median(lambda r: r["rooms"] == 50 and r["goals"] == 1)
-    two = median(lambda r: r["rooms"] == 50 and r["goals"] == 2)
-    return {
-        "table3_le_20ms": t3.get("median_ms", 1e9) <= 20.0,
-        "rooms50_one_object_le_500ms": None if one is None else one <= 500.0,
-        "rooms50_two_objects_le_1000ms": None if two is None else two <= 1000.0,
-    }
+    flags: dict[str, object] = {}
+    for key, suffix in (("median_ms", ""), ("cpu_median_ms", "_cpu")):
+        one = median(lambda r: r["rooms"] == 50 and r["goals"] == 1, key)
+        two = median(lambda r: r["rooms"] == 50 and r["goals"] == 2, key)
+        flags[f"table3_le_20ms{suffix}"] = t3.get(key, 1e9) <= 20.0
+        flags[f"rooms50_one_object_le_500ms{suffix}"] = None if one is None else one <= 500.0
+        flags[f"rooms50_two_objects_le_1000ms{suffix}"] = None if two is None else two <= 1000.0
+    return flags
 
 
 if __name__ == "__main__":
