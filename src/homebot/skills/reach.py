@@ -97,7 +97,7 @@ def plan_reach(
     start: ArmJoints | None = None,
     spec: KejiaSpec = DEFAULT_SPEC,
     shift_step: float = 0.02,
-    elevator_step: float = 0.01,
+    elevator_step: float = 0.02,
 ) -> ReachPlan | ReachFailure:
     """The quickest base shift and elevator position from which the arm reaches ``target``.
 
