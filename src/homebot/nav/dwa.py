@@ -121,15 +121,9 @@ class DWA:
         out: np.ndarray = d.min(axis=1)
         return out
 
-    def _near_marks(self, pose: Pose) -> np.ndarray:
-        """The laser marks a candidate's stop or rollout could come near, ``(m, 2)``."""
-        cm = self.costmap
-        marks = cm.mark_points
-        if marks.shape[0] == 0:
-            return marks
-        reach = self.base.max_linear_speed * self.config.horizon + cm.inflation + 0.3
-        near: np.ndarray = marks[np.hypot(marks[:, 0] - pose.x, marks[:, 1] - pose.y) < reach]
-        return near
+    def _mark_reach(self) -> float:
+        """How far from the robot a mark can matter to this tick's candidates."""
+        return self.base.max_linear_speed * self.config.horizon + self.costmap.inflation + 0.3
 
     def _need(self, here: float) -> float:
         """The clearance every stop pose must keep (less when parked inside the inflation)."""
@@ -170,7 +164,8 @@ class DWA:
             self._geom,
             g.rows + 2,
             g.cols + 2,
-            np.ascontiguousarray(self._near_marks(pose)),
+            np.ascontiguousarray(cm.mark_points, dtype=np.float64).reshape(-1, 2),
+            self._mark_reach(),
             self._need(here),
             self.base.circumscribed_radius + 2.0 * g.resolution,
             1.5 * g.resolution,

@@ -83,7 +83,8 @@ def admissible_kernel(
     grid: np.ndarray,
     rows: int,
     cols: int,
-    marks: np.ndarray,
+    all_marks: np.ndarray,
+    reach: float,
     need: float,
     band: float,
     margin: float,
@@ -96,9 +97,19 @@ def admissible_kernel(
     ``clear[i]`` is 0 for an inadmissible sample (its check stops at the first bad pose).
 
     ``accel`` is ``(linear, angular)`` acceleration; ``grid`` is ``(ox, oy, inv)``;
+    only the marks within ``reach`` of the pose are considered;
     ``need`` the clearance every stop pose must keep, ``band`` the clearance below
     which the footprint outline is checked, ``margin`` the outline's margin.
     """
+    # only the marks within reach of the pose count (as in the NumPy reference)
+    keep = 0
+    marks = np.empty_like(all_marks)
+    for j in range(all_marks.shape[0]):
+        if math.hypot(all_marks[j, 0] - x, all_marks[j, 1] - y) < reach:
+            marks[keep, 0] = all_marks[j, 0]
+            marks[keep, 1] = all_marks[j, 1]
+            keep += 1
+    marks = marks[:keep]
     now = -1.0
     for i in range(vs.shape[0]):
         v, w = vs[i], ws[i]
