@@ -20,7 +20,7 @@ the symbolic backend's ``holders`` and ``truth`` keep their meaning.
 Everything random comes from one generator seeded by ``seed`` (laser noise,
 camera misses, injected faults), so one seed gives one trace. Door events of
 :class:`~homebot.sim.faults.Faults` happen at their sim time, also in the
-middle of a drive.
+middle of a drive or an arm motion.
 """
 
 from __future__ import annotations
@@ -67,7 +67,8 @@ class KinematicBackend(SymbolicBackend):
         world: the world's truth at the start.
         seed: seeds the one generator everything random draws from.
         faults: injected failures, misses and door events.
-        durations: fixed times of the actions that are not simulated in 2D.
+        durations: fixed times of what is not simulated (opening a door, an injected
+            failure); every other action takes the time its motions take.
         spec: the robot.
         nav: navigation behaviour (control rate, tolerances, blocked time).
     """
