@@ -193,6 +193,9 @@ def test_no_room_pruning_without_its_premises(kejia_domain: Domain, kejia_home: 
     assert relevant_rooms(kejia_domain, held) is not None  # the goal's object: never parked
     other = Problem(held.statics, held.init, frozenset({Atom("inRoom", ("robot", "kitchen"))}))
     assert relevant_rooms(kejia_domain, other) is None  # a held object may be parked anywhere
+    two_grippers = Problem(problem.statics | {Atom("gripper", ("left",))},
+                           problem.init | {Atom("empty", ("left",))}, problem.goal)
+    assert relevant_rooms(kejia_domain, two_grippers) is None
     negated = Problem(problem.statics, problem.init, problem.goal,
                       frozenset({Atom("inRoom", ("robot", "study"))}))
     assert relevant_rooms(kejia_domain, negated) is None
