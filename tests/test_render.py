@@ -59,7 +59,7 @@ def test_png_has_size_content_and_labels(home: World, run, tmp_path: Path) -> No
     assert "jamie" in texts and "study_corridor1" in texts
     assert any(o.name in texts for o in home.objects) or not home.objects
     assert f"failed: {segs[1][0]}" in texts
-    legend = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
     assert segs[0][0] in legend and "laser" in legend
 
 

@@ -161,7 +161,8 @@ def animate_trace(
     ax.set_xlim(b.x1 - 0.3, b.x2 + 0.3)
     ax.set_ylim(b.y1 - 0.3, b.y2 + 0.3)
     ax.set_aspect("equal")
-    heading = ax.set_title(run.title, fontsize=8)
+    fig.suptitle(run.title, fontsize=8)
+    heading = ax.set_title("", fontsize=7)
     if not run.has_poses:
         ax.text(0.01, 0.01, NO_POSES, transform=ax.transAxes, fontsize=7, color="#7f0000")
         anim = FuncAnimation(fig, lambda k: (heading,), frames=1, blit=False)
@@ -175,7 +176,7 @@ def animate_trace(
     crosses = [
         ax.plot([], [], "x", ms=10, mew=2.0, color="red", zorder=9)[0] for _ in range(len(segs))
     ]
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=5, framealpha=0.8)
+    fig.legend(loc="lower center", ncol=3, fontsize=5, framealpha=0.8)
     (body,) = ax.plot([], [], "-", color="black", lw=1.2, zorder=8)
     (laser,) = ax.plot([], [], ".", ms=1.5, color="#ff7f0e", zorder=4)
     allpts = run.samples()
@@ -202,9 +203,10 @@ def animate_trace(
         body.set_data(x + c * pts[:, 0] - s * pts[:, 1], y + s * pts[:, 0] + c * pts[:, 1])
         if k == n - 1 and hits.shape[0]:
             laser.set_data(hits[:, 0], hits[:, 1])
-        heading.set_text(f"{run.title}\nt = {now:.1f} s  {current}")
+        heading.set_text(f"t = {now:.1f} s  {current}")
         return (*lines, *crosses, body, laser, heading)
 
-    fig.tight_layout(rect=(0.0, 0.0, 0.7, 1.0))  # room for the legend
+    rows = math.ceil(len(segs) / 3)
+    fig.tight_layout(rect=(0.0, min(0.45, 0.03 + 0.035 * rows), 1.0, 1.0))  # legend below
     anim = FuncAnimation(fig, frame, frames=n, blit=False)
     return _save_gif(anim, fig, out, fps, dpi)

@@ -269,8 +269,11 @@ def render_world(
     ax.set_ylabel("y (m)")
     ax.set_title(title or world.name)
     if segs or scan is not None:
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, framealpha=0.8)
-        fig.tight_layout(rect=(0.0, 0.0, 0.72, 1.0))  # room for the legend on the right
+        # below the map, in columns: action strings are long, and the map keeps its width
+        n = len(segs) + (scan is not None)
+        rows = math.ceil(n / 3)
+        fig.legend(loc="lower center", ncol=3, fontsize=6, framealpha=0.8)
+        fig.tight_layout(rect=(0.0, min(0.45, 0.03 + 0.032 * rows), 1.0, 1.0))
     else:
         fig.tight_layout()
     if out is not None:
