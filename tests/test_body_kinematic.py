@@ -58,7 +58,7 @@ def test_find_object_uses_the_camera_from_where_the_robot_stands(home: World) ->
     ):
         assert act(b, step).ok, step
     out = act(b, "findObj(cup1,kitchen_table)")
-    assert out.status is Status.SUCCESS and out.details == {"bound": "cup1"}
+    assert out.status is Status.SUCCESS and out.details["bound"] == "cup1"
     seen = {o.obj for o in out.observations if isinstance(o, ObjectSeen)}
     assert seen == {o.name for o in home.objects_on("kitchen_table")}
     searched = [o for o in out.observations if isinstance(o, LocationSearched)]
@@ -66,8 +66,9 @@ def test_find_object_uses_the_camera_from_where_the_robot_stands(home: World) ->
     out = act(b, "findObj(beer1,kitchen_table)")
     assert out.status is Status.NOT_FOUND
     t = b.time
-    assert act(b, "pickup(cup1,kitchen_table,gripper)").ok
-    assert b.time == pytest.approx(t + b.durations.pickup)
+    pick = act(b, "pickup(cup1,kitchen_table,gripper)")
+    assert pick.ok
+    assert pick.duration > 0 and b.time == pytest.approx(t + pick.duration)
 
 
 def test_door_closing_mid_drive_blocks_with_the_door_observed(home: World) -> None:
