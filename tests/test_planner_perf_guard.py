@@ -218,3 +218,13 @@ def test_restricted_route_tables_keep_whole_graph_paths(kejia_domain: Domain, ho
     # cached: the same facts give equal tables
     assert route_tables(kejia_domain, model, problem.init, places=keep)["moveIn"] == part
     assert model_for(kejia_domain, problem.statics) is model
+
+
+def test_a_deadline_inside_a_solve_is_a_timeout(kejia_domain: Domain, home: World) -> None:
+    # unpruned two-object search: its solving takes far longer than the budget
+    problem = _far_problem(home, 2)
+    res = ClingoPlanner(prune_rooms=False).plan(kejia_domain, problem, Limits(timeout=0.02))
+    assert isinstance(res, NoPlan)
+    assert res.reason is NoPlanReason.TIMEOUT
+    # the first call's watchdog is gone: a later call with time to spare plans
+    assert isinstance(ClingoPlanner().plan(kejia_domain, problem), Plan)

@@ -7,8 +7,10 @@ goal at one horizon. Solving starts at the first step whose ground program
 contains every goal fluent (the grounder derives only what the delete
 relaxation can reach, so no plan is shorter: an admissible bound for free)
 and grows one step at a time, so the first horizon with a model is the
-fewest solver steps. Every solve runs asynchronously and is cancelled at
-the deadline (``NoPlan`` ``timeout``); ``max_horizon`` gives ``horizon``.
+fewest solver steps. Every solve runs in the calling thread and a timer
+interrupts it at the deadline (``NoPlan`` ``timeout``); ``max_horizon``
+gives ``horizon``. Goals of several atoms are solved with SAT
+preprocessing (``MULTI_GOAL_OPTIONS``).
 
 Route compression (the default). A chain of ``moveIn`` steps is one solver
 step to any room the door graph joins to the robot's room (routes are
@@ -56,6 +58,7 @@ always runs (:meth:`Planner.plan <homebot.planning.planner.Planner.plan>`).
 
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Iterable, Sequence
 
@@ -212,6 +215,21 @@ def _solve(
             builder.add(stm)
     ctl.add("base", [], facts_to_asp(problem, reach))
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+    watchdog = _Watchdog(ctl, deadline)
+    try:
+        return _search(ctl, problem, max_horizon, deadline, routes)
+    finally:
+        watchdog.cancel()
+
+
+def _search(
+    ctl: clingo.Control,
+    problem: Problem,
+    max_horizon: int,
+    deadline: float,
+    routes: dict[str, RouteTable] | None,
+) -> tuple[GroundAction, ...] | NoPlan:
+    """Grow the horizon from the grounder's bound until a horizon has a plan."""
     goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
     horizons = _Horizons(ctl, goal)
     h = 0
@@ -279,19 +297,38 @@ class _Horizons:
 
 
 def _solve_once(ctl: clingo.Control, deadline: float) -> tuple[bool, Sequence[str]] | None:
-    """(satisfiable, the best model's shown atoms), or ``None`` on timeout."""
+    """(satisfiable, the best model's shown atoms), or ``None`` on timeout.
+
+    Solving runs in this thread (an asynchronous solve hands over to a solver
+    thread and back at every call, which on a loaded machine waits for the
+    scheduler); :class:`_Watchdog` interrupts it at the deadline.
+    """
+    if deadline - time.perf_counter() <= 0:
+        return None
     best: list[str] = []
-    sat = False
-    with ctl.solve(yield_=True, async_=True) as handle:
-        while True:
-            handle.resume()
-            remaining = deadline - time.perf_counter()
-            if remaining <= 0 or not handle.wait(remaining):
-                handle.cancel()
-                return None
-            m = handle.model()
-            if m is None:
-                break
-            sat = True
-            best = [str(s) for s in m.symbols(shown=True)]
-    return sat, best
+
+    def on_model(m: clingo.Model) -> None:
+        best[:] = [str(s) for s in m.symbols(shown=True)]
+
+    result = ctl.solve(on_model=on_model)
+    if result.interrupted:
+        return None
+    return bool(result.satisfiable), best
+
+
+class _Watchdog:
+    """Calls ``ctl.interrupt()`` at the deadline from a timer thread.
+
+    An interrupt between solves interrupts the next one, so a deadline that
+    passes while grounding still ends planning. The timer holds the control,
+    so it cannot be freed under a late interrupt.
+    """
+
+    def __init__(self, ctl: clingo.Control, deadline: float) -> None:
+        self._timer = threading.Timer(max(0.0, deadline - time.perf_counter()), ctl.interrupt)
+        self._timer.daemon = True
+        self._timer.start()
+
+    def cancel(self) -> None:
+        """Stop the timer (a no-op once it fired)."""
+        self._timer.cancel()
