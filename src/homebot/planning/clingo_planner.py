@@ -49,10 +49,10 @@ one with the fewest real steps. What this is, honestly:
 * With several shortest plans the one returned is whichever clingo finds
   first; the tests pin the paper's exact plans.
 
-Caches (keyed on values, so replanning with the same facts reuses them):
-the translated and parsed domain program, the route tables per (statics,
-the facts the routes read, kept rooms), and the replay's
-:class:`~homebot.planning.semantics.Model` per statics. The replay itself
+Caches (keyed on the domain object and on fact values, so replanning with
+the same facts reuses them): the translated and parsed domain program, the
+route tables per (statics, the facts the routes read, kept rooms), and the
+replay's :class:`~homebot.planning.semantics.Model` per statics. The replay itself
 always runs (:meth:`Planner.plan <homebot.planning.planner.Planner.plan>`).
 """
 
