@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from homebot.nav.costmap import Costmap
-from homebot.nav.dwa_kernel import admissible_kernel, score_kernel
+from homebot.nav.dwa_kernel import admissible_kernel, tick_kernel
 from homebot.nav.planner import CostToGo
 from homebot.robot.spec import BaseSpec
 from homebot.sim.diffdrive import rollout
@@ -95,6 +95,22 @@ class DWA:
         self._fw = fw.ravel()
         self._w_step = 1.0 / max(1, cfg.w_samples - 1)
         self._accel = np.array([base.max_linear_accel, base.max_angular_accel])
+        self._limits = np.array(
+            [
+                cfg.reverse_speed,
+                base.max_linear_speed,
+                base.max_linear_accel,
+                base.max_angular_speed,
+                base.max_angular_accel,
+                self._w_step,
+            ]
+        )
+        self._weights = np.array(
+            [cfg.w_progress, cfg.w_path, cfg.w_heading, cfg.w_clearance, cfg.w_speed]
+        )
+        n = self._fv.shape[0]
+        self._vs, self._ws = np.empty(n), np.empty(n)
+        self._ok, self._clear = np.empty(n, dtype=np.bool_), np.empty(n)
         g = costmap.grid
         self._geom = np.array([g.origin[0], g.origin[1], 1.0 / g.resolution])
         hx, hy = base.length / 2.0, base.width / 2.0
@@ -283,30 +299,36 @@ class DWA:
         if cm.grid.origin[2] != 0.0:
             return self.command_reference(pose, v, w, ctg, path, carrot, goal_dist, dt)
         cfg = self.config
-        vs, ws = self.window(v, w, dt)
-        ok, clear, here = self.admissible(pose, vs, ws, dt)
-        if not ok.any():
-            return self._brake(v, w, dt, here)
+        g = cm.grid
+        here = cm.clearance_at(pose.x, pose.y)
         final = goal_dist < cfg.lookahead
-        speed_gain = cfg.w_speed * min(1.0, goal_dist / max(cfg.lookahead, 1e-6))
-        weights = np.array(
-            [
-                cfg.w_progress,
-                cfg.w_path,
-                0.0 if final and goal_dist < 0.15 else cfg.w_heading,
-                cfg.w_clearance,
-                speed_gain,
-            ]
-        )
+        weights = self._weights
+        weights[2] = 0.0 if final and goal_dist < 0.15 else cfg.w_heading
+        weights[4] = cfg.w_speed * min(1.0, goal_dist / max(cfg.lookahead, 1e-6))
         pad, geom, rows, cols = ctg.padded()
-        i = score_kernel(
+        vs, ws, ok, clear = self._vs, self._ws, self._ok, self._clear
+        i = tick_kernel(
             pose.x,
             pose.y,
             pose.yaw,
-            vs,
-            ws,
-            ok,
-            clear,
+            v,
+            w,
+            dt,
+            self._fv,
+            self._fw,
+            self._limits,
+            self._brake_steps(dt),
+            self._accel,
+            cm.dist_pad,
+            self._geom,
+            g.rows + 2,
+            g.cols + 2,
+            np.ascontiguousarray(cm.mark_points, dtype=np.float64).reshape(-1, 2),
+            self._mark_reach(),
+            self._need(here),
+            self.base.circumscribed_radius + 2.0 * g.resolution,
+            1.5 * g.resolution,
+            self._outline,
             self._times,
             pad,
             geom,
@@ -318,7 +340,13 @@ class DWA:
             np.ascontiguousarray(path[:40], dtype=np.float64).reshape(-1, 2),
             weights,
             cm.inflation,
+            vs,
+            ws,
+            ok,
+            clear,
         )
+        if i < 0:
+            return self._brake(v, w, dt, here)
         return DWACommand(float(vs[i]), float(ws[i]), True, float(clear[i]))
 
     def _brake(self, v: float, w: float, dt: float, here: float) -> DWACommand:

@@ -25,6 +25,8 @@ __all__ = [
     "beam_cover_kernel",
     "update_marks_kernel",
     "plan_cost_kernel",
+    "window_kernel",
+    "tick_kernel",
 ]
 
 
@@ -379,3 +381,91 @@ def plan_cost_kernel(
     if best < inflation:
         return 1.0
     return 1.0 + wall_bias * math.exp(-(best - inflation) / 0.3)
+
+
+@njit(cache=True)
+def window_kernel(
+    v: float,
+    w: float,
+    dt: float,
+    fv: np.ndarray,
+    fw: np.ndarray,
+    limits: np.ndarray,
+    vs: np.ndarray,
+    ws: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """The dynamic window's samples into ``vs``, ``ws`` (see ``DWA.window``).
+
+    ``limits`` is ``(reverse speed, max speed, linear accel, max yaw rate, angular
+    accel, w step)``.
+    """
+    v_lo = max(-limits[0], v - limits[2] * dt)
+    v_hi = min(limits[1], v + limits[2] * dt)
+    w_lo = max(-limits[3], w - limits[4] * dt)
+    w_hi = min(limits[3], w + limits[4] * dt)
+    straight = w_lo <= 0.0 <= w_hi
+    snap = limits[5] * (w_hi - w_lo) * 0.5
+    for i in range(fv.shape[0]):
+        vs[i] = v_lo + fv[i] * (v_hi - v_lo)
+        wi = 0.5 * (w_lo + w_hi) + fw[i] * (0.5 * (w_hi - w_lo))
+        if straight and abs(wi) <= snap:
+            wi = 0.0
+        ws[i] = wi
+
+
+@njit(cache=True)
+def tick_kernel(
+    x: float,
+    y: float,
+    yaw: float,
+    v: float,
+    w: float,
+    dt: float,
+    fv: np.ndarray,
+    fw: np.ndarray,
+    limits: np.ndarray,
+    k: int,
+    accel: np.ndarray,
+    dist_pad: np.ndarray,
+    grid: np.ndarray,
+    rows: int,
+    cols: int,
+    marks: np.ndarray,
+    reach: float,
+    need: float,
+    band: float,
+    margin: float,
+    outline: np.ndarray,
+    times: np.ndarray,
+    ctg_pad: np.ndarray,
+    plan_grid: np.ndarray,
+    plan_rows: int,
+    plan_cols: int,
+    use_best: bool,
+    per_m: float,
+    carrot: np.ndarray,
+    path: np.ndarray,
+    weights: np.ndarray,
+    inflation: float,
+    vs: np.ndarray,
+    ws: np.ndarray,
+    ok: np.ndarray,
+    clear: np.ndarray,
+) -> int:  # pragma: no cover - compiled
+    """One DWA tick in one call: window, admissibility, scoring; the best index or -1."""
+    window_kernel(v, w, dt, fv, fw, limits, vs, ws)
+    admissible_kernel(
+        x, y, yaw, vs, ws, dt, k, accel, dist_pad, grid, rows, cols, marks, reach, need, band,
+        margin, outline, ok, clear,
+    )  # fmt: skip
+    any_ok = False
+    for i in range(ok.shape[0]):
+        if ok[i]:
+            any_ok = True
+            break
+    if not any_ok:
+        return -1
+    return score_kernel(
+        x, y, yaw, vs, ws, ok, clear, times, ctg_pad, plan_grid, plan_rows, plan_cols, use_best,
+        per_m, carrot, path, weights, inflation,
+    )  # fmt: skip

@@ -37,6 +37,7 @@ from homebot.outcome import Status
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.clock import SimClock
 from homebot.sim.laser import Laser, LaserScan, mount_pose
+from homebot.sim.raycast import leaf_cover
 from homebot.world.model import Door, DoorState, Pose, Rect, World
 
 __all__ = ["KinematicBody", "NavConfig", "PERSON_RADIUS"]
@@ -122,6 +123,8 @@ class KinematicBody:
         }
         self._circles_of: dict[str, tuple[float, float, float]] | None = None
         self._circles = np.zeros((0, 3))
+        self._leaves_of: tuple[Door, ...] | None = None
+        self._leaves = (np.zeros((0, 2)), np.zeros((0, 4)), np.zeros(0, dtype=bool), np.zeros(0))
         self.last_scan: LaserScan | None = None
         self.doors_seen: dict[str, DoorState] = {}
         self._events: list[tuple[float, int, Callable[[KinematicBody], None]]] = []
@@ -263,33 +266,58 @@ class KinematicBody:
             return []
         return self._check_doors(self.costmap.unexplained, lp)
 
+    def _door_leaves(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Per door: centre ``(n, 2)``, padded leaf ``(n, 4)``, runs-along-x, width.
+
+        Door geometry never changes (only states do), so this is computed once per
+        tuple of doors.
+        """
+        doors = self.world.doors
+        if self._leaves_of is not doors:
+            thick = max(0.1, self.resolution)
+            pad = 2.0 * self.resolution  # hits lie on the leaf's face, give or take noise
+            rows = []
+            for door in doors:
+                o = door_opening(door, thick, margin=0.0)
+                rows.append((o.x1 - pad, o.y1 - pad, o.x2 + pad, o.y2 + pad))
+            self._leaves = (
+                np.array([d.rect.center for d in doors], dtype=np.float64).reshape(-1, 2),
+                np.array(rows, dtype=np.float64).reshape(-1, 4),
+                np.array([d.rect.width >= d.rect.depth for d in doors], dtype=bool),
+                np.array([max(d.rect.width, d.rect.depth) for d in doors], dtype=np.float64),
+            )
+            self._leaves_of = doors
+        return self._leaves
+
     def _check_doors(self, hits: np.ndarray, lp: Pose) -> list[str]:
-        """Doors whose opening the unexplained ``hits`` cover (seen closed); blocks them."""
+        """Doors whose opening the unexplained ``hits`` cover (seen closed); blocks them.
+
+        A door counts when at least 3 hits lie on its (padded) leaf and they spread
+        over ``door_cover`` of its width; doors out of range or already seen closed
+        are skipped. All doors are tested at once.
+        """
+        centres, leaves, along_x, widths = self._door_leaves()
+        if centres.shape[0] == 0:
+            return []
+        near = np.hypot(centres[:, 0] - lp.x, centres[:, 1] - lp.y) <= (
+            self.costmap.obstacle_range + 0.6
+        )
+        if not near.any():
+            return []
+        usable = near & np.array(
+            [self.doors_seen.get(d.name) is not DoorState.CLOSED for d in self.world.doors]
+        )
+        if not usable.any():
+            return []
+        spread = np.empty(centres.shape[0])
+        leaf_cover(np.ascontiguousarray(hits, dtype=np.float64), leaves, along_x, usable, spread)
         closed: list[str] = []
         thick = max(0.1, self.resolution)
-        for door in self.world.doors:
-            if self.doors_seen.get(door.name) is DoorState.CLOSED:
-                continue
-            cx, cy = door.rect.center
-            if math.hypot(cx - lp.x, cy - lp.y) > self.costmap.obstacle_range + 0.6:
-                continue
-            o = door_opening(door, thick, margin=0.0)
-            pad = 2.0 * self.resolution  # hits lie on the leaf's face, give or take noise
-            leaf = Rect(o.x1 - pad, o.y1 - pad, o.x2 + pad, o.y2 + pad)
-            inside = (
-                (hits[:, 0] >= leaf.x1)
-                & (hits[:, 0] <= leaf.x2)
-                & (hits[:, 1] >= leaf.y1)
-                & (hits[:, 1] <= leaf.y2)
-            )
-            if inside.sum() < 3:
-                continue
-            along = hits[inside, 0] if door.rect.width >= door.rect.depth else hits[inside, 1]
-            width = max(door.rect.width, door.rect.depth)
-            if float(along.max() - along.min()) >= self.config.door_cover * width:
-                self.doors_seen[door.name] = DoorState.CLOSED
-                self.costmap.block(door_opening(door, thick, margin=0.0))
-                closed.append(door.name)
+        for k in np.flatnonzero(spread >= self.config.door_cover * widths):
+            door = self.world.doors[int(k)]
+            self.doors_seen[door.name] = DoorState.CLOSED
+            self.costmap.block(door_opening(door, thick, margin=0.0))
+            closed.append(door.name)
         return closed
 
     # ---- navigation -------------------------------------------------------------

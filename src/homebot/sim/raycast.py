@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["cast_beams", "circle_ranges"]
+__all__ = ["cast_beams", "circle_ranges", "leaf_cover"]
 
 
 @njit(cache=True, fastmath=False, nogil=True)
@@ -131,3 +131,33 @@ def circle_ranges(
         out,
     )
     return out
+
+
+@njit(cache=True, nogil=True)
+def leaf_cover(
+    hits: np.ndarray,
+    leaves: np.ndarray,
+    along_x: np.ndarray,
+    usable: np.ndarray,
+    spread: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """For each usable door leaf ``(x1, y1, x2, y2)``: how far the hits on it spread.
+
+    ``spread[k]`` is the extent (along the door's width) of the hits inside leaf
+    ``k``, or ``-1`` when fewer than 3 hits lie on it or the door is not usable.
+    """
+    for k in range(leaves.shape[0]):
+        spread[k] = -1.0
+        if not usable[k]:
+            continue
+        count = 0
+        lo, hi = math.inf, -math.inf
+        for i in range(hits.shape[0]):
+            hx, hy = hits[i, 0], hits[i, 1]
+            if leaves[k, 0] <= hx <= leaves[k, 2] and leaves[k, 1] <= hy <= leaves[k, 3]:
+                count += 1
+                a = hx if along_x[k] else hy
+                lo = min(lo, a)
+                hi = max(hi, a)
+        if count >= 3:
+            spread[k] = hi - lo
