@@ -299,7 +299,7 @@ def world_check(path: Annotated[str, typer.Argument(help="world YAML or bundled 
 
     problems = check_world(_world(path))
     for p in problems:
-        out.print(f"{path}: {p.where}: {p.message}")
+        sys.stdout.write(f"{path}: {p.where}: {p.message}\n")
     if problems:
         raise _Exit(1)
     out.print(f"{path}: ok")
@@ -343,7 +343,7 @@ def domain_check(path: Annotated[str, typer.Argument(help=".hbd file or bundled 
     text, label = domain_source(path)
     problems = check_domain(parse_domain(text, label))
     for p in problems:
-        out.print(str(p))
+        sys.stdout.write(f"{p}\n")  # one problem a line, never wrapped
     if problems:
         raise _Exit(1)
     out.print(f"{label}: ok")
