@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from homebot.maps.grid import door_opening
+from homebot.nav.dwa_kernel import carrot_kernel
 from homebot.nav.planner import CostToGo, PlannedPath
 from homebot.nav.result import NavResult
 from homebot.outcome import Status
@@ -287,21 +288,17 @@ class DriveLoop:
         return bool((d.min(axis=1) < self.b.costmap.inflation).any())
 
     def _carrot(self, lookahead: float) -> tuple[np.ndarray, np.ndarray, float]:
+        """The rest of the path from its nearest point, the carrot, the distance left.
+
+        The nearest point is searched among the next 30 (the robot moves on);
+        compiled (:func:`homebot.nav.dwa_kernel.carrot_kernel`).
+        """
         assert self.path is not None
         pts = self.path.points
         b = self.b
-        lo, hi = self.idx, min(pts.shape[0], self.idx + 30)
-        seg = pts[lo:hi]
-        d = np.hypot(seg[:, 0] - b.pose.x, seg[:, 1] - b.pose.y)
-        j = int(np.argmin(d))
-        self.idx = lo + j
-        rest = pts[self.idx :]
-        along = self._along
-        s0 = float(along[self.idx])
-        remaining = float(along[-1]) - s0 + float(d[j])
-        k = int(np.searchsorted(along, s0 + lookahead)) - self.idx
-        carrot = rest[min(k, rest.shape[0] - 1)]
-        return rest, carrot, remaining
+        j, k, remaining = carrot_kernel(pts, self._along, self.idx, b.pose.x, b.pose.y, lookahead)
+        self.idx = int(j)
+        return pts[self.idx :], pts[int(k)], float(remaining)
 
 
 def turn_rate(err: float, w: float, accel: float, w_max: float) -> float:

@@ -27,6 +27,7 @@ __all__ = [
     "plan_cost_kernel",
     "window_kernel",
     "tick_kernel",
+    "carrot_kernel",
 ]
 
 
@@ -469,3 +470,25 @@ def tick_kernel(
         x, y, yaw, vs, ws, ok, clear, times, ctg_pad, plan_grid, plan_rows, plan_cols, use_best,
         per_m, carrot, path, weights, inflation,
     )  # fmt: skip
+
+
+@njit(cache=True)
+def carrot_kernel(
+    pts: np.ndarray, along: np.ndarray, idx: int, x: float, y: float, lookahead: float
+) -> tuple[int, int, float]:  # pragma: no cover - compiled
+    """Nearest path point among the next 30 from ``idx``, the carrot's index, the distance left.
+
+    ``along`` is the arc length at each path point. The carrot is the first point at
+    least ``lookahead`` further along than the nearest one (or the goal).
+    """
+    n = pts.shape[0]
+    hi = min(n, idx + 30)
+    best, j = math.inf, idx
+    for i in range(idx, hi):
+        d = math.hypot(pts[i, 0] - x, pts[i, 1] - y)
+        if d < best:
+            best, j = d, i
+    s0 = along[j]
+    remaining = along[n - 1] - s0 + best
+    k = np.searchsorted(along, s0 + lookahead)
+    return j, min(k, n - 1), remaining

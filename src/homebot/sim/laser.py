@@ -24,10 +24,12 @@ from scipy import ndimage
 
 from homebot.maps.grid import OccupancyGrid
 from homebot.robot.spec import LaserSpec
-from homebot.sim.raycast import cast_beams, circle_ranges
+from homebot.sim.raycast import scan_kernel
 from homebot.world.model import Pose
 
 __all__ = ["Laser", "LaserScan", "mount_pose", "no_people"]
+
+_NO_CIRCLES = np.zeros((0, 3))
 
 
 def no_people() -> np.ndarray:
@@ -199,13 +201,26 @@ class Laser:
             return np.full(rel.shape[0], sp.range_min)  # off the map: inside a wall
         self.casts += 1
         self.beams_cast += rel.shape[0]
-        a = rel + (yaw - g.origin[2])
         cap = sp.range_max if max_range is None else min(max_range, sp.range_max)
-        t = cast_beams(self._occ, gx * self._inv, gy * self._inv, a, cap * self._inv) * res
-        t[t >= cap] = sp.range_max
-        if people is not None and len(people):
-            t = np.minimum(t, circle_ranges(x, y, rel + yaw, people, sp.range_max))
-        out: np.ndarray = np.clip(t, sp.range_min, sp.range_max)
+        out = np.empty(rel.shape[0])
+        circles = _NO_CIRCLES if people is None or not len(people) else people
+        scan_kernel(
+            self._occ,
+            gx * self._inv,
+            gy * self._inv,
+            np.ascontiguousarray(rel),
+            yaw - g.origin[2],
+            cap,
+            cap * self._inv,
+            res,
+            x,
+            y,
+            yaw,
+            np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, 3),
+            sp.range_min,
+            sp.range_max,
+            out,
+        )
         return out
 
     def clearance(self, x: float, y: float) -> float:

@@ -20,49 +20,104 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["cast_beams", "circle_ranges", "leaf_cover"]
+__all__ = ["cast_beams", "leaf_cover", "scan_kernel"]
 
 
-@njit(cache=True, fastmath=False, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
+def _dda(
+    occ: np.ndarray, gx: float, gy: float, angle: float, cap: float
+) -> float:  # pragma: no cover - compiled
+    """Cells from ``(gx, gy)`` along ``angle`` to the first occupied cell (``inf``: none)."""
+    rows, cols = occ.shape
+    dx = math.cos(angle)
+    dy = math.sin(angle)
+    c = int(math.floor(gx))
+    r = int(math.floor(gy))
+    sx = 1 if dx > 0.0 else -1
+    sy = 1 if dy > 0.0 else -1
+    if dx != 0.0:
+        tdx = abs(1.0 / dx)
+        tmx = ((c + (1 if sx > 0 else 0)) - gx) / dx
+    else:
+        tdx = math.inf
+        tmx = math.inf
+    if dy != 0.0:
+        tdy = abs(1.0 / dy)
+        tmy = ((r + (1 if sy > 0 else 0)) - gy) / dy
+    else:
+        tdy = math.inf
+        tmy = math.inf
+    t = 0.0
+    while t < cap:
+        if occ[r, c]:
+            if 0 < r < rows - 1 and 0 < c < cols - 1:
+                return t
+            return math.inf
+        if tmx < tmy:
+            t = tmx
+            tmx += tdx
+            c += sx
+        else:
+            t = tmy
+            tmy += tdy
+            r += sy
+    return math.inf
+
+
+@njit(cache=True, nogil=True)
 def _cast(
     occ: np.ndarray, gx: float, gy: float, angles: np.ndarray, cap: float, out: np.ndarray
 ) -> None:  # pragma: no cover - compiled; exercised through cast_beams
-    rows, cols = occ.shape
     for i in range(angles.shape[0]):
-        dx = math.cos(angles[i])
-        dy = math.sin(angles[i])
-        c = int(math.floor(gx))
-        r = int(math.floor(gy))
-        sx = 1 if dx > 0.0 else -1
-        sy = 1 if dy > 0.0 else -1
-        if dx != 0.0:
-            tdx = abs(1.0 / dx)
-            tmx = ((c + (1 if sx > 0 else 0)) - gx) / dx
-        else:
-            tdx = math.inf
-            tmx = math.inf
-        if dy != 0.0:
-            tdy = abs(1.0 / dy)
-            tmy = ((r + (1 if sy > 0 else 0)) - gy) / dy
-        else:
-            tdy = math.inf
-            tmy = math.inf
-        t = 0.0
-        hit = math.inf
-        while t < cap:
-            if occ[r, c]:
-                if 0 < r < rows - 1 and 0 < c < cols - 1:
-                    hit = t
-                break
-            if tmx < tmy:
-                t = tmx
-                tmx += tdx
-                c += sx
-            else:
-                t = tmy
-                tmy += tdy
-                r += sy
-        out[i] = hit
+        out[i] = _dda(occ, gx, gy, angles[i], cap)
+
+
+@njit(cache=True, nogil=True)
+def scan_kernel(
+    occ: np.ndarray,
+    gx: float,
+    gy: float,
+    rel: np.ndarray,
+    grid_yaw: float,
+    cap: float,
+    cap_cells: float,
+    res: float,
+    x: float,
+    y: float,
+    yaw: float,
+    circles: np.ndarray,
+    range_min: float,
+    range_max: float,
+    out: np.ndarray,
+) -> None:  # pragma: no cover - compiled; exercised through Laser.cast_from
+    """Ranges (m) along beams at ``rel`` from the laser heading: grid, then circles, clipped.
+
+    ``(gx, gy)`` is the laser in padded-grid cells, ``grid_yaw`` its heading in the
+    grid frame, ``(x, y, yaw)`` its map pose; beams are traced ``cap_cells`` cells
+    (``cap`` metres) and a grid hit at ``cap`` or more reads ``range_max``.
+    """
+    for i in range(rel.shape[0]):
+        t = _dda(occ, gx, gy, rel[i] + grid_yaw, cap_cells) * res
+        if t >= cap:
+            t = range_max
+        if circles.shape[0]:
+            a = rel[i] + yaw
+            ux, uy = math.cos(a), math.sin(a)
+            best = range_max
+            for j in range(circles.shape[0]):
+                ox, oy = x - circles[j, 0], y - circles[j, 1]
+                c = ox * ox + oy * oy - circles[j, 2] * circles[j, 2]
+                if c <= 0.0:
+                    best = 0.0
+                    break
+                b = ux * ox + uy * oy
+                disc = b * b - c
+                if disc >= 0.0:
+                    tc = -b - math.sqrt(disc)
+                    if 0.0 < tc < best:
+                        best = tc
+            t = min(t, best)
+        out[i] = min(max(t, range_min), range_max)
 
 
 def cast_beams(
@@ -83,52 +138,6 @@ def cast_beams(
     out = np.empty(angles.shape[0])
     _cast(
         occ_padded, float(gx), float(gy), np.ascontiguousarray(angles, dtype=np.float64), cap, out
-    )
-    return out
-
-
-@njit(cache=True, nogil=True)
-def _circles(
-    x: float, y: float, angles: np.ndarray, circles: np.ndarray, rmax: float, out: np.ndarray
-) -> None:  # pragma: no cover - compiled; exercised through circle_ranges
-    for i in range(angles.shape[0]):
-        ux, uy = math.cos(angles[i]), math.sin(angles[i])
-        best = rmax
-        for j in range(circles.shape[0]):
-            ox, oy = x - circles[j, 0], y - circles[j, 1]
-            c = ox * ox + oy * oy - circles[j, 2] * circles[j, 2]
-            if c <= 0.0:  # the laser is inside this circle: everything is blocked at once
-                best = 0.0
-                break
-            b = ux * ox + uy * oy
-            disc = b * b - c
-            if disc >= 0.0:
-                t = -b - math.sqrt(disc)
-                if 0.0 < t < best:
-                    best = t
-        out[i] = best
-
-
-def circle_ranges(
-    x: float, y: float, angles: np.ndarray, circles: np.ndarray, rmax: float
-) -> np.ndarray:
-    """Distance along each beam from ``(x, y)`` (map frame) to the nearest circle, or ``rmax``.
-
-    Args:
-        x: beam origin x.
-        y: beam origin y.
-        angles: beam directions in the map frame (rad).
-        circles: ``(n, 3)`` rows of ``(x, y, radius)``.
-        rmax: the value for a beam that meets no circle.
-    """
-    out = np.empty(angles.shape[0])
-    _circles(
-        float(x),
-        float(y),
-        np.ascontiguousarray(angles, dtype=np.float64),
-        np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, 3),
-        float(rmax),
-        out,
     )
     return out
 
