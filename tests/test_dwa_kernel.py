@@ -158,3 +158,19 @@ def test_dijkstra_matches_skimage_mcp(body: KinematicBody) -> None:
         # the same predecessor wherever the shortest path is unique (ties may differ)
         assert (trace[reached] == np.asarray(want_trace)[reached]).mean() > 0.99
         assert (trace[~np.isfinite(costs)] == -2).all() and trace[src] == -1
+
+
+def test_dijkstra_heap_fallback_for_widely_spread_costs() -> None:
+    """Costs spread too far for buckets: the binary heap gives MCP's answer too."""
+    from skimage.graph import MCP_Geometric
+
+    from homebot.nav.dijkstra import dijkstra
+
+    rng = np.random.default_rng(0)
+    costs = rng.uniform(1e-7, 5.0, (40, 60))
+    costs[rng.random(costs.shape) < 0.2] = np.inf
+    costs[5, 5] = 1.0
+    want_cum, _ = MCP_Geometric(costs, fully_connected=True).find_costs([(5, 5)])
+    cum, trace = dijkstra(costs, (5, 5))
+    np.testing.assert_allclose(cum, want_cum, rtol=1e-12, atol=0)
+    assert trace[5, 5] == -1 and np.isfinite(cum).sum() > 1000
