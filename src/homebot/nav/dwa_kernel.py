@@ -125,8 +125,9 @@ def admissible_kernel(
         good = True
         for m in range(k):
             f = 1.0 - m * dt / t_stop
-            if f > 0.0:
-                bt += dt * f
+            if f <= 0.0:
+                break  # stopped: every later pose is the last one again
+            bt += dt * f
             th = yaw + wsafe * bt
             px = x + r * (math.sin(th) - s0)
             py = y - r * (math.cos(th) - c0)
@@ -180,7 +181,8 @@ def score_kernel(
 
     ``weights`` is ``(progress, path, heading, clearance, speed_gain)`` with the
     heading weight already zeroed when the goal is close; ``use_best`` scores the
-    best cost-to-go along a rollout (near the goal) instead of its end's.
+    best cost-to-go along a rollout (near the goal) instead of its end's. ``times``
+    must be evenly spaced (the rollout turns its heading by a fixed step).
     """
     n, steps = vs.shape[0], times.shape[0]
     c_now = _look(ctg_pad, plan_grid[0], plan_grid[1], plan_grid[2], plan_rows, plan_cols, x, y)
@@ -202,6 +204,7 @@ def score_kernel(
     best_i = -1
     best = math.inf
     s0, c0 = math.sin(yaw), math.cos(yaw)
+    step = times[1] - times[0] if steps > 1 else 0.0
     for i in range(n):
         if not ok[i]:
             continue
@@ -209,10 +212,16 @@ def score_kernel(
         r = vs[i] / wsafe
         c_best = math.inf
         ex = ey = eth = 0.0
+        # the times are evenly spaced: turn (cos, sin) of the heading by a fixed step
+        # instead of calling sin and cos at every sample
+        cd, sd = math.cos(wsafe * step), math.sin(wsafe * step)
+        ct, st = math.cos(yaw + wsafe * times[0]), math.sin(yaw + wsafe * times[0])
         for j in range(steps):
+            if j:
+                ct, st = ct * cd - st * sd, st * cd + ct * sd
             th = yaw + wsafe * times[j]
-            px = x + r * (math.sin(th) - s0)
-            py = y - r * (math.cos(th) - c0)
+            px = x + r * (st - s0)
+            py = y - r * (ct - c0)
             c = _look(
                 ctg_pad, plan_grid[0], plan_grid[1], plan_grid[2], plan_rows, plan_cols, px, py
             )
