@@ -114,23 +114,33 @@ def admissible_kernel(
             keep += 1
     marks = marks[:keep]
     now = -1.0
+    s0, c0 = math.sin(yaw), math.cos(yaw)
     for i in range(vs.shape[0]):
         v, w = vs[i], ws[i]
         t_stop = max(abs(v) / accel[0], abs(w) / accel[1], 1e-9)
         wsafe = w if abs(w) >= 1e-9 else 1e-9
         r = v / wsafe
-        s0, c0 = math.sin(yaw), math.cos(yaw)
         bt = 0.0
         least = math.inf
         good = True
+        # the heading turns by wsafe * dt * f_m in tick m, f_m = 1 - m dt / t_stop: turn
+        # (cos, sin) by that step, and the step by -eps each tick, instead of calling
+        # sin and cos at every pose
+        c_step, s_step = math.cos(wsafe * dt), math.sin(wsafe * dt)
+        eps = wsafe * dt * dt / t_stop
+        c_eps, s_eps = math.cos(eps), math.sin(eps)
+        ct, st = c0, s0
         for m in range(k):
             f = 1.0 - m * dt / t_stop
             if f <= 0.0:
                 break  # stopped: every later pose is the last one again
+            if m:
+                c_step, s_step = c_step * c_eps + s_step * s_eps, s_step * c_eps - c_step * s_eps
+            ct, st = ct * c_step - st * s_step, st * c_step + ct * s_step
             bt += dt * f
             th = yaw + wsafe * bt
-            px = x + r * (math.sin(th) - s0)
-            py = y - r * (math.cos(th) - c0)
+            px = x + r * (st - s0)
+            py = y - r * (ct - c0)
             d = _look(dist_pad, grid[0], grid[1], grid[2], rows, cols, px, py)
             if marks.shape[0]:
                 d2 = d * d
