@@ -174,3 +174,49 @@ def test_dijkstra_heap_fallback_for_widely_spread_costs() -> None:
     cum, trace = dijkstra(costs, (5, 5))
     np.testing.assert_allclose(cum, want_cum, rtol=1e-12, atol=0)
     assert trace[5, 5] == -1 and np.isfinite(cum).sum() > 1000
+
+
+def _cover_reference(body: KinematicBody, lp: Pose) -> np.ndarray:
+    """The beams within reach of people, changed cells and marks, in NumPy (as it was)."""
+    sp = DEFAULT_SPEC.laser
+    n, reach = sp.beams, body.costmap.obstacle_range + 0.5
+    circles = body.people_circles()
+    cover = np.zeros(n + 1)
+    for pts, radius in (
+        (circles[:, :2], circles[:, 2]),
+        (body._diff_pts, None),
+        (body.costmap.mark_points, None),
+    ):
+        if pts.shape[0] == 0:
+            continue
+        dx, dy = pts[:, 0] - lp.x, pts[:, 1] - lp.y
+        d = np.hypot(dx, dy)
+        r = np.full(d.shape, body.resolution) if radius is None else radius
+        near = d < reach + r
+        d, r = d[near], r[near]
+        half = np.where(d > r, np.arcsin(np.minimum(r / np.maximum(d, 1e-9), 1.0)), math.pi)
+        bearing = (np.arctan2(dy[near], dx[near]) - lp.yaw + math.pi) % (2 * math.pi) - math.pi
+        lo = np.clip(np.floor((bearing - half - sp.angle_min) / sp.angle_increment) - 1, 0, n)
+        hi = np.clip(np.ceil((bearing + half - sp.angle_min) / sp.angle_increment) + 1, -1, n - 1)
+        for a, b in zip(lo.astype(int), hi.astype(int), strict=True):
+            cover[a : b + 1] = 1
+    return np.flatnonzero(cover[:n])
+
+
+def test_beams_that_matter_match_reference() -> None:
+    from homebot.sim.laser import mount_pose
+    from homebot.world.model import DoorState
+
+    b = KinematicBody(load_world("kejia_home"), np.random.default_rng(0))
+    b.set_door("study_corridor1", DoorState.CLOSED)
+    b.set_person("visitor", 0.8, 1.0)
+    rng = np.random.default_rng(3)
+    bounds = b.world.bounds
+    some = 0
+    for _ in range(300):
+        p = Pose(rng.uniform(bounds.x1, bounds.x2), rng.uniform(bounds.y1, bounds.y2), 0.0)
+        lp = mount_pose(Pose(p.x, p.y, rng.uniform(-3, 3)), DEFAULT_SPEC.laser)
+        got = b._beams_that_matter(lp)
+        np.testing.assert_array_equal(got, _cover_reference(b, lp))
+        some += got.shape[0] > 0
+    assert 30 < some < 300

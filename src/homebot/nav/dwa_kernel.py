@@ -263,37 +263,61 @@ def score_kernel(
     return best_i
 
 
-@njit(cache=True)
-def beam_cover_kernel(
+@njit(cache=True, inline="always")
+def _cover_one(
     x: float,
     y: float,
     yaw: float,
-    pts: np.ndarray,
-    radii: np.ndarray,
+    px: float,
+    py: float,
+    rj: float,
     reach: float,
     angle_min: float,
     increment: float,
     cover: np.ndarray,
 ) -> None:  # pragma: no cover - compiled
-    """Mark in ``cover`` the beams that pass within ``radii[j]`` of any point in reach.
-
-    One beam of margin on each side, as the NumPy version in the body did.
-    """
     n = cover.shape[0]
-    for j in range(pts.shape[0]):
-        dx, dy = pts[j, 0] - x, pts[j, 1] - y
-        d = math.sqrt(dx * dx + dy * dy)
-        rj = radii[j]
-        if d >= reach + rj:
-            continue
-        half = math.asin(min(rj / max(d, 1e-9), 1.0)) if d > rj else math.pi
-        bearing = (math.atan2(dy, dx) - yaw + math.pi) % (2.0 * math.pi) - math.pi
-        lo = math.floor((bearing - half - angle_min) / increment) - 1
-        hi = math.ceil((bearing + half - angle_min) / increment) + 1
-        lo_i = int(min(max(lo, 0), n))
-        hi_i = int(min(max(hi, -1), n - 1))
-        for b in range(lo_i, hi_i + 1):
-            cover[b] = True
+    dx, dy = px - x, py - y
+    d = math.sqrt(dx * dx + dy * dy)
+    if d >= reach + rj:
+        return
+    half = math.asin(min(rj / max(d, 1e-9), 1.0)) if d > rj else math.pi
+    bearing = (math.atan2(dy, dx) - yaw + math.pi) % (2.0 * math.pi) - math.pi
+    lo = math.floor((bearing - half - angle_min) / increment) - 1
+    hi = math.ceil((bearing + half - angle_min) / increment) + 1
+    lo_i = int(min(max(lo, 0), n))
+    hi_i = int(min(max(hi, -1), n - 1))
+    for b in range(lo_i, hi_i + 1):
+        cover[b] = True
+
+
+@njit(cache=True)
+def beam_cover_kernel(
+    x: float,
+    y: float,
+    yaw: float,
+    circles: np.ndarray,
+    cells: np.ndarray,
+    marks: np.ndarray,
+    cell_radius: float,
+    reach: float,
+    angle_min: float,
+    increment: float,
+    cover: np.ndarray,
+) -> None:  # pragma: no cover - compiled
+    """Mark in ``cover`` the beams that pass near a person, a changed cell or a mark in reach.
+
+    ``circles`` are ``(x, y, r)``; ``cells`` (where the truth differs from the map)
+    and ``marks`` are points of radius ``cell_radius``. One beam of margin on each
+    side.
+    """
+    for j in range(circles.shape[0]):
+        _cover_one(x, y, yaw, circles[j, 0], circles[j, 1], circles[j, 2], reach, angle_min,
+                   increment, cover)  # fmt: skip
+    for pts in (cells, marks):
+        for j in range(pts.shape[0]):
+            _cover_one(x, y, yaw, pts[j, 0], pts[j, 1], cell_radius, reach, angle_min,
+                       increment, cover)  # fmt: skip
 
 
 @njit(cache=True)

@@ -45,6 +45,8 @@ __all__ = ["KinematicBody", "NavConfig", "PERSON_RADIUS"]
 PERSON_RADIUS = 0.25
 """Radius of the circle a person occupies."""
 
+_NO_BEAMS = np.zeros(0, dtype=np.intp)
+
 
 @dataclass(frozen=True)
 class NavConfig:
@@ -130,7 +132,7 @@ class KinematicBody:
         self._events: list[tuple[float, int, Callable[[KinematicBody], None]]] = []
         self._event_seq = 0
         self._diff_pts = np.zeros((0, 2))
-        self._cell_radii = np.full(64, resolution)
+        self._cover = np.zeros(spec.laser.beams, dtype=np.bool_)
         self._update_diff()
 
     # ---- the world changing ---------------------------------------------------
@@ -207,33 +209,25 @@ class KinematicBody:
         (compiled: :func:`homebot.nav.dwa_kernel.beam_cover_kernel`).
         """
         sp = self.spec.laser
-        reach = self.costmap.obstacle_range + 0.5
-        cover = np.zeros(sp.beams, dtype=np.bool_)
         circles = self.people_circles()
-        for pts, radii in (
-            (circles[:, :2], circles[:, 2]),
-            (self._diff_pts, None),
-            (self.costmap.mark_points, None),
-        ):
-            if pts.shape[0] == 0:
-                continue
-            if radii is None:
-                if self._cell_radii.shape[0] < pts.shape[0]:
-                    self._cell_radii = np.full(2 * pts.shape[0], self.resolution)
-                r = self._cell_radii[: pts.shape[0]]
-            else:
-                r = radii
-            beam_cover_kernel(
-                lp.x,
-                lp.y,
-                lp.yaw,
-                np.ascontiguousarray(pts, dtype=np.float64),
-                np.ascontiguousarray(r, dtype=np.float64),
-                reach,
-                sp.angle_min,
-                sp.angle_increment,
-                cover,
-            )
+        marks = self.costmap.mark_points
+        if not (circles.shape[0] or self._diff_pts.shape[0] or marks.shape[0]):
+            return _NO_BEAMS
+        cover = self._cover
+        cover[:] = False
+        beam_cover_kernel(
+            lp.x,
+            lp.y,
+            lp.yaw,
+            circles,
+            self._diff_pts,
+            np.ascontiguousarray(marks, dtype=np.float64).reshape(-1, 2),
+            self.resolution,
+            self.costmap.obstacle_range + 0.5,
+            sp.angle_min,
+            sp.angle_increment,
+            cover,
+        )
         return np.flatnonzero(cover)
 
     def _sense(self) -> list[str]:
