@@ -29,7 +29,7 @@ import numpy as np
 
 from homebot.errors import InputError
 from homebot.eval.expect import check_expects
-from homebot.eval.scenario import Scenario, world_of
+from homebot.eval.scenario import HomeSpec, Scenario, _world_cached, world_of
 from homebot.executive.loop import Budget, Executive
 from homebot.executive.trace import Trace
 from homebot.knowledge.policies import make_beliefs
@@ -133,13 +133,19 @@ def _domain(name: str) -> Domain:
     return load_domain(name)
 
 
+@lru_cache(maxsize=256)
+def _parsed(world: str | HomeSpec, command: str, speaker: str | None) -> tuple[Frame, ...]:
+    # a suite runs one command at several levels, seeds and planners: parse it once
+    from homebot.language import parse_command
+
+    return tuple(parse_command(command, _world_cached(world), speaker=speaker))
+
+
 def _frames(s: Scenario) -> list[Frame]:
     if s.goal:
         return list(s.goal)
-    from homebot.language import parse_command
-
     assert s.command is not None
-    return parse_command(s.command, world_of(s), speaker=s.speaker)
+    return list(_parsed(s.world, s.command, s.speaker))
 
 
 def _row(spec: EpisodeSpec, status: str, reason: str, **kw: Any) -> Row:
