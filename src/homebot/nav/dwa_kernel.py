@@ -533,5 +533,13 @@ def carrot_kernel(
             best, j = d, i
     s0 = along[j]
     remaining = along[n - 1] - s0 + best
-    k = np.searchsorted(along, s0 + lookahead)
-    return j, min(k, n - 1), remaining
+    # the first index whose arc length is >= s0 + lookahead (np.searchsorted, left)
+    target = s0 + lookahead
+    lo, hi = 0, n
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if along[mid] < target:
+            lo = mid + 1
+        else:
+            hi = mid
+    return j, min(lo, n - 1), remaining

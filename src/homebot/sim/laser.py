@@ -216,7 +216,8 @@ class Laser:
             x,
             y,
             yaw,
-            np.ascontiguousarray(circles, dtype=np.float64).reshape(-1, 3),
+            # a fresh writable copy: one compiled variant whatever the caller passes
+            np.array(circles, dtype=np.float64).reshape(-1, 3),
             sp.range_min,
             sp.range_max,
             out,
