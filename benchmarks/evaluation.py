@@ -5,7 +5,7 @@ Usage (each mode prints one JSON document on stdout; progress bars on stderr)::
     python benchmarks/evaluation.py smoke [--workers 2]
     python benchmarks/evaluation.py robustness [--episodes 2000] [--workers 2] [--out DIR]
     python benchmarks/evaluation.py throughput [--episodes 400] [--kinematic-episodes 40]
-    python benchmarks/evaluation.py compare --planners asp up [--episodes 200] [--out DIR]
+    python benchmarks/evaluation.py compare --planners asp up [--episodes 100] [--out DIR]
 
 * ``smoke``: wall time of ``bench("smoke")`` (the target is under a minute).
 * ``robustness``: ``standard`` with every uncertainty on (level ``all``),
@@ -13,7 +13,7 @@ Usage (each mode prints one JSON document on stdout; progress bars on stderr)::
   episodes past their budgets (the target is zero of each).
 * ``throughput``: episodes per hour of ``standard`` episodes with 1 and 2
   workers on the symbolic backend, and on the kinematic backend.
-* ``compare``: the same ``standard`` episodes (level ``low``) with each
+* ``compare``: the same ``standard`` scenarios (graded levels, spread over the suite) with each
   planner named, in one run: success, median planning time, plan length.
 """
 
@@ -26,6 +26,8 @@ import platform
 import sys
 import time
 from typing import Any
+
+import numpy as np
 
 from homebot.eval.bench import bench, episodes_of
 from homebot.eval.metrics import by_planner
@@ -125,11 +127,10 @@ def compare(args: argparse.Namespace) -> dict[str, Any]:
     if missing:
         return {"mode": "compare", "error": f"planners not registered: {missing}",
                 "registered": planner_names()}  # fmt: skip
-    suite = load_suite("standard").at_level("low")
+    suite = load_suite("standard")
     _, eps = episodes_of(suite, args.planners)
-    n = len(args.planners)
-    scen = eps[:: n * max(1, len(eps) // (n * args.episodes))][: args.episodes]
-    names = {e.scenario.name for e in scen}
+    pick = np.random.default_rng(0).permutation(len(suite.scenarios))[: args.episodes]
+    names = {suite.scenarios[int(i)].name for i in pick}  # a fixed spread over homes and levels
     chosen = [e for e in eps if e.scenario.name in names]
     t0 = time.perf_counter()
     rows = run_local(chosen, args.workers)
@@ -150,7 +151,7 @@ def compare(args: argparse.Namespace) -> dict[str, Any]:
         write_rows(rows, args.out)
     return {
         "mode": "compare",
-        "level": "low",
+        "levels": sorted({e.scenario.level for e in chosen}),
         "scenarios": len(names),
         "workers": args.workers,
         "wall_time_s": round(time.perf_counter() - t0, 1),
@@ -167,7 +168,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--planners", nargs="+", default=["asp", "up"])
     ap.add_argument("--out", default=None)
     args = ap.parse_args(argv)
-    defaults = {"robustness": 2000, "throughput": 400, "compare": 200, "smoke": 0}
+    defaults = {"robustness": 2000, "throughput": 400, "compare": 100, "smoke": 0}
     if args.episodes is None:
         args.episodes = defaults[args.mode]
     fn = {"smoke": smoke, "robustness": robustness, "throughput": throughput, "compare": compare}
