@@ -25,7 +25,7 @@ import numpy as np
 from scipy import ndimage
 
 from homebot.maps.grid import OccupancyGrid
-from homebot.nav.dwa_kernel import plan_cost_kernel, update_marks_kernel
+from homebot.nav.marks_kernel import plan_cost_kernel, update_marks_kernel
 from homebot.robot.spec import BaseSpec, LaserSpec
 from homebot.sim.laser import LaserScan
 from homebot.world.model import Rect
@@ -152,7 +152,7 @@ class Costmap:
     ) -> int:
         """Fold laser ranges into the marks layer; returns how many marks changed.
 
-        Compiled (:func:`homebot.nav.dwa_kernel.update_marks_kernel`); the same as
+        Compiled (:func:`homebot.nav.marks_kernel.update_marks_kernel`); the same as
         :meth:`update_beams_reference`, which documents the rules.
         """
         g = self.grid

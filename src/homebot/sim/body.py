@@ -28,8 +28,8 @@ from homebot.maps.grid import OccupancyGrid, door_opening, rasterise
 from homebot.nav.costmap import Costmap
 from homebot.nav.drive import DriveLoop
 from homebot.nav.dwa import DWA, DWAConfig
-from homebot.nav.dwa_kernel import beam_cover_kernel
 from homebot.nav.footprint import Footprint
+from homebot.nav.marks_kernel import beam_cover_kernel
 from homebot.nav.planner import GlobalPlanner
 from homebot.nav.result import NavResult
 from homebot.nav.standoff import furniture_standoff, person_standoff
@@ -206,7 +206,7 @@ class KinematicBody:
         ``obstacle_range``, so it can neither add nor clear a mark: casting it would
         change nothing the navigation reads. Those that matter point at a person, at a
         cell where the truth differs from the map (a closed door), or at a mark
-        (compiled: :func:`homebot.nav.dwa_kernel.beam_cover_kernel`).
+        (compiled: :func:`homebot.nav.marks_kernel.beam_cover_kernel`).
         """
         sp = self.spec.laser
         circles = self.people_circles()
