@@ -1,4 +1,4 @@
-"""The DWA's per-tick arithmetic, compiled (numba): admissibility and scoring of every sample.
+"""The DWA's per-tick arithmetic, compiled (numba): window, admissibility, scoring; the carrot.
 
 :class:`homebot.nav.dwa.DWA` keeps the NumPy formulation as the readable
 reference (and for grids with a rotated origin); this module computes the same
@@ -10,6 +10,7 @@ Grids are passed as flat arrays padded by one ring (``dist_pad``: static
 clearance in metres, zero on the ring; ``ctg_pad``: the cost-to-go, ``inf`` on
 the ring) together with the origin, inverse cell size and padded shape, so a
 look-up is ``pad[r * cols + c]`` with the indices clamped to the ring.
+:func:`carrot_kernel` finds the navigator's nearest path point and carrot.
 """
 
 from __future__ import annotations
