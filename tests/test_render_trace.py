@@ -187,3 +187,9 @@ def test_animate_symbolic_trace_is_one_frame(
     img = Image.open(out)
     assert img.size == (160, 120) and getattr(img, "n_frames", 1) == 1
     assert _gray(out).std() > 10
+
+
+def test_pictures_are_readable_by_others(home: World, tmp_path: Path) -> None:
+    png = render_trace(home, {"events": []}, tmp_path / "a.png", size=(3.0, 2.0), dpi=30)
+    gif = animate_trace(home, {"events": []}, tmp_path / "a.gif", size=(3.0, 2.0), dpi=30)
+    assert png.stat().st_mode & 0o777 == 0o644 and gif.stat().st_mode & 0o777 == 0o644

@@ -109,6 +109,7 @@ def _save_gif(anim: FuncAnimation, fig: Any, out: str | Path, fps: int, dpi: int
     try:
         anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi)
         os.replace(tmp, path)
+        path.chmod(0o644)  # the temporary file was private; a picture is for everyone
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
