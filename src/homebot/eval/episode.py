@@ -172,7 +172,7 @@ def _row(spec: EpisodeSpec, status: str, reason: str, **kw: Any) -> Row:
         backend=s.backend,
         seed=spec.seed,
         status=status,
-        reason=" ".join(reason.split())[:300],
+        reason=" ".join("".join(c if c.isprintable() else " " for c in reason).split())[:300],
         **base,
     )
 
