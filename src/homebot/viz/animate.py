@@ -1,19 +1,20 @@
 """Animated replays: a trajectory over the map, written as a GIF.
 
-The static scene is drawn once (:func:`homebot.viz.render.draw_world`); each
-frame moves the robot's square and extends the trail. Frames are sampled from
-the trajectory at a fixed sim-time step (``fps × speed`` samples per second of
-simulated time are not needed: ``max_frames`` caps the GIF's size). The GIF is
-written with matplotlib's PillowWriter to a temporary file in the target
-folder, then renamed into place.
-"""
+The static scene (:func:`homebot.viz.render.draw_world`: rooms, doors,
+furniture, labels, the legend) is rendered **once**; each frame restores that
+picture and draws only what moves (the trail, the robot's square, the time,
+failure crosses, the last scan), the way matplotlib's blitting does, so a
+frame costs a few milliseconds instead of a full redraw of hundreds of labels.
+Frames are sampled evenly in sim time, at most ``max_frames``. The GIF is
+written by Pillow to a temporary file in the target folder, then renamed into
+place."""
 
 from __future__ import annotations
 
 import math
 import os
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -23,8 +24,9 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
 from matplotlib.artist import Artist  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+from PIL import Image  # noqa: E402
 
 from homebot.maps.grid import OccupancyGrid  # noqa: E402
 from homebot.viz.render import NO_POSES, draw_world, trace_segments  # noqa: E402
@@ -69,7 +71,7 @@ def animate_run(
     if traj.ndim != 2 or traj.shape[0] == 0 or traj.shape[1] < 4:
         raise ValueError("trajectory must be a non-empty sequence of (t, x, y, yaw)")
     idx = np.unique(np.linspace(0, traj.shape[0] - 1, min(max_frames, traj.shape[0])).astype(int))
-    fig, ax = plt.subplots(figsize=size)
+    fig, ax = plt.subplots(figsize=size, dpi=dpi)
     draw_world(ax, world, grid, labels=True)
     b = world.bounds
     ax.set_xlim(b.x1 - 0.3, b.x2 + 0.3)
@@ -77,7 +79,7 @@ def animate_run(
     ax.set_aspect("equal")
     (trail,) = ax.plot([], [], "-", color="#1f77b4", lw=1.5, zorder=7)
     (body,) = ax.plot([], [], "-", color="black", lw=1.2, zorder=8)
-    heading = ax.set_title(title)
+    heading = ax.set_title(" ")
     half = 0.25
     square = np.array(
         [[half, half], [-half, half], [-half, -half], [half, -half], [half, half], [0.0, 0.0]]
@@ -96,26 +98,53 @@ def animate_run(
         heading.set_text(f"{title}  t = {t:.1f} s" if title else f"t = {t:.1f} s")
         return trail, body, heading
 
-    anim = FuncAnimation(fig, frame, frames=len(idx), blit=False)
-    return _save_gif(anim, fig, out, fps, dpi)
+    return _save_gif(_frames(fig, frame, len(idx)), fig, out, fps)
 
 
-def _save_gif(anim: FuncAnimation, fig: Any, out: str | Path, fps: int, dpi: int) -> Path:
-    """Write ``anim`` as a GIF atomically (temporary file in the same folder, then rename)."""
+def _frames(fig: Figure, frame: Callable[[int], tuple[Artist, ...]], n: int) -> list[Image.Image]:
+    """Render ``n`` frames: the static figure once, then only ``frame(k)``'s artists on it."""
+    try:
+        moving = frame(0)
+        for a in moving:
+            a.set_animated(True)  # left out of the static picture
+        canvas = fig.canvas
+        canvas.draw()
+        background = canvas.copy_from_bbox(fig.bbox)  # type: ignore[attr-defined]
+        images: list[Image.Image] = []
+        for k in range(n):
+            canvas.restore_region(background)  # type: ignore[attr-defined]
+            for a in frame(k):
+                a.axes.draw_artist(a) if a.axes is not None else fig.draw_artist(a)
+            rgba = np.asarray(canvas.buffer_rgba())  # type: ignore[attr-defined]
+            images.append(Image.fromarray(rgba[:, :, :3].copy()))
+        return images
+    except BaseException:
+        plt.close(fig)
+        raise
+
+
+def _save_gif(images: list[Image.Image], fig: Figure, out: str | Path, fps: int) -> Path:
+    """Write the frames as a looping GIF atomically (temporary file in the folder, then rename)."""
+    plt.close(fig)
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".gif", dir=path.parent)
     os.close(fd)
     try:
-        anim.save(tmp, writer=PillowWriter(fps=fps), dpi=dpi)
+        images[0].save(
+            tmp,
+            format="GIF",
+            save_all=True,
+            append_images=images[1:],
+            duration=max(1, round(1000 / max(fps, 1))),
+            loop=0,
+        )
         os.replace(tmp, path)
         path.chmod(0o644)  # the temporary file was private; a picture is for everyone
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
-    finally:
-        plt.close(fig)
     return path
 
 
@@ -156,18 +185,18 @@ def animate_trace(
     """
     run = read_run(trace)
     segs, failed = trace_segments(run)
-    fig, ax = plt.subplots(figsize=size)
+    fig, ax = plt.subplots(figsize=size, dpi=dpi)
     draw_world(ax, world, grid, labels=True)
     b = world.bounds
     ax.set_xlim(b.x1 - 0.3, b.x2 + 0.3)
     ax.set_ylim(b.y1 - 0.3, b.y2 + 0.3)
     ax.set_aspect("equal")
     fig.suptitle(run.title, fontsize=8)
-    heading = ax.set_title("", fontsize=7)
+    heading = ax.set_title(" ", fontsize=7)
     if not run.has_poses:
         ax.text(0.01, 0.01, NO_POSES, transform=ax.transAxes, fontsize=7, color="#7f0000")
-        anim = FuncAnimation(fig, lambda k: (heading,), frames=1, blit=False)
-        return _save_gif(anim, fig, out, fps, dpi)
+        fig.tight_layout()
+        return _save_gif(_frames(fig, lambda k: (), 1), fig, out, fps)
     cmap = plt.get_cmap("tab10")
     arrays = [np.asarray(pts, dtype=np.float64).reshape(-1, 4) for _, pts in segs]
     lines = [
@@ -209,5 +238,4 @@ def animate_trace(
 
     rows = math.ceil(len(segs) / 3)
     fig.tight_layout(rect=(0.0, min(0.45, 0.03 + 0.035 * rows), 1.0, 1.0))  # legend below
-    anim = FuncAnimation(fig, frame, frames=n, blit=False)
-    return _save_gif(anim, fig, out, fps, dpi)
+    return _save_gif(_frames(fig, frame, n), fig, out, fps)
