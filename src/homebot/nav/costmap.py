@@ -75,6 +75,12 @@ class Costmap:
         self._frame = np.array(
             [grid.origin[0], grid.origin[1], math.cos(yaw), math.sin(yaw), grid.resolution]
         )
+        # point look-ups run several times a tick: on an unrotated grid the cell is
+        # floor((y - oy) / res), floor((x - ox) / res), exactly what world_to_cell gives
+        self._aligned = yaw == 0.0
+        self._ox, self._oy = float(grid.origin[0]), float(grid.origin[1])
+        self._res = grid.resolution
+        self._rows, self._cols = grid.rows, grid.cols
         self._recompute_static()
 
     # ---- static layer ------------------------------------------------------
@@ -122,8 +128,12 @@ class Costmap:
 
     def clearance_at(self, x: float, y: float) -> float:
         """:meth:`clearance` of one point."""
-        r, c = self.grid.world_to_cell(x, y)
-        if not self.grid.in_bounds(r, c):
+        if self._aligned:
+            r = math.floor((y - self._oy) / self._res)
+            c = math.floor((x - self._ox) / self._res)
+        else:
+            r, c = self.grid.world_to_cell(x, y)
+        if not (0 <= r < self._rows and 0 <= c < self._cols):
             return 0.0
         return float(self.static_dist[r, c])
 
@@ -303,7 +313,11 @@ class Costmap:
 
     def plan_cell(self, x: float, y: float) -> tuple[int, int]:
         """The planning-grid cell of a map point."""
-        r, c = self.grid.world_to_cell(x, y)
+        if self._aligned:
+            r = math.floor((y - self._oy) / self._res)
+            c = math.floor((x - self._ox) / self._res)
+        else:
+            r, c = self.grid.world_to_cell(x, y)
         return (r // self.factor, c // self.factor)
 
     def plan_cell_centre(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:

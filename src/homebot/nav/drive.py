@@ -188,7 +188,9 @@ class DriveLoop:
                 heading = math.atan2(carrot[1] - b.pose.y, carrot[0] - b.pose.x)
                 err = normalize_angle(heading - b.pose.yaw)
                 assert self.ctg is not None
-                cmd = b.dwa.command(b.pose, b.v, b.w, self.ctg, rest, carrot, remaining, dt)
+                cmd = b.dwa.command(
+                    b.pose, b.v, b.w, self.ctg, rest, carrot, remaining, dt, here=here
+                )
                 turn_first = _ROTATE_FIRST if room > 0.3 else _ROTATE_FIRST / 2.0
                 # the circumscribed circle is clear: turning on the spot cannot touch
                 spin_ok = here >= cm.inflation
@@ -268,8 +270,15 @@ class DriveLoop:
         safe = b.spec.base.circumscribed_radius + 1.5 * b.resolution
         if b.laser.clearance(pose.x, pose.y) <= safe and b.footprint.hits_grid(b.truth_grid, pose):
             return f"an obstacle at ({pose.x:.2f}, {pose.y:.2f})"
+        if not b.people:
+            return ""
+        # a person whose centre is farther than the footprint's half-diagonal plus their
+        # radius cannot touch it (the rectangle lies inside that circle)
+        reach = math.hypot(*b.footprint.half) + 1e-6
         for name in sorted(b.people):
             x, y, r = b.people[name]
+            if math.hypot(x - pose.x, y - pose.y) >= reach + r:
+                continue
             if b.footprint.distance_to_circle(pose, x, y) < r:
                 return name
         return ""

@@ -278,6 +278,8 @@ class DWA:
         carrot: np.ndarray,
         goal_dist: float,
         dt: float,
+        *,
+        here: float | None = None,
     ) -> DWACommand:
         """The best command for one tick.
 
@@ -291,6 +293,8 @@ class DWA:
             carrot: the point to head for (on the path, ``lookahead`` ahead).
             goal_dist: remaining distance to the goal along the path.
             dt: the control period.
+            here: the static clearance at ``pose`` when the caller has it already
+                (``costmap.clearance_at(pose.x, pose.y)``; looked up when ``None``).
 
         Compiled (:mod:`homebot.nav.dwa_kernel`) on grids with an unrotated origin;
         :meth:`command_reference` otherwise (same choice).
@@ -300,7 +304,8 @@ class DWA:
             return self.command_reference(pose, v, w, ctg, path, carrot, goal_dist, dt)
         cfg = self.config
         g = cm.grid
-        here = cm.clearance_at(pose.x, pose.y)
+        if here is None:
+            here = cm.clearance_at(pose.x, pose.y)
         final = goal_dist < cfg.lookahead
         weights = self._weights
         weights[2] = 0.0 if final and goal_dist < 0.15 else cfg.w_heading

@@ -15,7 +15,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["update_marks_kernel", "plan_cost_kernel", "beam_cover_kernel"]
+__all__ = ["update_marks_kernel", "plan_cost_kernel", "beam_cover_kernel", "beam_select_kernel"]
 
 
 @njit(cache=True)
@@ -180,3 +180,35 @@ def beam_cover_kernel(
         for j in range(pts.shape[0]):
             _cover_one(x, y, yaw, pts[j, 0], pts[j, 1], cell_radius, reach, angle_min,
                        increment, cover)  # fmt: skip
+
+
+@njit(cache=True)
+def beam_select_kernel(
+    x: float,
+    y: float,
+    yaw: float,
+    circles: np.ndarray,
+    cells: np.ndarray,
+    marks: np.ndarray,
+    cell_radius: float,
+    reach: float,
+    angle_min: float,
+    increment: float,
+    cover: np.ndarray,
+    out: np.ndarray,
+) -> int:  # pragma: no cover - compiled
+    """:func:`beam_cover_kernel` from a cleared ``cover``, the covered indices into ``out``.
+
+    Returns how many beams are covered; their indices, ascending, are ``out[:k]``.
+    One call instead of clearing, covering and ``np.flatnonzero`` from Python
+    (the navigator asks every control tick, usually for nothing).
+    """
+    cover[:] = False
+    beam_cover_kernel(x, y, yaw, circles, cells, marks, cell_radius, reach, angle_min,
+                      increment, cover)  # fmt: skip
+    k = 0
+    for b in range(cover.shape[0]):
+        if cover[b]:
+            out[k] = b
+            k += 1
+    return k

@@ -29,7 +29,7 @@ from homebot.nav.costmap import Costmap
 from homebot.nav.drive import DriveLoop
 from homebot.nav.dwa import DWA, DWAConfig
 from homebot.nav.footprint import Footprint
-from homebot.nav.marks_kernel import beam_cover_kernel
+from homebot.nav.marks_kernel import beam_select_kernel
 from homebot.nav.planner import GlobalPlanner
 from homebot.nav.result import NavResult
 from homebot.nav.standoff import furniture_standoff, person_standoff
@@ -133,6 +133,7 @@ class KinematicBody:
         self._event_seq = 0
         self._diff_pts = np.zeros((0, 2))
         self._cover = np.zeros(spec.laser.beams, dtype=np.bool_)
+        self._picked = np.zeros(spec.laser.beams, dtype=np.intp)
         self._update_diff()
 
     # ---- the world changing ---------------------------------------------------
@@ -206,29 +207,30 @@ class KinematicBody:
         ``obstacle_range``, so it can neither add nor clear a mark: casting it would
         change nothing the navigation reads. Those that matter point at a person, at a
         cell where the truth differs from the map (a closed door), or at a mark
-        (compiled: :func:`homebot.nav.marks_kernel.beam_cover_kernel`).
+        (compiled: :func:`homebot.nav.marks_kernel.beam_select_kernel`).
         """
-        sp = self.spec.laser
         circles = self.people_circles()
         marks = self.costmap.mark_points
         if not (circles.shape[0] or self._diff_pts.shape[0] or marks.shape[0]):
             return _NO_BEAMS
-        cover = self._cover
-        cover[:] = False
-        beam_cover_kernel(
+        sp = self.spec.laser
+        k = beam_select_kernel(
             lp.x,
             lp.y,
             lp.yaw,
             circles,
             self._diff_pts,
-            np.ascontiguousarray(marks, dtype=np.float64).reshape(-1, 2),
+            marks,
             self.resolution,
             self.costmap.obstacle_range + 0.5,
             sp.angle_min,
             sp.angle_increment,
-            cover,
+            self._cover,
+            self._picked,
         )
-        return np.flatnonzero(cover)
+        if k == 0:
+            return _NO_BEAMS
+        return self._picked[:k].copy()
 
     def _sense(self) -> list[str]:
         """Read the laser for navigation; return the doors newly seen closed.

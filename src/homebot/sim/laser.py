@@ -143,6 +143,10 @@ class Laser:
         self._inv = 1.0 / res
         self._res = res
         self._rot = (math.cos(grid.origin[2]), math.sin(grid.origin[2]))
+        # for clearance(), asked every tick: the cell of an unrotated grid directly
+        self._aligned = grid.origin[2] == 0.0
+        self._o = (float(grid.origin[0]), float(grid.origin[1]))
+        self._shape = (grid.rows, grid.cols)
 
     def scan(
         self,
@@ -226,8 +230,11 @@ class Laser:
 
     def clearance(self, x: float, y: float) -> float:
         """Distance (m) from ``(x, y)``'s cell to the nearest occupied cell (0 off the grid)."""
-        g = self.grid
-        r, c = g.world_to_cell(x, y)
-        if not g.in_bounds(r, c):
+        if self._aligned:
+            r = math.floor((y - self._o[1]) / self._res)
+            c = math.floor((x - self._o[0]) / self._res)
+        else:
+            r, c = self.grid.world_to_cell(x, y)
+        if not (0 <= r < self._shape[0] and 0 <= c < self._shape[1]):
             return 0.0
         return float(self._edt[r + 1, c + 1]) * self._res
