@@ -81,6 +81,8 @@ class Costmap:
         self._ox, self._oy = float(grid.origin[0]), float(grid.origin[1])
         self._res = grid.resolution
         self._rows, self._cols = grid.rows, grid.cols
+        self._cost_at_key: tuple[int, int, int] = (-1, -1, -1)
+        self._cost_at = 1.0
         self._recompute_static()
 
     # ---- static layer ------------------------------------------------------
@@ -184,7 +186,9 @@ class Costmap:
         )
         self.unexplained = unexplained[:k]
         if changed:
-            r, c = np.nonzero(self.marks)
+            # flat indices, then row/col: the same order as np.nonzero, ~20x faster on 2D
+            flat = np.flatnonzero(self.marks)
+            r, c = flat // self._cols, flat % self._cols
             res = g.resolution
             self._mark_pts = np.column_stack(
                 (g.origin[0] + (c + 0.5) * res, g.origin[1] + (r + 0.5) * res)
@@ -290,14 +294,16 @@ class Costmap:
         for that cell alone (the local planner asks every tick, and marks change
         often: rebuilding the whole grid each time would cost a millisecond).
         """
-        g = self.grid
         r, c = self.plan_cell(x, y)
+        key = (r, c, self.version)
+        if key == self._cost_at_key:  # the robot often stays in a cell for a few ticks
+            return self._cost_at
         f = self.factor
         r0, c0 = r * f, c * f
-        if not (0 <= r0 < g.rows and 0 <= c0 < g.cols):
+        if not (0 <= r0 < self._rows and 0 <= c0 < self._cols):
             return 1.0
-        r1, c1 = min(r0 + f, g.rows), min(c0 + f, g.cols)
-        return float(
+        r1, c1 = min(r0 + f, self._rows), min(c0 + f, self._cols)
+        cost = float(
             plan_cost_kernel(
                 self.static_dist,
                 r0,
@@ -310,6 +316,8 @@ class Costmap:
                 self.wall_bias,
             )
         )
+        self._cost_at_key, self._cost_at = key, cost
+        return cost
 
     def plan_cell(self, x: float, y: float) -> tuple[int, int]:
         """The planning-grid cell of a map point."""

@@ -113,6 +113,12 @@ class DWA:
         self._ok, self._clear = np.empty(n, dtype=np.bool_), np.empty(n)
         g = costmap.grid
         self._geom = np.array([g.origin[0], g.origin[1], 1.0 / g.resolution])
+        # per-tick constants of the compiled call
+        self._padded_shape = (g.rows + 2, g.cols + 2)
+        self._reach = self._mark_reach()
+        self._ambiguous = base.circumscribed_radius + 2.0 * g.resolution
+        self._margin = 1.5 * g.resolution
+        self._steps_of: dict[float, int] = {}
         hx, hy = base.length / 2.0, base.width / 2.0
         k = np.linspace(-1.0, 1.0, 5)
         self._outline = np.unique(
@@ -192,6 +198,12 @@ class DWA:
         return ok, clear, here
 
     def _brake_steps(self, dt: float) -> int:
+        n = self._steps_of.get(dt)
+        if n is None:
+            n = self._steps_of[dt] = self._brake_steps_for(dt)
+        return n
+
+    def _brake_steps_for(self, dt: float) -> int:
         b = self.base
         longest = max(
             b.max_linear_speed / b.max_linear_accel, b.max_angular_speed / b.max_angular_accel
@@ -303,7 +315,6 @@ class DWA:
         if cm.grid.origin[2] != 0.0:
             return self.command_reference(pose, v, w, ctg, path, carrot, goal_dist, dt)
         cfg = self.config
-        g = cm.grid
         if here is None:
             here = cm.clearance_at(pose.x, pose.y)
         final = goal_dist < cfg.lookahead
@@ -326,13 +337,13 @@ class DWA:
             self._accel,
             cm.dist_pad,
             self._geom,
-            g.rows + 2,
-            g.cols + 2,
-            np.ascontiguousarray(cm.mark_points, dtype=np.float64).reshape(-1, 2),
-            self._mark_reach(),
+            self._padded_shape[0],
+            self._padded_shape[1],
+            cm.mark_points,
+            self._reach,
             self._need(here),
-            self.base.circumscribed_radius + 2.0 * g.resolution,
-            1.5 * g.resolution,
+            self._ambiguous,
+            self._margin,
             self._outline,
             self._times,
             pad,
