@@ -23,7 +23,10 @@ model loaded), then timed; figures are medians. Figures:
   grasp, hand over), sim time over the CPU time of ``run_episode`` (median of
   5); ``demo_rtf_wall`` over its wall time; ``demo_executive_rtf_wall`` over
   the executive's own wall time (the trace's ``wall_time``: no command
-  parsing); ``demo_planning_s`` the clingo time in it.
+  parsing); ``demo_planning_s`` the clingo time in it; ``demo_nav_cpu_s`` the
+  CPU time inside ``KinematicBody.go_to`` (every drive: Dijkstra, control
+  loop, sensing) and ``demo_other_cpu_s`` the rest of ``run_episode`` (parse,
+  plans, the executive's checks, manipulation, set-up).
 * The laser runs at 30 Hz in the model, but a scan nobody reads is never cast:
   the navigator reads it once per control tick (10 Hz), and casts only the
   beams that could add or clear a mark (none when nothing the map does not
@@ -41,6 +44,7 @@ import os
 import statistics
 import time
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -139,13 +143,28 @@ def main() -> None:
     demo_cpus: list[float] = []
     exec_walls: list[float] = []
     planning: list[float] = []
+    nav_cpus: list[float] = []
+    drive_cpu = [0.0]
+    go_to = KinematicBody.go_to
+
+    def timed_go_to(self: KinematicBody, *args: Any, **kwargs: Any) -> NavResult:
+        cpu0 = time.process_time()
+        try:
+            return go_to(self, *args, **kwargs)
+        finally:
+            drive_cpu[0] += time.process_time() - cpu0
+
+    KinematicBody.go_to = timed_go_to  # type: ignore[method-assign]
     for _ in range(5):
+        drive_cpu[0] = 0.0
         start, cpu0 = time.perf_counter(), time.process_time()
         result, backend = run_episode(demo)
         demo_walls.append(time.perf_counter() - start)
         demo_cpus.append(time.process_time() - cpu0)
+        nav_cpus.append(drive_cpu[0])
         exec_walls.append(float(result.trace.metrics["wall_time"]))
         planning.append(float(result.trace.metrics["planning_time"]))
+    KinematicBody.go_to = go_to  # type: ignore[method-assign]
     demo_sim = float(result.trace.metrics["sim_time"])
     laser = backend.body.laser  # type: ignore[attr-defined]
 
@@ -169,6 +188,10 @@ def main() -> None:
         "demo_rtf_best": round(demo_sim / min(demo_cpus), 1),
         "demo_executive_rtf_wall": round(demo_sim / statistics.median(exec_walls), 1),
         "demo_planning_s": round(statistics.median(planning), 4),
+        "demo_nav_cpu_s": round(statistics.median(nav_cpus), 4),
+        "demo_other_cpu_s": round(
+            statistics.median(c - n for c, n in zip(demo_cpus, nav_cpus, strict=True)), 4
+        ),
         "laser_casts_per_sim_s": round(laser.casts / demo_sim, 2),
         "laser_beams_per_cast": round(laser.beams_cast / max(1, laser.casts), 1),
         "rtf": round(sim / cpu, 1),

@@ -65,6 +65,8 @@ class DriveLoop:
         self.ctg: CostToGo | None = None
         self.idx = 0
         self._along = np.zeros(1)
+        self._safe = body.spec.base.circumscribed_radius + 1.5 * body.resolution
+        self._reach = math.hypot(*body.footprint.half) + 1e-6
 
     def _sample(self) -> tuple[float, float, float, float]:
         p = self.b.pose
@@ -267,14 +269,14 @@ class DriveLoop:
         b = self.b
         # far from every truth obstacle (centre clearance beyond the circumscribed radius
         # plus a cell's diagonal) no footprint point can touch one: skip the full check
-        safe = b.spec.base.circumscribed_radius + 1.5 * b.resolution
+        safe = self._safe
         if b.laser.clearance(pose.x, pose.y) <= safe and b.footprint.hits_grid(b.truth_grid, pose):
             return f"an obstacle at ({pose.x:.2f}, {pose.y:.2f})"
         if not b.people:
             return ""
         # a person whose centre is farther than the footprint's half-diagonal plus their
         # radius cannot touch it (the rectangle lies inside that circle)
-        reach = math.hypot(*b.footprint.half) + 1e-6
+        reach = self._reach
         for name in sorted(b.people):
             x, y, r = b.people[name]
             if math.hypot(x - pose.x, y - pose.y) >= reach + r:

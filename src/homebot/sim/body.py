@@ -254,7 +254,9 @@ class KinematicBody:
         if sp.noise_sigma > 0:
             hit = sub < sp.range_max
             noisy = sub + self.rng.standard_normal(sub.shape[0]) * sp.noise_sigma
-            sub = np.where(hit, np.clip(noisy, sp.range_min, sp.range_max), sp.range_max)
+            # np.minimum/np.maximum: np.clip's wrapper costs more than the work here
+            clipped = np.minimum(np.maximum(noisy, sp.range_min), sp.range_max)
+            sub = np.where(hit, clipped, sp.range_max)
         full = np.full(sp.beams, np.nan)
         full[beams] = sub
         self.costmap.update_beams(lp.x, lp.y, lp.yaw, full, sp)
