@@ -205,3 +205,42 @@ def test_one_search_round_without_misses(kejia_home: World) -> None:
 
     assert search_budget(Budget(), Faults()).search_rounds == 1
     assert search_budget(Budget(), Faults(miss_prob=0.3)).search_rounds == 4
+
+
+def test_conflict_with_a_later_step_is_caught_before_it_runs(kejia_home: World) -> None:
+    """A door seen closed during step 1 invalidates step 2 before step 2 starts."""
+    from homebot.executive.loop import Executive
+    from homebot.knowledge.observations import DoorObserved
+    from homebot.knowledge.policies import make_beliefs
+    from homebot.language import parse_command
+    from homebot.outcome import Outcome
+    from homebot.planning.domain import load_domain
+    from homebot.planning.planner import get_planner
+    from homebot.sim.backend import ActionContext
+    from homebot.tasks import make_task
+
+    world = kejia_home.with_door_state("living_room_corridor1", DoorState.CLOSED)
+
+    class Watching(SymbolicBackend):
+        """Sees the closed door from the corridor, as a laser would."""
+
+        def execute(self, action, context: ActionContext) -> Outcome:  # type: ignore[no-untyped-def]
+            out = super().execute(action, context)
+            if str(action) == "moveIn(corridor1,study,study_corridor1)":
+                seen = DoorObserved(self.time, "living_room_corridor1", DoorState.CLOSED)
+                out = replace(out, observations=out.observations + (seen,))
+            return out
+
+    task, beliefs = make_task(
+        parse_command("Bring a beer from the kitchen for me", world), make_beliefs(world)
+    )
+    backend = Watching(world)
+    result = Executive(load_domain("kejia"), get_planner("asp"), backend).run(task, beliefs)
+    conflicts = [e for e in result.trace.events if e.kind == "conflict"]
+    assert conflicts and conflicts[0].data["action"] == (
+        "moveIn(living_room,corridor1,living_room_corridor1)"
+    )
+    started = [e.data["action"] for e in result.trace.events if e.kind == "action_start"]
+    assert "moveIn(living_room,corridor1,living_room_corridor1)" not in started
+    assert result.status == "success"
+    assert backend.holders == {"beer1": "jamie"}

@@ -23,7 +23,7 @@ from homebot.planning.atoms import Atom
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, Plan, validate_plan
 from homebot.planning.planner import Limits, Planner
-from homebot.planning.semantics import Model
+from homebot.planning.semantics import Model, model_for
 from homebot.sim.backend import ActionContext, Backend
 from homebot.tasks.goals import Hypothesis, SubGoal, Task, next_location
 
@@ -109,7 +109,7 @@ class Executive:
         failures = 0
         first = True
         while True:
-            model = Model(self.domain, beliefs.problem(sub.goal).statics)
+            model = model_for(self.domain, beliefs.problem(sub.goal).statics)
             if _satisfied(model, beliefs, sub):
                 return beliefs
             if self.backend.time > self.budget.max_sim_time:
@@ -156,10 +156,20 @@ class Executive:
     ) -> tuple[Beliefs, bool, bool]:
         """Run the plan; returns (beliefs, finished, an action failed)."""
         steps = plan.steps
+        # states the rest of the plan was last checked from: while the beliefs
+        # are exactly what that check predicted, the rest is known to hold
+        predicted: tuple[frozenset[Atom], ...] = plan.states
+        offset = 0
         for i, step in enumerate(steps):
-            model = Model(self.domain, beliefs.problem(sub.goal).statics)
-            check = validate_plan(model, beliefs.state, steps[i:], sub.goal, sub.goal_not)
-            if not check.ok:
+            model = model_for(self.domain, beliefs.problem(sub.goal).statics)
+            state = beliefs.state
+            if i - offset < len(predicted) and predicted[i - offset] == state:
+                continue_ok = True
+            else:
+                check = validate_plan(model, state, steps[i:], sub.goal, sub.goal_not)
+                continue_ok = check.ok
+                predicted, offset = check.states, i
+            if not continue_ok:
                 idx = (check.failed_step or 0) + i
                 trace.add(
                     self.backend.time,

@@ -16,6 +16,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
+from functools import cached_property
 from types import MappingProxyType
 
 from homebot.knowledge.observations import (
@@ -108,9 +109,12 @@ class Beliefs:
         a = parse_atom(atom) if isinstance(atom, str) else atom
         return a in self.fluents
 
-    @property
+    @cached_property
     def state(self) -> frozenset[Atom]:
-        """The believed fluents as a planning state (hypothesis names in place of bound ones)."""
+        """The believed fluents as a planning state (hypothesis names in place of bound ones).
+
+        Computed once per beliefs value (beliefs never change; updates make new ones).
+        """
         rename = {real: hyp for hyp, real in self.bindings.items()}
         return frozenset(_rename(a, rename) for a in self.fluents)
 
