@@ -245,3 +245,22 @@ def test_a_type_split_off_the_tree_keeps_its_members(tmp_path: Path) -> None:
     assert ":precondition (and (is_b ?x) (not (marked ?x)))" in text
     res = planner.plan(multi, Problem(statics, frozenset(), frozenset([A("marked(a1)")])))
     assert isinstance(res, NoPlan) and res.reason is NoPlanReason.UNSATISFIABLE
+
+
+@pytest.mark.parametrize("name", CLASSICAL)
+def test_the_planner_process_keeps_out_of_the_working_directory(
+    name: str,
+    kejia_domain: Domain,
+    omniscient: Problem,
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Fast Downward's translator writes ``output.sas``; in the caller's folder two planning
+    processes (an evaluation's workers) overwrite each other's file: crashes, wrong
+    "unreachable" and another problem's plan (issue 7). A folder ``output.sas`` in the
+    working directory makes any use of it fail."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "output.sas").mkdir()
+    plan = get_planner(name).plan(kejia_domain, omniscient)
+    assert isinstance(plan, Plan) and len(plan) == 10
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["output.sas"]

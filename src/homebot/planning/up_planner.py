@@ -14,6 +14,11 @@ Two registry entries, both optimal by default:
   preconditions, so there it is refused with a message naming them; it
   also ignores the timeout.
 
+Both keep Fast Downward's intermediate ``output.sas`` out of the caller's
+working directory (``fd`` runs in its own folder, ``up`` gets ``--sas-file``
+in unified-planning's per-call folder): parallel planning processes in one
+folder would otherwise read each other's translations (issue 7).
+
 Search: A* with the h^max heuristic (``astar(hmax())``). h^max is
 admissible and, unlike LM-cut (unified-planning's ``fast-downward-opt``),
 supports conditional effects, so with unit action costs the plans are
@@ -39,6 +44,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import warnings
 from collections.abc import Iterator
@@ -296,6 +302,7 @@ class UnifiedPlanner(Planner):
                     "--planner up", "unified-planning engine", self.engine, _engine_names()
                 )
             with OneshotPlanner(name=self.engine, params=params) as engine:
+                _private_sas_file(engine)
                 if not engine.supports(up_problem.kind):
                     raise InputError(
                         f"--planner up (engine {self.engine!r})",
@@ -306,7 +313,8 @@ class UnifiedPlanner(Planner):
                 with warnings.catch_warnings():
                     # pyperplan ignores timeouts and says so on every call
                     warnings.filterwarnings("ignore", "(?i).*does not support timeout")
-                    result = engine.solve(up_problem, timeout=left)
+                    with _private_cwd(engine):
+                        result = engine.solve(up_problem, timeout=left)
         bounded = "{bound}" in "".join(self.params.values())
         status = result.status
         who = f"unified-planning/{self.engine}"
@@ -328,6 +336,55 @@ class UnifiedPlanner(Planner):
             logs = "; ".join(m.message for m in result.log_messages or [])[-800:]
             raise ClassicalPlannerError(f"{who} failed with {status.name}: {logs}")
         return NoPlan(reason, _message(reason, limits, who), self.name, 0.0)
+
+
+#: ``--sas-file`` given to Fast Downward's driver: it otherwise writes its translation to
+#: ``output.sas`` in the *caller's* working directory, where two planning processes
+#: (an evaluation's workers) overwrite each other's file: crashes, a wrong "unreachable"
+#: and even another problem's plan (issue 7).
+_SAS_FILE = "--sas-file"
+_CWD_LOCK = threading.Lock()
+
+
+def _private_sas_file(engine: Any) -> None:
+    """Make a Fast Downward engine write its SAS file next to its own plan file.
+
+    unified-planning runs the driver in a fresh temporary folder for each
+    call but without a working directory, and names only the plan file in
+    that folder. Its Fast Downward engines build every command from
+    ``_base_cmd(plan_filename)``; the wrapper adds ``--sas-file`` in the
+    same (private, removed afterwards) folder. Engines without that hook
+    are run from a private working directory instead (:func:`_private_cwd`).
+    """
+    base = getattr(engine, "_base_cmd", None)
+    if base is None or getattr(base, "_homebot_sas", False):
+        return
+
+    def with_sas_file(plan_filename: str) -> list[Any]:
+        cmd = list(base(plan_filename))
+        return [*cmd, _SAS_FILE, str(Path(plan_filename).parent / "output.sas")]
+
+    with_sas_file._homebot_sas = True  # type: ignore[attr-defined]
+    engine._base_cmd = with_sas_file
+
+
+@contextmanager
+def _private_cwd(engine: Any) -> Iterator[None]:
+    """Run an engine without the ``_base_cmd`` hook from a private temporary working folder.
+
+    Whatever files its process leaves in the working directory then cannot
+    meet another process's. ``os.chdir`` is process-wide, hence the lock.
+    """
+    if getattr(getattr(engine, "_base_cmd", None), "_homebot_sas", False):
+        yield
+        return
+    with _CWD_LOCK, tempfile.TemporaryDirectory(prefix="homebot-up-") as tmp:
+        here = os.getcwd()
+        os.chdir(tmp)
+        try:
+            yield
+        finally:
+            os.chdir(here)
 
 
 def _kind_gap(engine: Any, problem: Any) -> str:
