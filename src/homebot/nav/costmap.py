@@ -22,9 +22,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import ndimage
 
 from homebot.maps.grid import OccupancyGrid
+from homebot.nav.edt import distance_transform
 from homebot.nav.marks_kernel import plan_cost_kernel, update_marks_kernel
 from homebot.robot.spec import BaseSpec, LaserSpec
 from homebot.sim.laser import LaserScan
@@ -87,7 +87,7 @@ class Costmap:
 
     # ---- static layer ------------------------------------------------------
     def _recompute_static(self) -> None:
-        self.static_dist = ndimage.distance_transform_edt(~self._static) * self.grid.resolution
+        self.static_dist = distance_transform(~self._static) * self.grid.resolution
         # padded by a ring of zeros, so that a clipped look-up off the map reads 0
         self._dist_pad = np.pad(self.static_dist, 1).ravel()
         self.version += 1
@@ -266,7 +266,7 @@ class Costmap:
             return self._plan_costs
         res = self.grid.resolution
         if self.marks.any():
-            dist = ndimage.distance_transform_edt(~(self._static | self.marks)) * res
+            dist = distance_transform(~(self._static | self.marks)) * res
         else:
             dist = self.static_dist
         cost = np.where(

@@ -20,9 +20,9 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
-from scipy import ndimage
 
 from homebot.maps.grid import OccupancyGrid
+from homebot.nav.edt import distance_transform
 from homebot.robot.spec import LaserSpec
 from homebot.sim.raycast import scan_kernel
 from homebot.world.model import Pose
@@ -139,7 +139,7 @@ class Laser:
         # point anywhere in its cell is then at least (d - sqrt 2) cells from any occupied square
         self._occ = np.ascontiguousarray(occ)
         # distance (cells) from each cell centre to the nearest occupied cell centre
-        self._edt = ndimage.distance_transform_edt(~occ)
+        self._edt = distance_transform(~occ)
         self._inv = 1.0 / res
         self._res = res
         self._rot = (math.cos(grid.origin[2]), math.sin(grid.origin[2]))
