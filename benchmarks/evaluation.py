@@ -102,8 +102,8 @@ def _rate(eps: list[Any], workers: int) -> dict[str, Any]:
 def throughput(args: argparse.Namespace) -> dict[str, Any]:
     out: dict[str, Any] = {"mode": "throughput", "suite": "standard"}
     _, eps = episodes_of("standard")
-    step = max(1, len(eps) // args.episodes)
-    sample = eps[::step][: args.episodes]
+    pick = sorted(np.random.default_rng(0).permutation(len(eps))[: args.episodes].tolist())
+    sample = [eps[i] for i in pick]  # a fixed spread over homes and all four levels
     run_local(sample[:4], 1)  # warm up: language model, domain, homes
     sym = [_rate(sample, w) for w in (1, 2)]
     out["symbolic"] = sym
@@ -112,8 +112,7 @@ def throughput(args: argparse.Namespace) -> dict[str, Any]:
     )
     if args.kinematic_episodes > 0:
         _, keps = episodes_of("standard", backend="kinematic")
-        kstep = max(1, len(keps) // args.kinematic_episodes)
-        ksample = keps[::kstep][: args.kinematic_episodes]
+        ksample = [keps[i] for i in pick[: args.kinematic_episodes]]
         kin = [_rate(ksample, w) for w in (1, 2)]
         out["kinematic"] = kin
         out["kinematic_speedup_1_to_2"] = round(
