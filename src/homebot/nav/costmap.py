@@ -83,6 +83,8 @@ class Costmap:
         self._rows, self._cols = grid.rows, grid.cols
         self._cost_at_key: tuple[int, int, int] = (-1, -1, -1)
         self._cost_at = 1.0
+        self._static_version = 0
+        self._static_cost: tuple[int, np.ndarray] = (-1, np.zeros((0, 0)))
         self._recompute_static()
 
     # ---- static layer ------------------------------------------------------
@@ -91,6 +93,7 @@ class Costmap:
         # padded by a ring of zeros, so that a clipped look-up off the map reads 0
         self._dist_pad = np.pad(self.static_dist, 1).ravel()
         self.version += 1
+        self._static_version += 1
 
     def block(self, rect: Rect) -> None:
         """Make the cells in ``rect`` static obstacles (e.g. the leaf of a door seen closed)."""
@@ -265,7 +268,13 @@ class Costmap:
         if self._plan_costs is not None and self._plan_version == self.version:
             return self._plan_costs
         res = self.grid.resolution
-        if self.marks.any():
+        marked = bool(self.marks.any())
+        if not marked and self._static_cost[0] == self._static_version:
+            # no marks: the static layer's costs, the same as last time it was unmarked
+            self._plan_costs = self._static_cost[1]
+            self._plan_version = self.version
+            return self._static_cost[1]
+        if marked:
             dist = distance_transform(~(self._static | self.marks)) * res
         else:
             dist = self.static_dist
@@ -285,6 +294,8 @@ class Costmap:
             cost = cost.reshape(cost.shape[0] // f, f, cost.shape[1] // f, f).min(axis=(1, 3))
         self._plan_costs = cost
         self._plan_version = self.version
+        if not marked:
+            self._static_cost = (self._static_version, cost)
         return cost
 
     def plan_cost_at(self, x: float, y: float) -> float:
