@@ -107,7 +107,8 @@ class LaserScan:
             "angle_min": round(float(self.angles[0]), 6),
             "angle_increment": round(self.spec.angle_increment * every, 6),
             "range_max": self.spec.range_max,
-            "ranges": [round(float(v), 3) for v in self.true_ranges[::every]],
+            # tolist() gives Python floats at once (the same values as float(v) one by one)
+            "ranges": [round(v, 3) for v in self.true_ranges[::every].tolist()],
         }
 
 
