@@ -11,7 +11,8 @@ the world, and any problem is an :class:`~homebot.errors.InputError` naming
     # goal: ["action(robot, get, beer, kitchen, jamie)"]   # frames instead of a command
     expect: ["held(beer, jamie)"]     # checked against the truth at the end
     seed: 0
-    level: medium                     # a label for reports
+    level: medium                     # a label for reports (uncertainty level)
+    kind: bring                       # a label for reports (command kind)
     budget: {max_sim_time: 900, max_replans: 8, wall_time: 60}
     uncertainty:
       misplaced: [{object: beer1, locations: {kitchen_table: 0.5}}]
