@@ -244,3 +244,13 @@ def test_conflict_with_a_later_step_is_caught_before_it_runs(kejia_home: World) 
     assert "moveIn(living_room,corridor1,living_room_corridor1)" not in started
     assert result.status == "success"
     assert backend.holders == {"beer1": "jamie"}
+
+
+def test_after_the_priors_every_other_surface_of_the_room_is_searched(kejia_home: World) -> None:
+    world = kejia_home.with_object_on("coke1", "tv_cabinet")  # drinks' prior here: tea_table
+    result, backend = _run(world, "Bring me a coke from the living room")
+    assert result.status == "success", result.reason
+    finds = [e.data["action"] for e in result.trace.events
+             if e.kind == "action_end" and e.data["action"].startswith("findObj")]
+    assert finds == ["findObj(o_a3_1,tea_table)", "findObj(o_a3_1,tv_cabinet)"]
+    assert backend.holders == {"coke1": "jamie"}

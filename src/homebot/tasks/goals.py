@@ -231,9 +231,9 @@ class _Builder:
 def next_location(beliefs: Beliefs, hyp: Hypothesis) -> str | None:
     """The most likely place for ``hyp`` not yet searched, by the category priors.
 
-    Within a source room: the priors that stand in it, in order (its
-    plausible places), or every surface of the room when no prior stands
-    there; with no source, every prior in order. ``None`` when
+    Within a source room: the priors that stand in it, in order (its most
+    plausible places), then the room's other surfaces by name; with no
+    source, every prior in order. ``None`` when
     every plausible place has been searched.
     """
     s = beliefs.static
@@ -246,8 +246,8 @@ def next_location(beliefs: Beliefs, hyp: Hypothesis) -> str | None:
         if hyp.source in s.rooms:
             in_room = [loc for loc, room in s.locations.items() if room == hyp.source]
             candidates = [p for p in priors if p in in_room]
-            if not candidates:  # no prior here: every surface of the room is plausible
-                candidates = sorted(loc for loc in in_room if s.placement[loc])
+            # then every other surface of the room: the thing may stand anywhere
+            candidates += sorted(loc for loc in in_room if s.placement[loc] and loc not in priors)
         else:
             candidates = [p for p in priors if p in s.locations]
     for loc in candidates:
