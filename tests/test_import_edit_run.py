@@ -31,7 +31,9 @@ def test_import_edit_save_run(tmp_path: Path) -> None:
     r = client.post("/api/save", json={"entities": entities, "world": True})
     assert r.status_code == 200, r.text
     world = load_world(out)
-    result, backend = run_episode(Episode(world=world, command="Bring a beer from the kitchen for me"))
+    result, backend = run_episode(
+        Episode(world=world, command="Bring a beer from the kitchen for me")
+    )
     assert result.status == "success", result.reason
     assert len(result.trace.plans[0]) == 11
     assert "jamie" in backend.snapshot()["holders"].values()
