@@ -86,6 +86,7 @@ class Executive:
             for sub in task.subgoals:
                 beliefs = self._achieve(task, sub, beliefs, trace)
         except _Fail as f:
+            beliefs = self._latest  # what the robot knew when it gave up
             status, reason = f.status, f.reason
         trace.status = str(status)
         trace.reason = reason
@@ -109,6 +110,7 @@ class Executive:
         failures = 0
         first = True
         while True:
+            self._latest = beliefs
             model = model_for(self.domain, beliefs.problem(sub.goal).statics)
             if _satisfied(model, beliefs, sub):
                 return beliefs
@@ -125,6 +127,7 @@ class Executive:
             first = False
             plan = self._plan(beliefs, sub, trace)
             beliefs, ok, failed = self._execute(task, sub, plan, beliefs, model, trace)
+            self._latest = beliefs
             if ok:
                 continue
             failures = failures + 1 if failed else 0
@@ -198,6 +201,7 @@ class Executive:
                 beliefs = self._succeeded(step, out, beliefs, model)
             beliefs = beliefs.observe_all(out.observations)
             if not out.ok:
+                self._latest = beliefs
                 beliefs = self._failed(task, step, out, beliefs, trace)
             _log_belief_change(trace, self.backend.time, before, beliefs)
             if not out.ok:

@@ -235,7 +235,9 @@ class Beliefs:
             gone = [
                 a
                 for a in self.fluents
-                if a.pred == "isNear" and a.args == (obs.person, obs.location)
+                if (a.pred == "isNear" and a.args == (obs.person, obs.location))
+                # looked for in a whole room and not there: no longer believed in it
+                or (a.pred == "inRoom" and a.args == (obs.person, obs.location))
             ]
             return self.with_fluents((), gone, Provenance.OBSERVED, t)
         if isinstance(obs, DoorObserved):

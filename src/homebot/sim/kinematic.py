@@ -48,7 +48,7 @@ from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.backend import ActionContext
 from homebot.sim.body import KinematicBody, NavConfig
 from homebot.sim.camera import camera_pose, people_seen
-from homebot.sim.faults import DoorEvent, Faults
+from homebot.sim.faults import DoorEvent, Faults, PersonMove, apply_person_moves
 from homebot.sim.symbolic import Durations, SymbolicBackend
 from homebot.skills import SKILLS
 from homebot.skills.geometry import object_point
@@ -94,8 +94,12 @@ class KinematicBackend(SymbolicBackend):
         ]
         for ev in sorted(self.faults.door_events, key=lambda e: e.t):
             self.body.schedule(ev.t, self._door_action(ev))
-        # the door events are the body's to run, at their time: the base class must not
+        for mv in sorted(self.faults.person_moves, key=lambda m: (m.t, m.person)):
+            self.body.schedule(mv.t, self._person_action(mv))
+        # door events and people's walks are the body's to run, at their time (also
+        # mid-drive): the base class must not apply them again
         self._events_done = len(self.faults.door_events)
+        self._moves_done = len(self.faults.person_moves)
         self.upper = UpperBody.rest(spec)
 
     # ---- Backend protocol ------------------------------------------------------------
@@ -143,6 +147,13 @@ class KinematicBackend(SymbolicBackend):
         def act(body: KinematicBody) -> None:
             self._world = self._world.with_door_state(ev.door, ev.state)
             body.set_door(ev.door, ev.state)
+
+        return act
+
+    def _person_action(self, mv: PersonMove) -> Callable[[KinematicBody], None]:
+        def act(body: KinematicBody) -> None:
+            self._world = apply_person_moves(self._world, (mv,))
+            body.set_person(mv.person, mv.pose.x, mv.pose.y)
 
         return act
 
@@ -451,6 +462,8 @@ class KinematicBackend(SymbolicBackend):
             match = cands[0] if cands else ""
         elif any(s.obj == target for s in seen):
             match = target
+        if not match and kind is not None and obj not in context.bindings:
+            match, obs = self._mistake([s.obj for s in seen if s.obj not in taken], obs, kind)
         details: dict[str, Any] = {"motion": look.motion}
         if not match:
             what = kind or target

@@ -204,20 +204,27 @@ class SymbolicBackend:
         elif any(o.name == target for o in seen):
             match = target
         if not match and kind is not None and obj not in context.bindings:
-            # fault hook: a false detection mistakes another object here for the kind sought
-            others = [o for o in seen if o.name not in taken]
-            if others and self.faults.falsely_detects(self.rng):
-                wrong = others[0]
-                obs = [
-                    replace(ob, category=kind) if isinstance(ob, ObjectSeen)
-                    and ob.obj == wrong.name else ob
-                    for ob in obs
-                ]
-                match = wrong.name
+            match, obs = self._mistake([o.name for o in seen if o.name not in taken], obs, kind)
         if not match:
             what = kind or target
             return Outcome(Status.NOT_FOUND, f"no {what} seen on {loc}", tuple(obs), dt)
         return Outcome(Status.SUCCESS, "", tuple(obs), dt, {"bound": match})
+
+    def _mistake(
+        self, others: list[str], obs: list[Observation], kind: str
+    ) -> tuple[str, list[Observation]]:
+        """Fault hook: a false detection takes another object seen here for the ``kind`` sought.
+
+        Returns the object mistaken (or ``""``) and the observations as the robot reports them.
+        """
+        if not others or not self.faults.falsely_detects(self.rng):
+            return "", obs
+        wrong = others[0]
+        reported = [
+            replace(ob, category=kind) if isinstance(ob, ObjectSeen) and ob.obj == wrong else ob
+            for ob in obs
+        ]
+        return wrong, reported
 
     def _do_findPerson(self, person: str, loc: str, *, context: ActionContext) -> Outcome:
         w = self._world
