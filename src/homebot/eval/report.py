@@ -9,8 +9,8 @@ and replans. Every file is written atomically; matplotlib runs headless.
 
 from __future__ import annotations
 
+import io
 import os
-import tempfile
 from collections import Counter
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -19,6 +19,7 @@ from typing import Any
 from homebot.eval.episode import Row
 from homebot.eval.metrics import by_level, by_planner, group, summarise
 from homebot.eval.results import read_rows
+from homebot.fileio import atomic_write_bytes
 from homebot.world.io import atomic_write_text
 
 __all__ = ["report", "REPORT_FILE", "render_markdown"]
@@ -33,15 +34,9 @@ def _levels(rows: Sequence[Row]) -> list[str]:
 
 
 def _save(fig: Any, path: Path) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".png", dir=path.parent)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=100, bbox_inches="tight")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
+    atomic_write_bytes(path, buf.getvalue())
 
 
 def _plot(folder: Path, name: str, draw: Callable[[Any], None]) -> str:

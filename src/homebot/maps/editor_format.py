@@ -23,12 +23,11 @@ furniture outside every room, ...). Writing is atomic.
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import replace
 from pathlib import Path
 
 from homebot.errors import InputError
+from homebot.fileio import atomic_write_text
 from homebot.maps.semantic import (
     ENTITY_TYPES,
     SIDES,
@@ -200,24 +199,3 @@ def write_map_text(smap: SemanticMap, path: str | Path) -> None:
         p = problems[0]
         raise InputError(f"{path}: {p.where}", p.message, p.hint)
     atomic_write_text(path, format_map_text(smap))
-
-
-def atomic_write_text(path: str | Path, text: str) -> None:
-    """Write ``text`` to ``path`` atomically: a temporary file in the same folder, then rename.
-
-    A reader sees either the old file or the new one, never half of one.
-    """
-    p = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent or ".")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, p)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise

@@ -12,8 +12,6 @@ PGM images are returned top row first, as stored; the caller flips them.
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -22,6 +20,7 @@ import numpy as np
 import yaml
 
 from homebot.errors import InputError
+from homebot.fileio import atomic_write_bytes
 
 __all__ = ["MapMeta", "read_map_yaml", "read_pgm", "read_image", "pgm_bytes", "write_atomic"]
 
@@ -238,16 +237,6 @@ def pgm_bytes(pixels: np.ndarray) -> bytes:
 
 
 def write_atomic(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically: a temporary file in the same folder, then replace."""
+    """Write ``data`` to ``path`` atomically, making its folder if needed."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    atomic_write_bytes(path, data)

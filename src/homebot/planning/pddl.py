@@ -43,13 +43,12 @@ always.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 from homebot.errors import InputError
+from homebot.fileio import atomic_write_text
 from homebot.planning.atoms import Atom, is_variable
 from homebot.planning.lang.ast import ActionDecl, Domain, Effect, Literal
 from homebot.planning.lang.check import ASSUME
@@ -469,23 +468,12 @@ def write_pddl(
     folder = Path(directory)
     folder.mkdir(parents=True, exist_ok=True)
     dom = folder / "domain.pddl"
-    _write_atomic(dom, domain_to_pddl(domain))
+    atomic_write_text(dom, domain_to_pddl(domain))
     if problem is None:
         return dom, None
     prob = folder / "problem.pddl"
-    _write_atomic(prob, problem_to_pddl(domain, problem, name))
+    atomic_write_text(prob, problem_to_pddl(domain, problem, name))
     return dom, prob
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 class PlanDecoder:

@@ -11,9 +11,8 @@ place."""
 
 from __future__ import annotations
 
+import io
 import math
-import os
-import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -28,6 +27,7 @@ from matplotlib.artist import Artist  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from PIL import Image  # noqa: E402
 
+from homebot.fileio import atomic_write_bytes
 from homebot.maps.grid import OccupancyGrid  # noqa: E402
 from homebot.viz.render import NO_POSES, draw_world, trace_segments  # noqa: E402
 from homebot.viz.runs import read_run  # noqa: E402
@@ -128,23 +128,16 @@ def _save_gif(images: list[Image.Image], fig: Figure, out: str | Path, fps: int)
     plt.close(fig)
     path = Path(out)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".gif", dir=path.parent)
-    os.close(fd)
-    try:
-        images[0].save(
-            tmp,
-            format="GIF",
-            save_all=True,
-            append_images=images[1:],
-            duration=max(1, round(1000 / max(fps, 1))),
-            loop=0,
-        )
-        os.replace(tmp, path)
-        path.chmod(0o644)  # the temporary file was private; a picture is for everyone
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    buf = io.BytesIO()
+    images[0].save(
+        buf,
+        format="GIF",
+        save_all=True,
+        append_images=images[1:],
+        duration=max(1, round(1000 / max(fps, 1))),
+        loop=0,
+    )
+    atomic_write_bytes(path, buf.getvalue())
     return path
 
 

@@ -166,7 +166,6 @@ def save_figure(fig: Figure, out: str | Path, dpi: int = 150) -> Path:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     write_atomic(path, buf.getvalue())
-    path.chmod(0o644)  # the temporary file was private; a picture is for everyone
     return path
 
 

@@ -3,10 +3,11 @@ plan changes along sim time."""
 
 from __future__ import annotations
 
-import os
-import tempfile
+import io
 from pathlib import Path
 from typing import Any
+
+from homebot.fileio import atomic_write_bytes
 
 __all__ = ["timeline_rows", "save_timeline"]
 
@@ -38,15 +39,31 @@ def save_timeline(trace: dict[str, Any], out: str | Path) -> Path:
     n = len(rows)
     fig, ax = plt.subplots(figsize=(11, 0.36 * (n + len(notes)) + 2.0))
     for i, (t0, t1, label, status) in enumerate(rows):
-        ax.barh(i, max(t1 - t0, 0.3), left=t0, color=_COLORS.get(status, "#888888"),
-                edgecolor="black", linewidth=0.4)
-        ax.text(t1 + 0.5, i, label + ("" if status == "success" else f"  [{status}]"),
-                va="center", fontsize=7)
+        ax.barh(
+            i,
+            max(t1 - t0, 0.3),
+            left=t0,
+            color=_COLORS.get(status, "#888888"),
+            edgecolor="black",
+            linewidth=0.4,
+        )
+        ax.text(
+            t1 + 0.5,
+            i,
+            label + ("" if status == "success" else f"  [{status}]"),
+            va="center",
+            fontsize=7,
+        )
     for e in trace["events"]:
         if e["kind"] == "plan":
             ax.axvline(e["t"], color="#1f5fa8", linestyle="--", linewidth=1)
-            ax.text(e["t"], -0.9, f" plan {e['index']} ({len(e['actions'])} actions)",
-                    color="#1f5fa8", fontsize=7)
+            ax.text(
+                e["t"],
+                -0.9,
+                f" plan {e['index']} ({len(e['actions'])} actions)",
+                color="#1f5fa8",
+                fontsize=7,
+            )
         elif e["kind"] == "belief":
             ax.plot([e["t"]], [-0.4], marker="|", color="#555555", markersize=6)
     # knowledge updates and plan changes, one line each under the actions
@@ -68,13 +85,10 @@ def save_timeline(trace: dict[str, Any], out: str | Path) -> Path:
     )
     fig.tight_layout()
     out = Path(out)
-    fd, tmp = tempfile.mkstemp(dir=out.parent or ".", suffix=out.suffix)
-    os.close(fd)
+    buf = io.BytesIO()
     try:
-        fig.savefig(tmp)
-        os.replace(tmp, out)
+        fig.savefig(buf, format=out.suffix.lstrip(".").lower() or "png")
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    atomic_write_bytes(out, buf.getvalue())
     return out

@@ -12,13 +12,13 @@ writes the file atomically.
 
 from __future__ import annotations
 
-import os
-import tempfile
+import io
 from pathlib import Path
 
 import numpy as np
 
 from homebot.errors import InputError
+from homebot.fileio import atomic_write_bytes
 from homebot.maps.grid import OccupancyGrid, rasterise
 from homebot.maps.topo import TopoMap, topology_from_world
 from homebot.world.model import DoorState, World
@@ -140,14 +140,9 @@ def draw_topology(
         ax.set_title(title)
     fig.tight_layout()
 
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=f".{fmt}", dir=path.parent)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, format=fmt, dpi=dpi)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    buf = io.BytesIO()
+    fig.savefig(buf, format=fmt, dpi=dpi)
+    atomic_write_bytes(path, buf.getvalue())
     return path
 
 

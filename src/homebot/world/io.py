@@ -11,13 +11,13 @@ load → write → load gives an equal world.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path as FilePath
 from typing import Any
 
 import yaml
 
 from homebot.errors import InputError
+from homebot.fileio import atomic_write_text
 from homebot.world.bundled import UnknownWorldError, bundled_world_file, bundled_worlds
 from homebot.world.describe import describe_world
 from homebot.world.model import World
@@ -179,25 +179,6 @@ def dumps_world(world: World) -> str:
         width=200,
     )
     return f"# homebot world file (written by homebot.world.io.write_world)\n{body}"
-
-
-def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
-    """Write ``text`` to ``path`` atomically: a temporary file in the same folder, then replace."""
-    target = FilePath(path)
-    folder = target.parent if str(target.parent) else FilePath(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, target)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
 
 
 def write_world(world: World, path: str | os.PathLike[str]) -> None:
