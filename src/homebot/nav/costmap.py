@@ -256,6 +256,15 @@ class Costmap:
             self.version += 1
         return changed
 
+    def adopt_marks(self, points: np.ndarray) -> None:
+        """Take ``points`` (the marked cells' centres) after :attr:`marks` changed in place.
+
+        The compiled control loop (:mod:`homebot.nav.drive_kernel`) folds scans into
+        the marks grid itself; this brings the point list and the version up to date.
+        """
+        self._mark_pts = np.array(points, dtype=np.float64).reshape(-1, 2)
+        self.version += 1
+
     def clear_marks(self) -> None:
         """Forget every mark."""
         self.marks[:] = False

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from homebot.maps.grid import door_opening
+from homebot.nav.drive_compiled import can_run_compiled, run_compiled
 from homebot.nav.dwa_kernel import carrot_kernel
 from homebot.nav.planner import CostToGo, PlannedPath
 from homebot.nav.result import NavResult
@@ -147,6 +148,8 @@ class DriveLoop:
         timeout = self.timeout
         if timeout is None:
             timeout = 60.0 + 4.0 * self.path.length / b.spec.base.max_linear_speed
+        if can_run_compiled(b):
+            return run_compiled(self, timeout)
         dt = b.clock.dt
         stuck = 0.0
         last_replan = b.t

@@ -62,6 +62,8 @@ class NavConfig:
         door_cover: fraction of a door's width the laser must see covered to call it closed.
         door_pass: distance (m) before/behind a door's centre for ``move_in``.
         dwa: local planner tuning.
+        compiled: run the control loop compiled (:mod:`homebot.nav.drive_kernel`)
+            where it applies; false forces the Python reference loop (same behaviour).
     """
 
     control_rate: float = 10.0
@@ -72,6 +74,7 @@ class NavConfig:
     door_cover: float = 0.6
     door_pass: float = 0.7
     dwa: DWAConfig = DWAConfig()
+    compiled: bool = True
 
 
 class KinematicBody:
@@ -134,6 +137,8 @@ class KinematicBody:
         self._diff_pts = np.zeros((0, 2))
         self._cover = np.zeros(spec.laser.beams, dtype=np.bool_)
         self._picked = np.zeros(spec.laser.beams, dtype=np.intp)
+        self.kernel_buffers: object | None = None
+        """The compiled control loop's arrays (:class:`homebot.nav.drive_compiled.KernelBuffers`)."""
         self._update_diff()
 
     # ---- the world changing ---------------------------------------------------
