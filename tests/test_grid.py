@@ -278,3 +278,20 @@ def test_jamie_is_not_in_the_static_grid() -> None:
     g = rasterise(w)
     p = w.person("jamie").pose
     assert not g.occupied[g.world_to_cell(p.x, p.y)]
+
+
+def test_rasterise_remembers_worlds_by_value() -> None:
+    from homebot.maps.grid import draw_grid
+    from homebot.world.io import load_world
+    from homebot.world.model import DoorState as _DS
+
+    a, b = load_world("kejia_home"), load_world("kejia_home")
+    assert a is not b and a == b
+    ga = rasterise(a, 0.05)
+    assert rasterise(b, 0.05) is ga  # an equal world from another load hits the cache
+    np.testing.assert_array_equal(ga.occupied, draw_grid(a, 0.05).occupied)
+    closed = a.with_door_state("study_corridor1", _DS.CLOSED)
+    gc = rasterise(closed, 0.05)
+    assert gc is not ga and gc.occupied.sum() > ga.occupied.sum()
+    assert rasterise(a, 0.1) is not ga
+    assert not ga.occupied.flags.writeable  # shared, so read-only

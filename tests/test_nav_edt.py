@@ -40,3 +40,16 @@ def test_edge_cases(shape: tuple[int, int]) -> None:
     assert distance_transform(one)[-1, 0] == 0.0
     if shape == (4, 6):
         assert distance_transform(one)[0, 5] == pytest.approx(np.hypot(3, 5))
+
+
+def test_remembered_transforms_are_equal_and_private_copies() -> None:
+    rng = np.random.default_rng(5)
+    mask = rng.random((40, 60)) > 0.1
+    first = distance_transform(mask)
+    again = distance_transform(mask.copy())
+    np.testing.assert_array_equal(first, again)
+    again[:] = -1.0  # the caller's copy: the remembered one is untouched
+    np.testing.assert_array_equal(distance_transform(mask), first)
+    other = mask.copy()
+    other[20, 30] = False
+    assert distance_transform(other)[20, 30] == 0.0

@@ -16,6 +16,7 @@ lower-left corner of cell ``(0, 0)``.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -29,6 +30,7 @@ from homebot.world.model import Door, DoorState, Rect, World
 __all__ = [
     "OccupancyGrid",
     "rasterise",
+    "draw_grid",
     "door_opening",
     "load_map",
     "save_map",
@@ -185,7 +187,44 @@ def door_opening(door: Door, wall_thickness: float = 0.1, margin: float = 0.05) 
     return Rect(min(r.x1, cx - half), r.y1, max(r.x2, cx + half), r.y2)
 
 
+_RASTER_CACHE: OrderedDict[tuple[World, float, float, bool], OccupancyGrid] = OrderedDict()
+_RASTER_CACHE_SIZE = 16
+
+
 def rasterise(
+    world: World,
+    resolution: float = 0.05,
+    *,
+    wall_thickness: float = 0.1,
+    include_furniture: bool = True,
+) -> OccupancyGrid:
+    """Draw a world as an occupancy grid (remembered for the last few worlds).
+
+    A grid is a value (read-only arrays) and a function of the world's value, so
+    the last :data:`_RASTER_CACHE_SIZE` results are kept, keyed by the world (by
+    value: an equal world from another file or episode hits too). Batch runs
+    build a body per episode on the same few worlds; this saves them drawing the
+    same walls again (~1.4 ms a grid). See :func:`draw_grid` for the drawing.
+    """
+    try:
+        key = (world, float(resolution), float(wall_thickness), bool(include_furniture))
+        hit = _RASTER_CACHE.get(key)
+    except TypeError:  # an unhashable world (never built by homebot's loaders): no cache
+        return draw_grid(world, resolution, wall_thickness=wall_thickness,
+                         include_furniture=include_furniture)  # fmt: skip
+    if hit is not None:
+        _RASTER_CACHE.move_to_end(key)
+        return hit
+    grid = draw_grid(
+        world, resolution, wall_thickness=wall_thickness, include_furniture=include_furniture
+    )
+    _RASTER_CACHE[key] = grid
+    if len(_RASTER_CACHE) > _RASTER_CACHE_SIZE:
+        _RASTER_CACHE.popitem(last=False)
+    return grid
+
+
+def draw_grid(
     world: World,
     resolution: float = 0.05,
     *,

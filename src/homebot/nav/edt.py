@@ -14,6 +14,7 @@ laser marks, so this is on the path of every episode.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 
 import numpy as np
 from numba import njit
@@ -77,15 +78,29 @@ def _squared_edt(zero: np.ndarray, out: np.ndarray) -> None:  # pragma: no cover
             out[r, c] = math.sqrt(d[r])
 
 
+_CACHE: OrderedDict[tuple[tuple[int, ...], bytes], np.ndarray] = OrderedDict()
+_CACHE_SIZE = 8
+
+
 def distance_transform(mask: np.ndarray) -> np.ndarray:
     """Distance (cells) from each ``True`` cell of ``mask`` to the nearest ``False`` one.
 
     Equal to ``scipy.ndimage.distance_transform_edt(mask)`` for a 2D mask with at
     least one ``False`` cell (SciPy is used when there is none, or for other shapes).
+    The last :data:`_CACHE_SIZE` results are remembered by the mask's value (every
+    episode on a world transforms the same static maps); the caller gets its own copy.
     """
     m = np.asarray(mask, dtype=bool)
     if m.ndim != 2 or m.size == 0 or m.all():
         return np.asarray(ndimage.distance_transform_edt(m), dtype=np.float64)
+    key = (m.shape, np.packbits(m).tobytes())
+    hit = _CACHE.get(key)
+    if hit is not None:
+        _CACHE.move_to_end(key)
+        return hit.copy()
     out = np.empty(m.shape, dtype=np.float64)
     _squared_edt(np.ascontiguousarray(~m), out)
+    _CACHE[key] = out.copy()
+    if len(_CACHE) > _CACHE_SIZE:
+        _CACHE.popitem(last=False)
     return out

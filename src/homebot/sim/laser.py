@@ -107,8 +107,9 @@ class LaserScan:
             "angle_min": round(float(self.angles[0]), 6),
             "angle_increment": round(self.spec.angle_increment * every, 6),
             "range_max": self.spec.range_max,
-            # tolist() gives Python floats at once (the same values as float(v) one by one)
-            "ranges": [round(v, 3) for v in self.true_ranges[::every].tolist()],
+            # to the millimetre, rounded by NumPy (one call, not 683 round()s; it may differ
+            # from Python's correctly rounded round() in the last digit of a half-way case)
+            "ranges": np.round(self.true_ranges[::every], 3).tolist(),
         }
 
 
