@@ -57,6 +57,7 @@ class Model:
         # state alive): comparing equal states of thousands of atoms costs more than indexing
         self._state_index: dict[int, tuple[State, dict[str, Collection[Atom]]]] = {}
         self._fluent = {p.name for p in domain.predicates if p.fluent} | {ASSUME}
+        self._patterns: dict[int, tuple[tuple[Literal, ...], tuple[tuple[_Pattern, ...], ...]]] = {}
 
     # ---- public API -----------------------------------------------------
     @property
@@ -150,16 +151,31 @@ class Model:
     def solutions(
         self, lits: tuple[Literal, ...], binding: dict[str, str], state: State
     ) -> Iterator[dict[str, str]]:
-        """Every extension of ``binding`` under which all literals hold."""
-        pos = [lit for lit in lits if lit.positive]
-        neg = [lit for lit in lits if not lit.positive]
+        """Every extension of ``binding`` under which all literals hold.
+
+        Extensions come in a fixed order: positive literals left to right,
+        each matched against the facts in the order of the state's index.
+        """
+        pos, neg = self._compiled(lits)
+        npos = len(pos)
+        statics = self.statics
 
         def rec(i: int, b: dict[str, str]) -> Iterator[dict[str, str]]:
-            if i == len(pos):
-                if all(not self._ground_holds(lit.atom.substitute(b), state) for lit in neg):
-                    yield b
+            if i == npos:
+                for p in neg:
+                    a = p.ground(b)
+                    if a in state if p.fluent else a in statics:
+                        return
+                yield b
                 return
-            atom = pos[i].atom.substitute(b)
+            p = pos[i]
+            if p.bound(b):
+                # every variable is bound to a name: a membership test, no matching
+                a = p.ground(b)
+                if a in state if p.fluent else a in statics:
+                    yield from rec(i + 1, b)
+                return
+            atom = p.atom.substitute(b)
             if atom.is_ground():
                 if self._ground_holds(atom, state):
                     yield from rec(i + 1, b)
@@ -176,6 +192,23 @@ class Model:
 
         yield from rec(0, dict(binding))
 
+    def _compiled(self, lits: tuple[Literal, ...]) -> tuple[tuple[_Pattern, ...], ...]:
+        """``lits`` split into positive and negative :class:`_Pattern` s, compiled once.
+
+        Keyed by identity (an action's literals are one tuple for the
+        domain's life; the entry keeps it alive, so its id stays its).
+        """
+        hit = self._patterns.get(id(lits))
+        if hit is not None and hit[0] is lits:
+            return hit[1]
+        fluent = self._fluent
+        pos = tuple(_Pattern(x.atom, x.atom.pred in fluent) for x in lits if x.positive)
+        neg = tuple(_Pattern(x.atom, x.atom.pred in fluent) for x in lits if not x.positive)
+        if len(self._patterns) > 256:
+            self._patterns.clear()
+        self._patterns[id(lits)] = (lits, (pos, neg))
+        return pos, neg
+
     def _ground_holds(self, atom: Atom, state: State) -> bool:
         if atom.pred in self._fluent:
             return atom in state
@@ -189,6 +222,41 @@ class Model:
             if not any(True for _ in self.solutions((lit,), binding, state)):
                 out.append(str(Literal(lit.atom.substitute(binding), lit.positive, lit.pos)))
         return out or ["the preconditions cannot hold together"]
+
+
+class _Pattern:
+    """A literal's atom prepared for matching: its variables and whether it is a fluent.
+
+    :meth:`bound` says whether a binding makes it ground (every variable bound
+    to a name, not to another variable), :meth:`ground` substitutes; together
+    they replace substituting and then scanning the atom for variables, which
+    was most of the cost of checking a plan.
+    """
+
+    __slots__ = ("atom", "fluent", "vars", "flat")
+
+    def __init__(self, atom: Atom, fluent: bool) -> None:
+        self.atom = atom
+        self.fluent = fluent
+        self.vars = tuple(sorted({n for n in atom.names if is_variable(n)}))
+        self.flat = all(isinstance(a, str) for a in atom.args)
+
+    def bound(self, b: dict[str, str]) -> bool:
+        """True when ``b`` binds every variable to a name."""
+        for v in self.vars:
+            x = b.get(v)
+            if x is None or is_variable(x):
+                return False
+        return True
+
+    def ground(self, b: dict[str, str]) -> Atom:
+        """The atom under ``b`` (as :meth:`Atom.substitute`; itself when it has no variables)."""
+        if not self.vars:
+            return self.atom
+        if self.flat:
+            a = self.atom
+            return Atom(a.pred, tuple([b.get(x, x) for x in a.args]))  # type: ignore[arg-type]
+        return self.atom.substitute(b)
 
 
 _MODELS: dict[tuple[int, frozenset[Atom]], Model] = {}

@@ -1,0 +1,148 @@
+"""The demo's fast paths give what the plain paths give (issue 4/5: CPU outside navigation).
+
+Each test compares a shortcut with the slower computation it replaces, on
+real inputs (the Kejia domain and home, the demo's plans), so that a
+shortcut that changes a result fails here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+
+from homebot.knowledge.policies import make_beliefs
+from homebot.language.nlp import EXCLUDED_PIPES, MODEL_NAME, Token, analyse, load_model
+from homebot.planning.atoms import Atom, is_variable
+from homebot.planning.domain import load_domain
+from homebot.planning.lang.ast import Literal
+from homebot.planning.planner import get_planner
+from homebot.planning.semantics import Model, State, model_for, unify
+from homebot.session import DEMO_COMMAND, Episode, run_episode
+from homebot.world.io import load_world
+
+COMMANDS = [
+    DEMO_COMMAND,
+    "Could you please take the coke from the kitchen table to the living room",
+    "Find jamie in the study and give him a beer",
+    "put the cup on the desk",
+    "Go to the bedroom, find the book and bring it to me",
+]
+
+
+# ---- language ---------------------------------------------------------------------
+def test_pipeline_without_entity_recogniser_tags_and_parses_the_same() -> None:
+    import spacy
+
+    assert "ner" in EXCLUDED_PIPES
+    assert not set(EXCLUDED_PIPES) & set(load_model().pipe_names)
+    full = spacy.load(MODEL_NAME)
+    assert "ner" in full.pipe_names  # the comparison below is against the whole pipeline
+    for text in COMMANDS:
+        doc = full(text)
+        want = [
+            (t.text, t.lemma_.lower(), t.pos_, t.tag_, t.dep_, t.head.i, t.idx)
+            for t in doc
+            if not t.is_space
+        ]
+        got = analyse(text)
+        assert all(isinstance(t, Token) for t in got)
+        assert [(t.text, t.lemma, t.pos, t.tag, t.dep, t.head, t.idx) for t in got] == want
+
+
+# ---- plan semantics -----------------------------------------------------------------
+def _reference_solutions(
+    model: Model, lits: tuple[Literal, ...], binding: dict[str, str], state: State
+) -> Iterator[dict[str, str]]:
+    """The matcher before the compiled patterns: substitute, scan for variables, unify."""
+    pos = [lit for lit in lits if lit.positive]
+    neg = [lit for lit in lits if not lit.positive]
+
+    def holds(atom: Atom) -> bool:
+        return atom in state if atom.pred in model.fluent_predicates else atom in model.statics
+
+    def rec(i: int, b: dict[str, str]) -> Iterator[dict[str, str]]:
+        if i == len(pos):
+            if all(not holds(lit.atom.substitute(b)) for lit in neg):
+                yield b
+            return
+        atom = pos[i].atom.substitute(b)
+        if atom.is_ground():
+            if holds(atom):
+                yield from rec(i + 1, b)
+            return
+        first = atom.args[0] if atom.args else None
+        for cand in model._candidates(atom, state):  # the index, in its order
+            if isinstance(first, str) and not is_variable(first) and cand.args[0] != first:
+                continue
+            nb = unify(atom, cand, b)
+            if nb is not None:
+                yield from rec(i + 1, nb)
+
+    yield from rec(0, dict(binding))
+
+
+@pytest.fixture(scope="module")
+def demo_states() -> tuple[Model, list[State]]:
+    world = load_world("kejia_home")
+    domain = load_domain("kejia")
+    beliefs = make_beliefs(world, "map_and_people")
+    from homebot.language import parse_command
+    from homebot.tasks.goals import make_task
+
+    task, beliefs = make_task(parse_command(DEMO_COMMAND, world), beliefs)
+    sub = task.subgoals[0]
+    problem = beliefs.problem(sub.goal, sub.goal_not)
+    plan = get_planner("asp").plan(domain, problem)
+    assert plan
+    return model_for(domain, problem.statics), list(plan.states)
+
+
+def test_compiled_matcher_enumerates_what_the_plain_one_does(
+    demo_states: tuple[Model, list[State]],
+) -> None:
+    model, states = demo_states
+    domain = model.domain
+    names = sorted({n for s in states for a in s for n in a.names} | {"robot", "gripper"})
+    checked = 0
+    for state in states:
+        for decl in domain.actions:
+            lit_sets = [decl.pre, *(e.condition for e in decl.effects)]
+            for p in decl.params:
+                # every binding of the first parameter, the rest left to the matcher
+                for value in names:
+                    binding = {p.name: value}
+                    for lits in lit_sets:
+                        got = list(model.solutions(lits, binding, state))
+                        want = list(_reference_solutions(model, lits, binding, state))
+                        assert got == want, (decl.name, binding, lits)
+                        checked += 1
+                break
+    assert checked > 1000
+
+
+def test_a_binding_to_a_variable_name_is_matched_not_tested(
+    demo_states: tuple[Model, list[State]],
+) -> None:
+    # a parameter bound to "X" leaves a variable in the atom: the plain matcher unifies it
+    model, states = demo_states
+    decl = model.domain.action("moveTo")
+    assert decl is not None
+    for state in states:
+        b = {"L": "Anything", "R": "kitchen"}
+        assert list(model.solutions(decl.pre, b, state)) == list(
+            _reference_solutions(model, decl.pre, b, state)
+        )
+
+
+def test_demo_runs_twice_alike() -> None:
+    # the caches (model, statics, predicted states) keep one seed one trace
+    world = load_world("kejia_home")
+    ep = Episode(world=world, command=DEMO_COMMAND, backend="symbolic")
+    a, _ = run_episode(ep)
+    b, _ = run_episode(ep)
+    strip = ("planning_time",)
+    ja = [{k: v for k, v in e.to_json().items() if k not in strip} for e in a.trace.events]
+    jb = [{k: v for k, v in e.to_json().items() if k not in strip} for e in b.trace.events]
+    assert str(a.status) == "success"
+    assert ja == jb
