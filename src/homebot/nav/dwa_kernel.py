@@ -223,7 +223,10 @@ def score_kernel(
         # the times are evenly spaced: turn (cos, sin) of the heading by a fixed step
         # instead of calling sin and cos at every sample
         cd, sd = math.cos(wsafe * step), math.sin(wsafe * step)
-        ct, st = math.cos(yaw + wsafe * times[0]), math.sin(yaw + wsafe * times[0])
+        if times[0] == step:  # the first sample is one step on (linspace(step, horizon))
+            ct, st = c0 * cd - s0 * sd, s0 * cd + c0 * sd
+        else:
+            ct, st = math.cos(yaw + wsafe * times[0]), math.sin(yaw + wsafe * times[0])
         for j in range(steps):
             if j:
                 ct, st = ct * cd - st * sd, st * cd + ct * sd
@@ -240,8 +243,10 @@ def score_kernel(
                 c_best = c
             ex, ey, eth = px, py, th
         progress = (c_best - c_now) / per_m if math.isfinite(c_best) else 1e3
-        head = math.atan2(carrot[1] - ey, carrot[0] - ex) - eth
-        head = abs((head + math.pi) % (2.0 * math.pi) - math.pi)
+        # the heading error to the carrot, wrapped to [0, pi]: the angle between the end
+        # heading (ct, st) and the direction to the carrot, one atan2 and no modulo
+        ux, uy = carrot[0] - ex, carrot[1] - ey
+        head = abs(math.atan2(ct * uy - st * ux, ct * ux + st * uy))
         d_path = 0.0
         if path.shape[0]:
             dmin = math.inf
