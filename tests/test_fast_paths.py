@@ -7,15 +7,20 @@ shortcut that changes a result fails here.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Iterator
 
 import pytest
 
+from homebot.executive.loop import Executive
+from homebot.knowledge.beliefs import Beliefs, _rename
 from homebot.knowledge.policies import make_beliefs
 from homebot.language.nlp import EXCLUDED_PIPES, MODEL_NAME, Token, analyse, load_model
-from homebot.planning.atoms import Atom, is_variable
+from homebot.outcome import Outcome
+from homebot.planning.atoms import Atom, is_variable, parse_atom
 from homebot.planning.domain import load_domain
 from homebot.planning.lang.ast import Literal
+from homebot.planning.plan import GroundAction
 from homebot.planning.planner import get_planner
 from homebot.planning.semantics import Model, State, model_for, unify
 from homebot.session import DEMO_COMMAND, Episode, run_episode
@@ -146,3 +151,61 @@ def test_demo_runs_twice_alike() -> None:
     jb = [{k: v for k, v in e.to_json().items() if k not in strip} for e in b.trace.events]
     assert str(a.status) == "success"
     assert ja == jb
+
+
+# ---- beliefs and the executive ----------------------------------------------------
+def _fresh_statics(beliefs: Beliefs) -> frozenset[Atom]:
+    # a new value of the same fields: nothing cached
+    return dataclasses.replace(beliefs).statics
+
+
+def test_statics_handed_on_by_fluent_updates_equal_recomputed_ones() -> None:
+    world = load_world("kejia_home")
+    b = make_beliefs(world, "map_and_people")
+    first = b.statics
+    assert Atom("room", ("kitchen",)) in first and Atom("gripper", ("gripper",)) in first
+    moved = b.with_fluents(
+        [Atom("inRoom", ("robot", "kitchen"))], [Atom("inRoom", ("robot", "study"))]
+    )
+    assert moved.statics is first  # handed on, not rebuilt
+    assert moved.statics == _fresh_statics(moved)
+    b2 = moved.assume("o1", "beer", "kitchen_table")  # a new object: new statics
+    assert Atom("object", ("o1",)) in b2.statics and b2.statics == _fresh_statics(b2)
+    b3 = b2.bind("o1", "beer1").with_fluents([Atom("open", ("study_corridor1",))])
+    assert b3.statics == _fresh_statics(b3)
+    assert b3.problem(frozenset()).statics == b3.statics
+
+
+def test_rename_keeps_atoms_that_mention_no_renamed_name() -> None:
+    a = parse_atom("inRoom(robot,kitchen)")
+    nested = parse_atom("assume(isPlaced(beer1,kitchen_table))")
+    assert _rename(a, {"beer1": "o1"}) is a
+    assert _rename(nested, {"beer1": "o1"}) == parse_atom("assume(isPlaced(o1,kitchen_table))")
+    assert _rename(nested, {"coke": "o2"}) is nested
+
+
+def test_executive_takes_the_predicted_state_only_when_apply_gives_it(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    reused: list[int] = []
+    original = Executive._succeeded
+
+    def checked(
+        self: Executive,
+        step: GroundAction,
+        out: Outcome,
+        beliefs: Beliefs,
+        model: Model,
+        after: frozenset[Atom] | None = None,
+    ) -> Beliefs:
+        if after is not None:
+            assert after == model.apply(step.name, step.args, beliefs.state), step
+            reused.append(1)
+        return original(self, step, out, beliefs, model, after)
+
+    monkeypatch.setattr(Executive, "_succeeded", checked)
+    world = load_world("kejia_home")
+    for backend in ("symbolic", "kinematic"):
+        result, _ = run_episode(Episode(world=world, command=DEMO_COMMAND, backend=backend))
+        assert str(result.status) == "success"
+    assert len(reused) >= 20  # two demos of ~13 steps: nearly every step reused its prediction

@@ -111,7 +111,7 @@ class Executive:
         first = True
         while True:
             self._latest = beliefs
-            model = model_for(self.domain, beliefs.problem(sub.goal).statics)
+            model = model_for(self.domain, beliefs.statics)
             if _satisfied(model, beliefs, sub):
                 return beliefs
             if self.backend.time > self.budget.max_sim_time:
@@ -163,15 +163,17 @@ class Executive:
         # are exactly what that check predicted, the rest is known to hold
         predicted: tuple[frozenset[Atom], ...] = plan.states
         offset = 0
+        # the model the predicted states come from (the plan's: same beliefs, same statics)
+        predicted_by = model
         for i, step in enumerate(steps):
-            model = model_for(self.domain, beliefs.problem(sub.goal).statics)
+            model = model_for(self.domain, beliefs.statics)
             state = beliefs.state
             if i - offset < len(predicted) and predicted[i - offset] == state:
                 continue_ok = True
             else:
                 check = validate_plan(model, state, steps[i:], sub.goal, sub.goal_not)
                 continue_ok = check.ok
-                predicted, offset = check.states, i
+                predicted, offset, predicted_by = check.states, i, model
             if not continue_ok:
                 idx = (check.failed_step or 0) + i
                 trace.add(
@@ -198,7 +200,10 @@ class Executive:
             )
             before = beliefs
             if out.ok:
-                beliefs = self._succeeded(step, out, beliefs, model)
+                # the state this step leads to was predicted from this very state and model
+                k = i - offset + 1
+                after = predicted[k] if predicted_by is model and k < len(predicted) else None
+                beliefs = self._succeeded(step, out, beliefs, model, after)
             beliefs = beliefs.observe_all(out.observations)
             if not out.ok:
                 self._latest = beliefs
@@ -210,11 +215,17 @@ class Executive:
         return beliefs, True, False
 
     def _succeeded(
-        self, step: GroundAction, out: Outcome, beliefs: Beliefs, model: Model
+        self,
+        step: GroundAction,
+        out: Outcome,
+        beliefs: Beliefs,
+        model: Model,
+        after: frozenset[Atom] | None = None,
     ) -> Beliefs:
-        beliefs = beliefs.after_state(
-            model.apply(step.name, step.args, beliefs.state), self.backend.time
-        )
+        """Beliefs after ``step`` did what it should (``after``: its predicted state, if known)."""
+        if after is None:
+            after = model.apply(step.name, step.args, beliefs.state)
+        beliefs = beliefs.after_state(after, self.backend.time)
         bound = out.details.get("bound")
         if step.name == "findObj" and bound and bound != step.args[0]:
             hyp = step.args[0]

@@ -149,6 +149,16 @@ class Beliefs:
     # ---- export -----------------------------------------------------------------
     def problem(self, goal: Iterable[Atom], goal_not: Iterable[Atom] = ()) -> Problem:
         """The planning problem these beliefs pose for ``goal``."""
+        hyps = tuple(sorted(self.hypotheses.items()))
+        return Problem(self.statics, self.state, frozenset(goal), frozenset(goal_not), hyps)
+
+    @cached_property
+    def statics(self) -> frozenset[Atom]:
+        """The static facts of :meth:`problem`: the map, the catalogue and the objects' types.
+
+        Computed once per beliefs value, and handed on by updates that change
+        only fluents (the executive asks for them before every step).
+        """
         s = self.static
         statics: set[Atom] = {Atom("gripper", (GRIPPER,))}
         statics.update(Atom("room", (r,)) for r in s.rooms)
@@ -167,8 +177,7 @@ class Beliefs:
             statics.add(Atom("object", (obj,)))
             if s.categories.graspable(cat):
                 statics.add(Atom("graspable", (obj,)))
-        hyps = tuple(sorted(self.hypotheses.items()))
-        return Problem(frozenset(statics), self.state, frozenset(goal), frozenset(goal_not), hyps)
+        return frozenset(statics)
 
     # ---- updates ------------------------------------------------------------------
     def with_fluents(
@@ -186,7 +195,10 @@ class Beliefs:
             f.pop(_rename(a, real), None)
         for a in add:
             f[_rename(a, real)] = Fact(provenance, t)
-        return replace(self, fluents=_frozen(f), t=max(self.t, t))
+        new = replace(self, fluents=_frozen(f), t=max(self.t, t))
+        if "statics" in self.__dict__:  # only fluents changed: the statics are still these
+            new.__dict__["statics"] = self.__dict__["statics"]
+        return new
 
     def after_state(self, new_state: frozenset[Atom], t: float) -> Beliefs:
         """New beliefs whose fluents are ``new_state`` (an action's predicted outcome)."""
@@ -332,9 +344,9 @@ def _inner_subject(a: Atom) -> str | None:
 
 
 def _rename(a: Atom, mapping: Mapping[str, str]) -> Atom:
+    """``a`` with names replaced by ``mapping`` (``a`` itself when none of its names is mapped)."""
     if not mapping:
         return a
-    return Atom(
-        a.pred,
-        tuple(_rename(x, mapping) if isinstance(x, Atom) else mapping.get(x, x) for x in a.args),
-    )
+    args = a.args
+    new = tuple([_rename(x, mapping) if isinstance(x, Atom) else mapping.get(x, x) for x in args])
+    return a if new == args else Atom(a.pred, new)
