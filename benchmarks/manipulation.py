@@ -47,7 +47,15 @@ def _median_ms(fn: Callable[[], object], repeat: int) -> float:
 
 
 def main() -> None:
-    """Time the IK (scalar, vectorised, elevator search) and the camera; print JSON."""
+    """Time the IK (scalar, vectorised, elevator search), the camera and the skills; print JSON."""
+    world = load_world("kejia_home")
+    out = ik_and_camera(world)
+    out.update(_manipulation(world))
+    print(json.dumps(out, indent=2))
+
+
+def ik_and_camera(world: World) -> dict[str, object]:
+    """IK solves per second (scalar, vectorised, elevator search) and camera look times."""
     rng = np.random.default_rng(0)
     n = 200_000
     targets = np.column_stack(
@@ -66,7 +74,6 @@ def main() -> None:
         reach_with_elevator(x, y, 0.5, current_elevator=0.7)
     search_s = time.perf_counter() - start
 
-    world = load_world("kejia_home")
     table = world.location("kitchen_table")
     base = Pose(table.rect.center[0], table.rect.y2 + 0.7, -math.pi / 2)
     pan, tilt = look_at(base, surface_point(table))
@@ -87,8 +94,7 @@ def main() -> None:
         "camera_search_location_median_ms": round(search_ms, 3),
         "camera_objects_in_world": len(world.objects),
     }
-    out.update(_manipulation(world))
-    print(json.dumps(out, indent=2))
+    return out
 
 
 def _manipulation(world: World) -> dict[str, object]:

@@ -33,7 +33,12 @@ model loaded), then timed; figures are medians. Figures:
   explain is in range). ``laser_casts_per_sim_s`` and ``laser_beams_per_cast``
   count what the demo really cast.
 
-Targets on one core: path query <= 5 ms, scan <= 0.5 ms, real-time factor >= 1000.
+* ``ik_*``, ``elevator_searches_per_s``, ``camera_*``: the arm's IK solves per second
+  (scalar and vectorised) and the camera's look times, from
+  ``benchmarks/manipulation.py`` (which also times each skill).
+
+Targets on one core: path query <= 5 ms, scan <= 0.5 ms, real-time factor >= 1000 (the
+demo's, manipulation included), IK >= 50,000 solves/s vectorised or >= 20,000 scalar.
 """
 
 from __future__ import annotations
@@ -47,6 +52,7 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+from manipulation import ik_and_camera  # benchmarks/manipulation.py, next to this script
 
 from homebot.nav.planner import GlobalPlanner
 from homebot.nav.result import NavResult
@@ -206,7 +212,15 @@ def main() -> None:
         "ticks": ticks,
         "load_average_1min": round(os.getloadavg()[0], 2),
         "cpus": os.cpu_count(),
-        "targets": {"path_query_ms": 5.0, "scan_ms": 0.5, "rtf": 1000.0},
+    }
+    out.update(ik_and_camera(world))
+    out["targets"] = {
+        "path_query_ms": 5.0,
+        "scan_ms": 0.5,
+        "rtf": 1000.0,
+        "demo_rtf": 1000.0,
+        "ik_vectorised_solves_per_s": 50_000,
+        "ik_scalar_solves_per_s": 20_000,
     }
     print(json.dumps(out, indent=2))
 
