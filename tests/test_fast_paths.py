@@ -8,8 +8,10 @@ shortcut that changes a result fails here.
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Iterator
 
+import numpy as np
 import pytest
 
 from homebot.executive.loop import Executive
@@ -24,7 +26,9 @@ from homebot.planning.plan import GroundAction
 from homebot.planning.planner import get_planner
 from homebot.planning.semantics import Model, State, model_for, unify
 from homebot.session import DEMO_COMMAND, Episode, run_episode
+from homebot.sim.kinematic import KinematicBackend
 from homebot.world.io import load_world
+from homebot.world.model import Pose
 
 COMMANDS = [
     DEMO_COMMAND,
@@ -209,3 +213,59 @@ def test_executive_takes_the_predicted_state_only_when_apply_gives_it(
         result, _ = run_episode(Episode(world=world, command=DEMO_COMMAND, backend=backend))
         assert str(result.status) == "success"
     assert len(reused) >= 20  # two demos of ~13 steps: nearly every step reused its prediction
+
+
+# ---- kinematic collision checks ---------------------------------------------------------
+def _one_pose_collisions(backend: KinematicBackend, p0: Pose, shifts: np.ndarray) -> np.ndarray:
+    """The footprint check one pose at a time, as it was before poses were batched."""
+    fp = backend.body.footprint
+    c, s = math.cos(p0.yaw), math.sin(p0.yaw)
+    pts = fp.points
+    if shifts.size > 1 and (np.all(shifts > 0) or np.all(shifts < 0)):
+        lead = pts[:, 0].max() if shifts[0] > 0 else pts[:, 0].min()
+        pts = pts[np.isclose(pts[:, 0], lead)]
+    px = pts[None, :, 0] + shifts[:, None]
+    py = np.broadcast_to(pts[None, :, 1], px.shape)
+    xs, ys = p0.x + c * px - s * py, p0.y + s * px + c * py
+    grid = backend.body.truth_grid
+    rows, cols = grid.world_to_cells(xs.ravel(), ys.ravel())
+    inside = (rows >= 0) & (cols >= 0) & (rows < grid.rows) & (cols < grid.cols)
+    hit = ~inside
+    hit[inside] = grid.blocked[rows[inside], cols[inside]]
+    bad = hit.reshape(px.shape).any(axis=1)
+    hx, hy = fp.half
+    for cx, cy, r in backend.body.people_circles():
+        lx = c * (cx - p0.x) + s * (cy - p0.y) - shifts
+        ly = -s * (cx - p0.x) + c * (cy - p0.y)
+        ex = np.maximum(np.abs(lx) - hx, 0.0)
+        ey = max(abs(ly) - hy, 0.0)
+        bad |= np.hypot(ex, ey) < r
+    return np.asarray(bad)
+
+
+def test_batched_footprint_checks_answer_as_one_pose_at_a_time() -> None:
+    world = load_world("kejia_home")
+    backend = KinematicBackend(world, seed=0)
+    assert backend.body.people_circles().shape[0] > 0  # the people's circles are checked too
+    rng = np.random.default_rng(3)
+    g = backend.body.truth_grid.bounds
+    shift_sets = [
+        np.zeros(1),
+        np.arange(1, 61) * 0.01,
+        -np.arange(1, 31) * 0.01,
+        np.linspace(-0.3, 0.3, 13),
+    ]
+    hits = 0
+    for trial in range(400):
+        p = Pose(rng.uniform(g.x1 - 0.3, g.x2 + 0.3), rng.uniform(g.y1 - 0.3, g.y2 + 0.3), 0.0)
+        p = Pose(p.x, p.y, float(rng.uniform(-4.0, 4.0)))
+        shifts = shift_sets[trial % len(shift_sets)]
+        want = _one_pose_collisions(backend, p, shifts)
+        assert np.array_equal(backend._hits([p], shifts)[0], want)
+        first = int(np.flatnonzero(want)[0]) if want.any() else -1
+        assert backend._first_collision(p, shifts) == first
+        hits += int(want.any())
+        sweep = [Pose(p.x, p.y, p.yaw + 1.3 * k / 8) for k in range(1, 9)]
+        each = np.array([_one_pose_collisions(backend, q, shifts)[0] for q in sweep])
+        assert np.array_equal(backend._hits(sweep, shifts)[:, 0], each)
+    assert 50 < hits < 390  # both answers occur

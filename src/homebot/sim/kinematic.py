@@ -101,6 +101,7 @@ class KinematicBackend(SymbolicBackend):
         self._events_done = len(self.faults.door_events)
         self._moves_done = len(self.faults.person_moves)
         self.upper = UpperBody.rest(spec)
+        self._lead_cache: dict[tuple[int, bool], tuple[np.ndarray, np.ndarray]] = {}
 
     # ---- Backend protocol ------------------------------------------------------------
     @property
@@ -288,7 +289,7 @@ class KinematicBackend(SymbolicBackend):
             self.body.run_due_events()
 
     def _collides(self, pose: Pose) -> bool:
-        return self._first_collision(pose, np.zeros(1)) == 0
+        return bool(self._hits([pose], np.zeros(1))[0, 0])
 
     def _first_collision(self, p0: Pose, shifts: np.ndarray) -> int:
         """Index of the first shift along the heading whose footprint hits something, or -1.
@@ -296,31 +297,62 @@ class KinematicBackend(SymbolicBackend):
         One vectorised look-up for all shifts: the true grid (walls, furniture,
         closed doors) and the people's circles.
         """
+        idx = np.flatnonzero(self._hits([p0], shifts)[0])
+        return int(idx[0]) if idx.size else -1
+
+    def _lead_points(self, forward: bool) -> np.ndarray:
+        """The footprint's samples on its leading edge (front when ``forward``, else back)."""
         fp = self.body.footprint
-        c, s = math.cos(p0.yaw), math.sin(p0.yaw)
+        key = (id(fp.points), forward)
+        hit = self._lead_cache.get(key)
+        if hit is None or hit[0] is not fp.points:
+            pts = fp.points
+            lead = pts[:, 0].max() if forward else pts[:, 0].min()
+            hit = (pts, pts[np.isclose(pts[:, 0], lead)])
+            self._lead_cache[key] = hit
+        return hit[1]
+
+    def _hits(self, poses: list[Pose], shifts: np.ndarray) -> np.ndarray:
+        """Whether the footprint at each pose, shifted, hits something: ``(poses, shifts)``.
+
+        The arithmetic is element for element that of one pose at a time (the
+        same operations in the same order, sines and cosines from :mod:`math`),
+        so batching poses changes no answer, only the number of NumPy calls.
+        """
+        fp = self.body.footprint
         pts = fp.points
         if shifts.size > 1 and (np.all(shifts > 0) or np.all(shifts < 0)):
             # a straight move from a free pose sweeps only what its leading edge crosses
-            lead = pts[:, 0].max() if shifts[0] > 0 else pts[:, 0].min()
-            pts = pts[np.isclose(pts[:, 0], lead)]
-        px = pts[None, :, 0] + shifts[:, None]
-        py = np.broadcast_to(pts[None, :, 1], px.shape)
-        xs, ys = p0.x + c * px - s * py, p0.y + s * px + c * py
+            pts = self._lead_points(bool(shifts[0] > 0))
+        n = len(poses)
+        if n == 1:  # plain floats: the same numbers as (1, 1) arrays, with less overhead
+            p = poses[0]
+            c: float | np.ndarray = math.cos(p.yaw)
+            s: float | np.ndarray = math.sin(p.yaw)
+            x0: float | np.ndarray = p.x
+            y0: float | np.ndarray = p.y
+        else:  # (n, 1): one row per pose
+            c = np.array([[math.cos(p.yaw)] for p in poses])
+            s = np.array([[math.sin(p.yaw)] for p in poses])
+            x0 = np.array([[p.x] for p in poses])
+            y0 = np.array([[p.y] for p in poses])
+        px = (pts[None, :, 0] + shifts[:, None]).ravel()  # (S * P,)
+        py = np.broadcast_to(pts[None, :, 1], (shifts.size, pts.shape[0])).ravel()
+        xs, ys = x0 + c * px - s * py, y0 + s * px + c * py  # (n, S * P), or (S * P,) for one
         grid = self.body.truth_grid
-        rows, cols = grid.world_to_cells(xs.ravel(), ys.ravel())
+        rows, cols = grid.world_to_cells(np.ravel(xs), np.ravel(ys))
         inside = (rows >= 0) & (cols >= 0) & (rows < grid.rows) & (cols < grid.cols)
         hit = ~inside
         hit[inside] = grid.blocked[rows[inside], cols[inside]]
-        bad = hit.reshape(px.shape).any(axis=1)
+        bad = np.asarray(hit.reshape(n, shifts.size, -1).any(axis=2))  # (n, S)
         hx, hy = fp.half
         for cx, cy, r in self.body.people_circles():
-            lx = c * (cx - p0.x) + s * (cy - p0.y) - shifts
-            ly = -s * (cx - p0.x) + c * (cy - p0.y)
+            lx = c * (cx - x0) + s * (cy - y0) - shifts  # (S,), or (n, S)
+            ly = -s * (cx - x0) + c * (cy - y0)  # a float, or (n, 1)
             ex = np.maximum(np.abs(lx) - hx, 0.0)
-            ey = max(abs(ly) - hy, 0.0)
+            ey = max(abs(ly) - hy, 0.0) if n == 1 else np.maximum(np.abs(ly) - hy, 0.0)
             bad |= np.hypot(ex, ey) < r
-        idx = np.flatnonzero(bad)
-        return int(idx[0]) if idx.size else -1
+        return bad
 
     def _ahead(self, pose: Pose, d: float) -> Pose:
         return Pose(pose.x + d * math.cos(pose.yaw), pose.y + d * math.sin(pose.yaw), pose.yaw)
@@ -356,9 +388,9 @@ class KinematicBackend(SymbolicBackend):
         if not math.isfinite(angle):
             return f"bad turn {angle}"
         p0 = self.body.pose
-        for k in range(1, 9):
-            if self._collides(Pose(p0.x, p0.y, p0.yaw + angle * k / 8)):
-                return "no room to turn"
+        sweep = [Pose(p0.x, p0.y, p0.yaw + angle * k / 8) for k in range(1, 9)]
+        if self._hits(sweep, np.zeros(1)).any():
+            return "no room to turn"
         w = 0.8 * self.spec.base.max_angular_speed
         dt = abs(angle) / w + w / self.spec.base.max_angular_accel
         yaw = math.atan2(math.sin(p0.yaw + angle), math.cos(p0.yaw + angle))
