@@ -25,6 +25,9 @@ from homebot.planning.lang.ast import Literal
 from homebot.planning.plan import GroundAction
 from homebot.planning.planner import get_planner
 from homebot.planning.semantics import Model, State, model_for, unify
+from homebot.robot.arm import ArmJoints
+from homebot.robot.arm_batch import arm_reach_many, unreachable_at_any_elevator
+from homebot.robot.spec import DEFAULT_SPEC
 from homebot.session import DEMO_COMMAND, Episode, run_episode
 from homebot.sim.kinematic import KinematicBackend
 from homebot.world.io import load_world
@@ -269,3 +272,42 @@ def test_batched_footprint_checks_answer_as_one_pose_at_a_time() -> None:
         each = np.array([_one_pose_collisions(backend, q, shifts)[0] for q in sweep])
         assert np.array_equal(backend._hits(sweep, shifts)[:, 0], each)
     assert 50 < hits < 390  # both answers occur
+
+
+# ---- arm reach planning -------------------------------------------------------------------
+def test_rows_no_elevator_reaches_fail_at_every_elevator() -> None:
+    rng = np.random.default_rng(5)
+    targets = np.column_stack(
+        (rng.uniform(-1.5, 1.5, 3000), rng.uniform(-1.5, 1.5, 3000), rng.uniform(0.0, 1.8, 3000))
+    )
+    never = unreachable_at_any_elevator(targets)
+    assert 100 < int(never.sum()) < 2900
+    for e in np.linspace(0.0, DEFAULT_SPEC.elevator.travel, 15):
+        assert not arm_reach_many(targets[never], elevator=e).ok.any()
+
+
+def test_reach_plans_equal_those_of_the_whole_grid(monkeypatch: pytest.MonkeyPatch) -> None:
+    import homebot.skills.reach as reach
+
+    rng = np.random.default_rng(7)
+    cases = []
+    for _ in range(60):
+        base = Pose(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), float(rng.uniform(-3, 3)))
+        ahead = float(rng.uniform(0.2, 1.4))
+        side = float(rng.uniform(-0.6, 0.6))
+        c, s = math.cos(base.yaw), math.sin(base.yaw)
+        target = (
+            base.x + c * ahead - s * side,
+            base.y + s * ahead + c * side,
+            float(rng.uniform(0.3, 1.5)),
+        )
+        lo = float(rng.uniform(-0.5, 0.0))
+        cases.append((base, target, (lo, lo + float(rng.uniform(0.0, 0.8)))))
+    start = ArmJoints(0.0, -math.pi / 2, 0.0, math.pi / 2, 0.0)
+    fast = [reach.plan_reach(b, t, elevator=0.7, shifts=sh, start=start) for b, t, sh in cases]
+    monkeypatch.setattr(
+        reach, "unreachable_at_any_elevator", lambda t, spec: np.zeros(len(t), dtype=bool)
+    )
+    whole = [reach.plan_reach(b, t, elevator=0.7, shifts=sh, start=start) for b, t, sh in cases]
+    assert fast == whole
+    assert 10 < sum(p.ok for p in fast) < 60  # plans and failures both compared

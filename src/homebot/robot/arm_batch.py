@@ -36,7 +36,13 @@ from homebot.robot.arm import (
 )
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 
-__all__ = ["FAILURE_CODES", "ArmBatch", "arm_reach_many", "reach_with_elevator"]
+__all__ = [
+    "FAILURE_CODES",
+    "ArmBatch",
+    "arm_reach_many",
+    "reach_with_elevator",
+    "unreachable_at_any_elevator",
+]
 
 FAILURE_CODES: tuple[IKFailureCode, ...] = tuple(IKFailureCode)
 """``ArmBatch.code`` indexes this tuple (``-1`` where the solve succeeded)."""
@@ -177,6 +183,30 @@ def arm_reach_many(
     case[~ok] = 0
     fam[~ok] = 0
     return ArmBatch(pts, elev, joints, ok, case, fam, code, spec)
+
+
+def unreachable_at_any_elevator(
+    targets: ArrayLike, *, spec: KejiaSpec = DEFAULT_SPEC
+) -> NDArray[np.bool_]:
+    """``(N,)``: targets that :func:`arm_reach_many` fails at every elevator position.
+
+    The elevator moves the shoulder up and down only, so a target beyond the
+    yaw limits (the very test of :func:`arm_reach_many`), or horizontally
+    farther from the wrist circle than the two links reach (with a margin far
+    above rounding), fails wherever the elevator is. ``False`` means "maybe
+    reachable": the full solve decides. Callers that search elevator
+    positions skip the rows this marks (:func:`homebot.skills.reach.plan_reach`).
+    """
+    pts = np.atleast_2d(np.asarray(targets, dtype=np.float64))
+    arm = spec.arm
+    ax, ay, _ = arm.shoulder_xyz
+    with np.errstate(invalid="ignore", divide="ignore"):
+        dx = pts[:, 0] - ax
+        dy = pts[:, 1] - ay
+        d_xy = np.hypot(dx, dy)
+        yaw = np.where(d_xy > _EPS, np.arctan2(dy, dx), 0.0)
+        far = np.abs(d_xy - arm.l3) > arm.l1 + arm.l2 + 1e-6
+    return np.asarray(~_within(yaw, arm.yaw_limits) | far)
 
 
 def reach_with_elevator(

@@ -25,7 +25,11 @@ from typing import Literal
 import numpy as np
 
 from homebot.robot.arm import ArmJoints, IKFailureCode
-from homebot.robot.arm_batch import arm_reach_many, reach_with_elevator
+from homebot.robot.arm_batch import (
+    arm_reach_many,
+    reach_with_elevator,
+    unreachable_at_any_elevator,
+)
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.skills.geometry import Vec3, to_base
 from homebot.world.model import Pose
@@ -137,8 +141,15 @@ def plan_reach(
         n = math.hypot(ux, uy) or 1.0
         px, py = tx - back * ux / n, ty - back * uy / n
         pts.append(((px, py, tz), (tx, ty, tz), (tx, ty, tz + lift), (px, py, tz + lift)))
-    four = np.asarray(pts, dtype=np.float64)  # (S, 4, 3)
-    ns, ne = s_grid.size, e_grid.size
+    every = np.asarray(pts, dtype=np.float64)  # (S, 4, 3)
+    # shifts with a pose no elevator position reaches fail in every column: solve only the others
+    rows = np.flatnonzero(
+        ~unreachable_at_any_elevator(every.reshape(-1, 3), spec=spec).reshape(-1, 4).any(axis=1)
+    )
+    if rows.size == 0:
+        return _failure(base, target, elevator, s_grid, spec)
+    four, shift = every[rows], s_grid[rows]
+    ns, ne = rows.size, e_grid.size
     flat = np.repeat(four[:, None, :, :], ne, axis=1).reshape(-1, 3)  # (S*E*4, 3)
     elev = np.repeat(np.tile(e_grid, ns), 4)
     batch = arm_reach_many(flat, elevator=elev, spec=spec)
@@ -147,7 +158,7 @@ def plan_reach(
         return _failure(base, target, elevator, s_grid, spec)
     q_all = batch.joints.reshape(ns, ne, 4, 5)
     cost = (
-        np.abs(s_grid)[:, None] / APPROACH_SPEED
+        np.abs(shift)[:, None] / APPROACH_SPEED
         + np.abs(e_grid - elevator)[None, :] / spec.elevator.speed
     )
     if start is not None:  # the arm's own motion time through the four poses
@@ -160,7 +171,7 @@ def plan_reach(
     q = q_all[i, j]
     joints = [ArmJoints(*(float(v) for v in row)) for row in q]
     return ReachPlan(
-        float(s_grid[i]),
+        float(shift[i]),
         float(e_grid[j]),
         joints[0],
         joints[1],
