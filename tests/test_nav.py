@@ -14,7 +14,7 @@ from homebot.nav.planner import GlobalPlanner
 from homebot.nav.result import NavResult
 from homebot.outcome import Status
 from homebot.robot.spec import DEFAULT_SPEC
-from homebot.sim.body import PERSON_RADIUS, KinematicBody
+from homebot.sim.body import PERSON_RADIUS, KinematicBody, door_passage
 from homebot.world.io import load_world
 from homebot.world.model import (
     Category,
@@ -64,6 +64,7 @@ def test_standoffs_face_their_furniture_from_free_space(home: World) -> None:
     for loc in home.locations:
         p = b.standoff(loc.name)
         assert not b.costmap.is_lethal(p.x, p.y)
+
         # a step ahead along the heading gets closer to the furniture's rectangle
         def gap(x: float, y: float, r: Rect = loc.rect) -> float:
             return math.hypot(max(r.x1 - x, 0, x - r.x2), max(r.y1 - y, 0, y - r.y2))
@@ -152,8 +153,15 @@ def test_move_in_through_a_door_closed_from_the_start_is_blocked(home: World) ->
 def corridor_world() -> World:
     cats = CategoryTree((Category("object", None),))
     return World(
-        "corridor", (Room("corridor", Rect(0.0, 0.0, 8.0, 3.0)),), (), (), (), (), "corridor",
-        Pose(0.8, 1.5, 0.0), cats,
+        "corridor",
+        (Room("corridor", Rect(0.0, 0.0, 8.0, 3.0)),),
+        (),
+        (),
+        (),
+        (),
+        "corridor",
+        Pose(0.8, 1.5, 0.0),
+        cats,
     )
 
 
@@ -192,8 +200,15 @@ def test_goal_inside_an_obstacle_is_unreachable_at_once(home: World) -> None:
 def test_goal_in_a_closed_off_room_has_no_path() -> None:
     cats = CategoryTree((Category("object", None),))
     w = World(
-        "two", (Room("a", Rect(0, 0, 3, 3)), Room("b", Rect(3, 0, 6, 3))), (), (), (), (), "a",
-        Pose(1.5, 1.5), cats,
+        "two",
+        (Room("a", Rect(0, 0, 3, 3)), Room("b", Rect(3, 0, 6, 3))),
+        (),
+        (),
+        (),
+        (),
+        "a",
+        Pose(1.5, 1.5),
+        cats,
     )
     r = body(w).go_to(Pose(4.5, 1.5))
     assert r.status is Status.UNREACHABLE and r.reason == "no path"
@@ -242,3 +257,39 @@ def test_planner_reuses_each_goals_field_and_forgets_it_when_the_map_changes(hom
     # closing the kitchen door in the costmap cuts the kitchen off
     cm.block(door_opening(home.door("living_room_kitchen"), 0.1, margin=0.0))
     assert pl.plan((0.75, 0.0), goals[0]) is None
+
+
+def test_a_local_plan_through_each_door_is_the_global_one(home: World) -> None:
+    """``local``: Dijkstra round the start–goal box only; the same path through a door."""
+    b = body(home)
+    for door in home.doors:
+        for side in (0, 1):
+            room = b.world.room(door.rooms[side])
+            before, beyond = door_passage(door, room.rect, b.config.door_pass)
+            start, goal = (before.x, before.y), (beyond.x, beyond.y)
+            full = GlobalPlanner(b.costmap).navigation_function(start, goal)
+            near = GlobalPlanner(b.costmap).navigation_function(start, goal, local=1.5)
+            assert full is not None and near is not None, door.name
+            assert np.array_equal(full[0].points, near[0].points), door.name
+            # the local field is finite only round the door
+            pad, _, _, _ = near[1].padded()
+            finite = np.isfinite(pad).sum()
+            assert 0 < finite < 0.5 * np.isfinite(full[1].padded()[0]).sum()
+
+
+def test_a_local_plan_with_no_way_inside_its_box_looks_at_the_whole_map(home: World) -> None:
+    cm = Costmap(rasterise(home), DEFAULT_SPEC.base)
+    for name, detour in (("living_room_dining_room", True), ("living_room_kitchen", False)):
+        door = home.door(name)
+        room = home.room(door.rooms[0])
+        before, beyond = door_passage(door, room.rect, 0.7)
+        cm.block(door_opening(door, 0.1, margin=0.0))
+        start, goal = (before.x, before.y), (beyond.x, beyond.y)
+        full = GlobalPlanner(cm).navigation_function(start, goal)
+        near = GlobalPlanner(cm).navigation_function(start, goal, local=1.5)
+        if detour:  # the dining room is also reached from the corridor: the same detour
+            assert full is not None and near is not None
+            assert np.array_equal(full[0].points, near[0].points)
+            assert full[0].length > 5.0
+        else:  # the kitchen's only door: no way at all
+            assert full is None and near is None

@@ -50,10 +50,12 @@ class DriveLoop:
         tolerance: float | None,
         yaw_tolerance: float | None,
         timeout: float | None,
+        local: float | None = None,
     ) -> None:
         cfg = body.config
         self.b = body
         self.goal = goal
+        self.local = local
         self.tol = cfg.tolerance if tolerance is None else tolerance
         self.yaw_tol = cfg.yaw_tolerance if yaw_tolerance is None else yaw_tolerance
         self.timeout = timeout
@@ -93,7 +95,9 @@ class DriveLoop:
 
     def _plan(self) -> PlannedPath | None:
         b = self.b
-        found = b.planner.navigation_function((b.pose.x, b.pose.y), (self.goal.x, self.goal.y))
+        found = b.planner.navigation_function(
+            (b.pose.x, b.pose.y), (self.goal.x, self.goal.y), local=self.local
+        )
         self.idx = 0
         if found is None:
             self.path = self.ctg = None

@@ -219,7 +219,7 @@ def score_kernel(
         wsafe = ws[i] if abs(ws[i]) >= 1e-9 else 1e-9
         r = vs[i] / wsafe
         c_best = math.inf
-        ex = ey = eth = 0.0
+        ex = ey = 0.0
         # the times are evenly spaced: turn (cos, sin) of the heading by a fixed step
         # instead of calling sin and cos at every sample
         cd, sd = math.cos(wsafe * step), math.sin(wsafe * step)
@@ -230,7 +230,6 @@ def score_kernel(
         for j in range(steps):
             if j:
                 ct, st = ct * cd - st * sd, st * cd + ct * sd
-            th = yaw + wsafe * times[j]
             px = x + r * (st - s0)
             py = y - r * (ct - c0)
             c = _look(
@@ -241,7 +240,7 @@ def score_kernel(
                     c_best = c
             else:
                 c_best = c
-            ex, ey, eth = px, py, th
+            ex, ey = px, py
         progress = (c_best - c_now) / per_m if math.isfinite(c_best) else 1e3
         # the heading error to the carrot, wrapped to [0, pi]: the angle between the end
         # heading (ct, st) and the direction to the carrot, one atan2 and no modulo

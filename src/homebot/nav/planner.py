@@ -14,6 +14,7 @@ still begins at the exact start and ends at the exact goal.
 
 from __future__ import annotations
 
+import math
 from collections import OrderedDict
 from dataclasses import dataclass
 
@@ -97,7 +98,9 @@ class GlobalPlanner:
         self.snap = snap
         self.cache_size = cache_size
         self._fields_version = -1
-        self._fields: OrderedDict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = OrderedDict()
+        self._fields: OrderedDict[
+            tuple[tuple[int, int], tuple[int, int, int, int] | None], tuple[np.ndarray, np.ndarray]
+        ] = OrderedDict()
         self._offsets = OFFSETS
 
     def _snap(self, costs: np.ndarray, cell: tuple[int, int]) -> tuple[int, int] | None:
@@ -119,25 +122,55 @@ class GlobalPlanner:
         i = int(np.argmin(d))
         return (int(rr[i] + r0), int(cc[i] + c0))
 
-    def _field(self, costs: np.ndarray, g: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
-        """Dijkstra from goal cell ``g`` over the whole grid: (cost-to-go, predecessor index).
+    def _field(
+        self, costs: np.ndarray, g: tuple[int, int], box: tuple[int, int, int, int] | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Dijkstra from goal cell ``g``: (cost-to-go, predecessor index) over the grid.
 
-        Kept per goal for the current costmap version (a small LRU), so later queries
-        to the same goal only walk the predecessors.
+        Over the whole grid, or only inside ``box`` (``r0, r1, c0, c1``; outside it
+        every cell is unreached). Kept per goal and box for the current costmap
+        version (a small LRU), so later queries to the same goal only walk the
+        predecessors.
         """
         cm = self.costmap
         if self._fields_version != cm.version:
             self._fields_version = cm.version
             self._fields.clear()
-        hit = self._fields.get(g)
+        key = (g, box)
+        hit = self._fields.get(key)
+        if hit is None and box is not None:
+            key = (g, None)  # the whole grid's field of this goal serves any box
+            hit = self._fields.get(key)
+            key = key if hit is not None else (g, box)
         if hit is not None:
-            self._fields.move_to_end(g)
+            self._fields.move_to_end(key)
             return hit
-        field = dijkstra(costs, g)
-        self._fields[g] = field
+        if box is None:
+            field = dijkstra(costs, g)
+        else:
+            r0, r1, c0, c1 = box
+            sub_cum, sub_trace = dijkstra(costs[r0:r1, c0:c1], (g[0] - r0, g[1] - c0))
+            cum = np.full(costs.shape, np.inf)
+            trace = np.full(costs.shape, -1, dtype=sub_trace.dtype)
+            cum[r0:r1, c0:c1] = sub_cum
+            trace[r0:r1, c0:c1] = sub_trace
+            field = (cum, trace)
+        self._fields[key] = field
         if len(self._fields) > self.cache_size:
             self._fields.popitem(last=False)
         return field
+
+    def _box(
+        self, costs: np.ndarray, s: tuple[int, int], g: tuple[int, int], margin: float
+    ) -> tuple[int, int, int, int] | None:
+        """The cells within ``margin`` metres of the box spanned by ``s`` and ``g``."""
+        k = math.ceil(margin / (self.costmap.grid.resolution * self.costmap.factor))
+        rows, cols = costs.shape
+        r0, r1 = max(0, min(s[0], g[0]) - k), min(rows, max(s[0], g[0]) + k + 1)
+        c0, c1 = max(0, min(s[1], g[1]) - k), min(cols, max(s[1], g[1]) + k + 1)
+        if (r0, r1, c0, c1) == (0, rows, 0, cols):
+            return None  # the whole grid anyway
+        return (r0, r1, c0, c1)
 
     def _walk(self, trace: np.ndarray, s: tuple[int, int], g: tuple[int, int]) -> np.ndarray:
         """Cells from ``s`` to ``g`` following the predecessor offsets."""
@@ -158,7 +191,7 @@ class GlobalPlanner:
         return np.asarray(cells)
 
     def _path(
-        self, start: tuple[float, float], goal: tuple[float, float]
+        self, start: tuple[float, float], goal: tuple[float, float], local: float | None = None
     ) -> tuple[PlannedPath, np.ndarray] | None:
         cm = self.costmap
         costs = cm.plan_costs()
@@ -166,9 +199,12 @@ class GlobalPlanner:
         g = self._snap(costs, cm.plan_cell(*goal))
         if s is None or g is None:
             return None
-        cum, trace = self._field(costs, g)
+        box = None if local is None else self._box(costs, s, g, local)
+        cum, trace = self._field(costs, g, box)
         total = float(cum[s])
         if not np.isfinite(total):
+            if box is not None:  # no way inside the box: look over the whole grid
+                return self._path(start, goal)
             return None
         if s == g:
             return PlannedPath(np.array([start, goal], dtype=np.float64), 0.0), cum
@@ -187,14 +223,18 @@ class GlobalPlanner:
         return None if found is None else found[0]
 
     def navigation_function(
-        self, start: tuple[float, float], goal: tuple[float, float]
+        self, start: tuple[float, float], goal: tuple[float, float], *, local: float | None = None
     ) -> tuple[PlannedPath, CostToGo] | None:
         """The path from ``start`` and the cost-to-go field of ``goal``.
 
         The field is Dijkstra from the goal (shared with :meth:`plan`'s cache); the
-        navigator calls this once per goal and per re-plan.
+        navigator calls this once per goal and per re-plan. With ``local`` the search
+        covers only the cells within ``local`` metres of the box spanned by start and
+        goal (the cost-to-go is ``inf`` beyond), and the whole grid only when no path
+        lies inside: for a short straight move such as driving through a door, whose
+        best path cannot leave that box, at a fraction of the cost.
         """
-        found = self._path(start, goal)
+        found = self._path(start, goal, local)
         if found is None:
             return None
         path, cum = found

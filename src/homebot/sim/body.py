@@ -61,6 +61,8 @@ class NavConfig:
         replan_after: seconds without an admissible command before re-planning.
         door_cover: fraction of a door's width the laser must see covered to call it closed.
         door_pass: distance (m) before/behind a door's centre for ``move_in``.
+        pass_window: margin (m) round the straight drive through a door that its
+            global plan covers (``go_to(local=...)``).
         dwa: local planner tuning.
         compiled: run the control loop compiled (:mod:`homebot.nav.drive_kernel`)
             where it applies; false forces the Python reference loop (same behaviour).
@@ -73,6 +75,7 @@ class NavConfig:
     replan_after: float = 1.0
     door_cover: float = 0.6
     door_pass: float = 0.7
+    pass_window: float = 1.5
     dwa: DWAConfig = DWAConfig()
     compiled: bool = True
 
@@ -138,7 +141,7 @@ class KinematicBody:
         self._cover = np.zeros(spec.laser.beams, dtype=np.bool_)
         self._picked = np.zeros(spec.laser.beams, dtype=np.intp)
         self.kernel_buffers: object | None = None
-        """The compiled control loop's arrays (:class:`homebot.nav.drive_compiled.KernelBuffers`)."""
+        """The compiled control loop's arrays (a ``drive_compiled.KernelBuffers``)."""
         self._update_diff()
 
     # ---- the world changing ---------------------------------------------------
@@ -351,6 +354,7 @@ class KinematicBody:
         tolerance: float | None = None,
         yaw_tolerance: float | None = None,
         timeout: float | None = None,
+        local: float | None = None,
     ) -> NavResult:
         """Drive to ``goal`` with Dijkstra + DWA; never raises for an ordinary failure.
 
@@ -359,12 +363,14 @@ class KinematicBody:
             tolerance: position tolerance (m); default from the config.
             yaw_tolerance: heading tolerance (rad); default from the config.
             timeout: simulated seconds allowed; default ``60 + 4 × path length / v_max``.
+            local: plan only within this many metres of the start–goal box (whole grid
+                when no path lies inside; see ``GlobalPlanner.navigation_function``).
 
         Returns:
             A :class:`NavResult`; ``status`` is success, unreachable, blocked, timeout
             or execution_failed (collision).
         """
-        return DriveLoop(self, goal, tolerance, yaw_tolerance, timeout).run()
+        return DriveLoop(self, goal, tolerance, yaw_tolerance, timeout, local).run()
 
     def move_in(
         self, door: str, from_room: str, to_room: str, *, timeout: float | None = None
@@ -393,7 +399,11 @@ class KinematicBody:
             return first
         if self.doors_seen.get(door) is DoorState.CLOSED:
             return replace(first, status=Status.BLOCKED, reason=f"door {door} is closed", door=door)
-        second = self.go_to(beyond, timeout=timeout, yaw_tolerance=math.pi)
+        # the straight drive through: its best path stays near the door, so Dijkstra
+        # covers the cells around it (the whole map only if no way lies there)
+        second = self.go_to(
+            beyond, timeout=timeout, yaw_tolerance=math.pi, local=self.config.pass_window
+        )
         merged = NavResult(
             second.status,
             second.reason,
