@@ -141,3 +141,12 @@ def test_set_grid_sees_a_closed_door() -> None:
     closed_r = laser.cast_from(lp.x, lp.y, lp.yaw)[SPEC.beams // 2]
     leaf_face = door.rect.x2  # the leaf fills the door rect (thicker than the wall here)
     assert open_r > 1.5 and closed_r == pytest.approx(lp.x - leaf_face, abs=0.05)
+
+
+def test_trace_scan_is_the_full_scans_trace_record(home_grid: OccupancyGrid) -> None:
+    laser = Laser(LaserSpec(), home_grid)
+    people = np.array([[0.5, 0.3, 0.25], [-3.0, 1.0, 0.25]])
+    for pose in (Pose(0.0, 0.0, 0.3), Pose(-2.5, 0.5, 2.0), Pose(3.0, 2.0, -1.0)):
+        for every in (1, 3, 7):
+            full = laser.scan(pose, 12.3, None, people).to_trace(every)
+            assert laser.trace_scan(pose, 12.3, people, every) == full

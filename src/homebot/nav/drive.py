@@ -78,9 +78,9 @@ class DriveLoop:
     def _end(self, status: Status, reason: str = "", door: str = "") -> NavResult:
         b = self.b
         b.v = b.w = 0.0  # at rest at the end (a success ends slow enough to stop in a tick)
-        # one full scan where the drive ended, for the trace's pictures (noiseless: it
-        # draws nothing from the generator, so the run is the same without it)
-        scan = b.laser.scan(b.pose, b.t, None, b.people_circles())
+        # a scan where the drive ended, for the trace's pictures (noiseless: it draws
+        # nothing from the generator, so the run is the same without it)
+        scan = b.laser.trace_scan(b.pose, b.t, b.people_circles())
         return NavResult(
             status,
             reason,
@@ -90,7 +90,7 @@ class DriveLoop:
             door,
             tuple(self.doors),
             self.replans,
-            scan.to_trace(),
+            scan,
         )
 
     def _plan(self) -> PlannedPath | None:

@@ -27,7 +27,7 @@ from homebot.robot.spec import LaserSpec
 from homebot.sim.raycast import scan_kernel
 from homebot.world.model import Pose
 
-__all__ = ["Laser", "LaserScan", "mount_pose", "no_people"]
+__all__ = ["Laser", "LaserScan", "mount_pose", "no_people", "trace_record"]
 
 _NO_CIRCLES = np.zeros((0, 3))
 
@@ -101,16 +101,23 @@ class LaserScan:
         generator (the rest of the run is the same with or without it). Read back by
         :func:`homebot.viz.runs.read_run`.
         """
-        return {
-            "t": round(self.t, 4),
-            "pose": [round(self.pose.x, 4), round(self.pose.y, 4), round(self.pose.yaw, 4)],
-            "angle_min": round(float(self.angles[0]), 6),
-            "angle_increment": round(self.spec.angle_increment * every, 6),
-            "range_max": self.spec.range_max,
-            # to the millimetre, rounded by NumPy (one call, not 683 round()s; it may differ
-            # from Python's correctly rounded round() in the last digit of a half-way case)
-            "ranges": np.round(self.true_ranges[::every], 3).tolist(),
-        }
+        return trace_record(self.t, self.pose, self.spec, self.true_ranges[::every], every)
+
+
+def trace_record(
+    t: float, pose: Pose, spec: LaserSpec, ranges: np.ndarray, every: int
+) -> dict[str, object]:
+    """The trace's record of a scan whose every ``every``-th range is ``ranges``."""
+    return {
+        "t": round(t, 4),
+        "pose": [round(pose.x, 4), round(pose.y, 4), round(pose.yaw, 4)],
+        "angle_min": round(float(spec.angle_min), 6),
+        "angle_increment": round(spec.angle_increment * every, 6),
+        "range_max": spec.range_max,
+        # to the millimetre, rounded by NumPy (one call, not 683 round()s; it may differ
+        # from Python's correctly rounded round() in the last digit of a half-way case)
+        "ranges": np.round(ranges, 3).tolist(),
+    }
 
 
 class Laser:
@@ -229,6 +236,18 @@ class Laser:
             out,
         )
         return out
+
+    def trace_scan(
+        self, base: Pose, t: float, people: np.ndarray | None = None, every: int = 3
+    ) -> dict[str, object]:
+        """``self.scan(base, t, None, people).to_trace(every)``, casting only the beams kept.
+
+        The same record (each beam is traced on its own), a third of the work.
+        """
+        lp = mount_pose(base, self.spec)
+        beams = np.arange(0, self.spec.beams, every)
+        ranges = self.cast_from(lp.x, lp.y, lp.yaw, people, beams=beams)
+        return trace_record(t, lp, self.spec, ranges, every)
 
     def clearance(self, x: float, y: float) -> float:
         """Distance (m) from ``(x, y)``'s cell to the nearest occupied cell (0 off the grid)."""
