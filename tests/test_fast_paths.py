@@ -29,9 +29,18 @@ from homebot.robot.arm import ArmJoints
 from homebot.robot.arm_batch import arm_reach_many, unreachable_at_any_elevator
 from homebot.robot.spec import DEFAULT_SPEC
 from homebot.session import DEMO_COMMAND, Episode, run_episode
+from homebot.sim.camera import PERSON_POINTS, camera_pose, in_view, line_of_sight, people_seen
 from homebot.sim.kinematic import KinematicBackend
+from homebot.sim.sight import (
+    boxes_block,
+    furniture_boxes,
+    object_boxes,
+    object_centres,
+    wall_geometry,
+    walls_block,
+)
 from homebot.world.io import load_world
-from homebot.world.model import Pose
+from homebot.world.model import Pose, World
 
 COMMANDS = [
     DEMO_COMMAND,
@@ -311,3 +320,90 @@ def test_reach_plans_equal_those_of_the_whole_grid(monkeypatch: pytest.MonkeyPat
     whole = [reach.plan_reach(b, t, elevator=0.7, shifts=sh, start=start) for b, t, sh in cases]
     assert fast == whole
     assert 10 < sum(p.ok for p in fast) < 60  # plans and failures both compared
+
+
+# ---- camera ------------------------------------------------------------------------------
+def _sight_two_tests(
+    world: World, origin: tuple[float, float, float], pts: np.ndarray, own: np.ndarray | None
+) -> np.ndarray:
+    """Line of sight with furniture and objects in two slab tests, as before they were joined."""
+    n = pts.shape[0]
+    start = np.tile(np.asarray(origin, dtype=np.float64), (n, 1))
+    blocked = walls_block(wall_geometry(world.rooms, world.doors), start, pts)
+    blocked |= boxes_block(start, pts, furniture_boxes(world))
+    idx, boxes = object_boxes(world)
+    exclude = None
+    if own is not None and idx:
+        exclude = np.asarray(own)[:, None] == np.asarray(idx)[None, :]
+    blocked |= boxes_block(start, pts, boxes, exclude=exclude)
+    return ~blocked
+
+
+def test_joined_slab_test_sees_what_two_did() -> None:
+    world = load_world("kejia_home")
+    idx, centres = object_centres(world)
+    assert len(idx) > 2
+    rng = np.random.default_rng(11)
+    lo = centres.min(axis=0) - 2.0
+    hi = centres.max(axis=0) + 2.0
+    seen = 0
+    for _ in range(200):
+        origin = tuple(float(v) for v in rng.uniform(lo, hi))
+        origin = (origin[0], origin[1], float(rng.uniform(0.5, 1.6)))
+        pts = np.vstack([centres, rng.uniform(lo, hi, size=(5, 3))])
+        own = np.concatenate([np.asarray(idx), -np.ones(5, dtype=np.intp)])
+        got = line_of_sight(world, origin, pts, own_object=own)
+        assert np.array_equal(got, _sight_two_tests(world, origin, pts, own))
+        seen += int(got.sum())
+    assert 0 < seen < 200 * len(pts)
+
+
+def test_object_arrays_follow_the_world() -> None:
+    world = load_world("kejia_home")
+    idx, centres = object_centres(world)
+    assert not centres.flags.writeable
+    name = world.objects[idx[0]].name
+    fewer = world.without_object(name)
+    idx2, centres2 = object_centres(fewer)
+    assert len(idx2) == len(idx) - 1
+    assert centres2.shape == (len(idx) - 1, 3)
+    again_idx, again = object_centres(dataclasses.replace(world))  # a copy shares the tuples
+    assert again_idx == idx and again is centres
+
+
+def _people_one_by_one(world: World, pose: Pose, rng: np.random.Generator) -> list[str]:
+    """people_seen's old loop: a sight test per person."""
+    cam = camera_pose(pose, 0.0, 0.2)
+    out = []
+    for person in world.people:
+        px, py = person.pose.x, person.pose.y
+        pts = np.asarray([(px, py, h) for h in PERSON_POINTS])
+        ok = in_view(cam, pts)
+        if not ok.any():
+            continue
+        if not line_of_sight(world, cam.position, pts[ok], objects=False).any():
+            continue
+        if rng.random() < 0.3:
+            continue
+        out.append(person.name)
+    return out
+
+
+def test_people_seen_in_one_sight_test_as_one_by_one() -> None:
+    world = load_world("kejia_home")
+    rng_pose = np.random.default_rng(2)
+    seen = 0
+    for k in range(150):
+        # near someone, roughly facing them: seen, hidden by walls or furniture, or missed
+        target = world.people[k % len(world.people)].pose
+        d, a0 = rng_pose.uniform(0.8, 4.0), rng_pose.uniform(-math.pi, math.pi)
+        x, y = target.x + d * math.cos(a0), target.y + d * math.sin(a0)
+        yaw = math.atan2(target.y - y, target.x - x) + float(rng_pose.uniform(-0.6, 0.6))
+        pose = Pose(float(x), float(y), yaw)
+        a, b = np.random.default_rng(k), np.random.default_rng(k)
+        got = people_seen(world, pose, 0.0, 0.2, rng=a, miss_prob=0.3)
+        want = _people_one_by_one(world, pose, b)
+        assert [p.person for p in got] == want
+        assert a.random() == b.random()  # the same draws were made
+        seen += len(got)
+    assert 20 < seen < 150

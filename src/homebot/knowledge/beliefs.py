@@ -81,6 +81,13 @@ def _frozen(d: dict[Atom, Fact]) -> Mapping[Atom, Fact]:
     return MappingProxyType(d)
 
 
+def _copy(m: Mapping[Atom, Fact]) -> dict[Atom, Fact]:
+    """A new dict of ``m``; a dict (or a read-only view of one) is copied without rehashing keys."""
+    if isinstance(m, (dict, MappingProxyType)):
+        return m.copy()
+    return dict(m)
+
+
 @dataclass(frozen=True)
 class Beliefs:
     """The knowledge base of one robot at one moment.
@@ -190,7 +197,7 @@ class Beliefs:
         """New beliefs with ``add`` believed and ``remove`` no longer believed."""
         t = self.t if t is None else t
         real = dict(self.bindings)
-        f = dict(self.fluents)
+        f = _copy(self.fluents)
         for a in remove:
             f.pop(_rename(a, real), None)
         for a in add:

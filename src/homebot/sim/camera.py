@@ -162,13 +162,19 @@ def line_of_sight(
     n = pts.shape[0]
     start = np.tile(np.asarray(origin, dtype=np.float64), (n, 1))
     blocked = walls_block(wall_geometry(world.rooms, world.doors), start, pts)
-    blocked |= boxes_block(start, pts, furniture_boxes(world))
-    if objects:
-        idx, boxes = object_boxes(world)
+    furniture = furniture_boxes(world)
+    idx, boxes = object_boxes(world) if objects else ([], furniture[:0])
+    if idx:
+        # one slab test for furniture and objects (pairs are independent: the same answers)
         exclude = None
-        if own_object is not None and idx:
-            exclude = np.asarray(own_object)[:, None] == np.asarray(idx)[None, :]
-        blocked |= boxes_block(start, pts, boxes, exclude=exclude)
+        if own_object is not None:
+            exclude = np.zeros((n, furniture.shape[0] + len(idx)), dtype=bool)
+            exclude[:, furniture.shape[0] :] = (
+                np.asarray(own_object)[:, None] == np.asarray(idx)[None, :]
+            )
+        blocked |= boxes_block(start, pts, np.concatenate([furniture, boxes]), exclude=exclude)
+    else:
+        blocked |= boxes_block(start, pts, furniture)
     return ~blocked
 
 
@@ -415,14 +421,23 @@ def people_seen(
     cam = camera_pose(
         base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
     )
-    out: list[PersonSeen] = []
+    # the points in view, person by person; then one sight test for all of them
+    in_sight: list[NDArray[np.float64]] = []
     for person in world.people:
         px, py = person.pose.x, person.pose.y
         pts = np.asarray([(px, py, h) for h in PERSON_POINTS])
-        ok = in_view(cam, pts, spec)
-        if not ok.any():
-            continue
-        if not line_of_sight(world, cam.position, pts[ok], objects=False).any():
+        in_sight.append(pts[in_view(cam, pts, spec)])
+    counts = [len(p) for p in in_sight]
+    clear = (
+        line_of_sight(world, cam.position, np.concatenate(in_sight), objects=False)
+        if sum(counts)
+        else np.zeros(0, dtype=bool)
+    )
+    ends = np.cumsum(counts)
+    out: list[PersonSeen] = []
+    for k, person in enumerate(world.people):
+        px, py = person.pose.x, person.pose.y
+        if not counts[k] or not clear[ends[k] - counts[k] : ends[k]].any():
             continue
         if miss > 0.0 and rng.random() < miss:
             continue

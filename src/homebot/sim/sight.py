@@ -105,12 +105,20 @@ def _placed(world: World) -> list[tuple[int, Location]]:
     return out
 
 
-def object_centres(world: World) -> tuple[list[int], FloatArray]:
-    """Indices (into ``world.objects``) of objects standing on a location, and their centres.
+# (objects, locations) → (idx, centres, boxes), keyed by the tuples' identity: a world's
+# copies (the kinematic backend's "world now", with people moved) share them, and
+# hashing tuples of dataclasses would cost more than the look-up saves
+_PLACED: dict[
+    tuple[int, int], tuple[tuple[object, ...], tuple[int, ...], FloatArray, FloatArray]
+] = {}
 
-    The centre is the location's centre plus the object's offset, at the top
-    of the surface plus half the object's height.
-    """
+
+def _placed_arrays(world: World) -> tuple[tuple[int, ...], FloatArray, FloatArray]:
+    """Indices, centres and boxes of the objects on a surface (read-only arrays, cached)."""
+    key = (id(world.objects), id(world.locations))
+    hit = _PLACED.get(key)
+    if hit is not None and hit[0][0] is world.objects and hit[0][1] is world.locations:
+        return hit[1], hit[2], hit[3]
     idx: list[int] = []
     rows: list[tuple[float, float, float]] = []
     for i, loc in _placed(world):
@@ -118,18 +126,36 @@ def object_centres(world: World) -> tuple[list[int], FloatArray]:
         cx, cy = loc.rect.center
         idx.append(i)
         rows.append((cx + o.offset[0], cy + o.offset[1], loc.height + o.size[2] / 2.0))
-    return idx, np.array(rows, dtype=np.float64).reshape(-1, 3)
-
-
-def object_boxes(world: World) -> tuple[list[int], FloatArray]:
-    """Indices of objects standing on a location, and their ``(N, 6)`` boxes."""
-    idx, centres = object_centres(world)
-    rows = []
+    centres = np.array(rows, dtype=np.float64).reshape(-1, 3)
+    boxes_rows = []
     for k, i in enumerate(idx):
         w, d, h = world.objects[i].size
         x, y, z = centres[k]
-        rows.append((x - w / 2, y - d / 2, x + w / 2, y + d / 2, z - h / 2, z + h / 2))
-    return idx, np.array(rows, dtype=np.float64).reshape(-1, 6)
+        boxes_rows.append((x - w / 2, y - d / 2, x + w / 2, y + d / 2, z - h / 2, z + h / 2))
+    boxes = np.array(boxes_rows, dtype=np.float64).reshape(-1, 6)
+    centres.flags.writeable = False
+    boxes.flags.writeable = False
+    if len(_PLACED) >= 64:
+        _PLACED.pop(next(iter(_PLACED)))
+    _PLACED[key] = ((world.objects, world.locations), tuple(idx), centres, boxes)
+    return tuple(idx), centres, boxes
+
+
+def object_centres(world: World) -> tuple[list[int], FloatArray]:
+    """Indices (into ``world.objects``) of objects standing on a location, and their centres.
+
+    The centre is the location's centre plus the object's offset, at the top
+    of the surface plus half the object's height. The array is read-only
+    (shared by every world with the same objects and locations).
+    """
+    idx, centres, _ = _placed_arrays(world)
+    return list(idx), centres
+
+
+def object_boxes(world: World) -> tuple[list[int], FloatArray]:
+    """Indices of objects standing on a location, and their ``(N, 6)`` boxes (read-only)."""
+    idx, _, boxes = _placed_arrays(world)
+    return list(idx), boxes
 
 
 def boxes_block(
