@@ -220,3 +220,25 @@ def test_beams_that_matter_match_reference() -> None:
         np.testing.assert_array_equal(got, _cover_reference(b, lp))
         some += got.shape[0] > 0
     assert 30 < some < 300
+
+
+def test_walk_back_follows_the_predecessors_to_the_goal(body: KinematicBody) -> None:
+    from homebot.nav.dijkstra import OFFSETS, dijkstra, walk_back
+
+    costs = body.costmap.plan_costs()
+    start = body.world.robot_pose
+    goal = body.costmap.plan_cell(start.x, start.y)
+    cum, trace = dijkstra(costs, goal)
+    rng = np.random.default_rng(3)
+    reachable = np.argwhere(np.isfinite(cum))
+    for r, c in reachable[rng.choice(reachable.shape[0], 20, replace=False)]:
+        cells = walk_back(trace, (int(r), int(c)), goal)
+        assert tuple(cells[0]) == (r, c) and tuple(cells[-1]) == goal
+        # each step is the reverse of the offset that reached the cell, and costs fall
+        for (r0, c0), (r1, c1) in zip(cells[:-1], cells[1:], strict=True):
+            k = int(trace[r0, c0])
+            assert (r1, c1) == (r0 - OFFSETS[k, 0], c0 - OFFSETS[k, 1])
+            assert cum[r1, c1] < cum[r0, c0]
+    # an unreached start: just itself
+    blocked = np.argwhere(~np.isfinite(cum))[0]
+    assert walk_back(trace, (int(blocked[0]), int(blocked[1])), goal).shape == (1, 2)

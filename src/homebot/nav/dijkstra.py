@@ -25,7 +25,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["OFFSETS", "dijkstra"]
+__all__ = ["OFFSETS", "dijkstra", "walk_back"]
 
 OFFSETS = np.array(
     [[-1, -1], [-1, 0], [-1, 1], [0, -1], [0, 1], [1, -1], [1, 0], [1, 1]], dtype=np.intp
@@ -207,3 +207,35 @@ def dijkstra(costs: np.ndarray, source: tuple[int, int]) -> tuple[np.ndarray, np
             return cum.reshape(c.shape), trace.reshape(c.shape)
     _run(c, src, OFFSETS, cum, trace)
     return cum.reshape(c.shape), trace.reshape(c.shape)
+
+
+@njit(cache=True, nogil=True)
+def _walk(
+    trace: np.ndarray, sr: int, sc: int, gr: int, gc: int, offsets: np.ndarray, out: np.ndarray
+) -> int:  # pragma: no cover - compiled; exercised through walk_back
+    rows, cols = trace.shape
+    r, c = sr, sc
+    out[0, 0], out[0, 1] = r, c
+    n = 1
+    for _ in range(rows * cols):
+        if r == gr and c == gc:
+            break
+        k = trace[r, c]
+        if k < 0:
+            break
+        r, c = r - offsets[k, 0], c - offsets[k, 1]
+        out[n, 0], out[n, 1] = r, c
+        n += 1
+    return n
+
+
+def walk_back(trace: np.ndarray, start: tuple[int, int], goal: tuple[int, int]) -> np.ndarray:
+    """The cells ``(n, 2)`` from ``start`` to ``goal`` along the predecessors of a search.
+
+    The search ran from the goal, so the offset that reached a cell leads from its
+    predecessor to it: stepping back along it goes towards the goal. Stops at a
+    cell with no predecessor (the goal, or an unreached cell).
+    """
+    out = np.empty((trace.size + 1, 2), dtype=np.intp)
+    n = _walk(trace, int(start[0]), int(start[1]), int(goal[0]), int(goal[1]), OFFSETS, out)
+    return out[:n].copy()

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from homebot.nav.costmap import Costmap
-from homebot.nav.dijkstra import OFFSETS, dijkstra
+from homebot.nav.dijkstra import dijkstra, walk_back
 
 __all__ = ["GlobalPlanner", "PlannedPath", "CostToGo"]
 
@@ -101,7 +101,6 @@ class GlobalPlanner:
         self._fields: OrderedDict[
             tuple[tuple[int, int], tuple[int, int, int, int] | None], tuple[np.ndarray, np.ndarray]
         ] = OrderedDict()
-        self._offsets = OFFSETS
 
     def _snap(self, costs: np.ndarray, cell: tuple[int, int]) -> tuple[int, int] | None:
         r, c = cell
@@ -172,24 +171,6 @@ class GlobalPlanner:
             return None  # the whole grid anyway
         return (r0, r1, c0, c1)
 
-    def _walk(self, trace: np.ndarray, s: tuple[int, int], g: tuple[int, int]) -> np.ndarray:
-        """Cells from ``s`` to ``g`` following the predecessor offsets."""
-        offsets = self._offsets
-        rows, cols = trace.shape
-        r, c = s
-        cells = [(r, c)]
-        for _ in range(rows * cols):
-            if (r, c) == g:
-                break
-            k = int(trace[r, c])
-            if k < 0:
-                break
-            # find_costs ran from the goal: the offset leads from a cell's predecessor
-            # to the cell, so step back along it towards the goal
-            r, c = r - int(offsets[k, 0]), c - int(offsets[k, 1])
-            cells.append((r, c))
-        return np.asarray(cells)
-
     def _path(
         self, start: tuple[float, float], goal: tuple[float, float], local: float | None = None
     ) -> tuple[PlannedPath, np.ndarray] | None:
@@ -208,7 +189,7 @@ class GlobalPlanner:
             return None
         if s == g:
             return PlannedPath(np.array([start, goal], dtype=np.float64), 0.0), cum
-        cells = self._walk(trace, s, g)
+        cells = walk_back(trace, s, g)
         pts = cm.plan_cell_centre(cells[:, 0], cells[:, 1])
         pts = np.vstack(([start], pts[1:-1], [goal])) if len(pts) > 2 else np.array([start, goal])
         return PlannedPath(np.asarray(pts, dtype=np.float64), total), cum
