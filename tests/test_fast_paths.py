@@ -407,3 +407,54 @@ def test_people_seen_in_one_sight_test_as_one_by_one() -> None:
         assert a.random() == b.random()  # the same draws were made
         seen += len(got)
     assert 20 < seen < 150
+
+
+def _reference_apply(model: Model, action: str, args: tuple[str, ...], state: State) -> State:
+    """Apply as it was: the first precondition binding, every effect through the plain matcher."""
+    decl = model.domain.action(action)
+    assert decl is not None
+    binding = dict(zip(decl.param_names, args, strict=True))
+    pre_b = next(_reference_solutions(model, decl.pre, binding, state), binding)
+    adds: set[Atom] = set()
+    dels: set[Atom] = set()
+    for eff in decl.effects:
+        for b in _reference_solutions(model, eff.condition, pre_b, state):
+            (adds if eff.add else dels).add(eff.atom.substitute(b))
+    dels &= state
+    adds = {a for a in adds if a in dels or a not in state}
+    return frozenset((state - dels) | adds) if adds or dels else state
+
+
+def test_step_checks_and_applies_as_check_then_apply(
+    demo_states: tuple[Model, list[State]],
+) -> None:
+    import itertools
+
+    model, states = demo_states
+    names = sorted({n for s in states for a in s for n in a.names} | {"robot", "gripper"})
+    rng = np.random.default_rng(13)
+    applicable = 0
+    for state in states:
+        for decl in model.domain.actions:
+            combos = list(itertools.product(names, repeat=len(decl.params)))
+            picks = rng.choice(len(combos), size=min(120, len(combos)), replace=False)
+            for k in picks:
+                args = tuple(combos[int(k)])
+                chk, after = model.step(decl.name, args, state)
+                assert chk == model.check(decl.name, args, state)
+                typed = all(
+                    Atom(p.type, (a,)) in model.statics
+                    for p, a in zip(decl.params, args, strict=True)
+                )
+                binding = dict(zip(decl.param_names, args, strict=True))
+                holds = typed and any(
+                    True for _ in _reference_solutions(model, decl.pre, binding, state)
+                )
+                assert chk.ok == holds
+                if chk.ok:
+                    applicable += 1
+                    assert after == _reference_apply(model, decl.name, args, state)
+                    assert model.apply(decl.name, args, state) == after
+                else:
+                    assert after is None
+    assert applicable >= 3

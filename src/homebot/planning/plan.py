@@ -123,10 +123,10 @@ def validate_plan(
     states = [init]
     state = init
     for i, step in enumerate(steps):
-        chk = model.check(step.name, step.args, state)
-        if not chk.ok:
+        chk, after = model.step(step.name, step.args, state)  # check, then apply
+        if after is None:
             return Validation(False, i, chk.failed, tuple(states))
-        state = model.apply(step.name, step.args, state)
+        state = after
         states.append(state)
     missing = [str(g) for g in sorted(goal) if not model.holds(g, state)]
     missing += [f"not {g}" for g in sorted(goal_not) if model.holds(g, state)]

@@ -12,7 +12,7 @@ from collections.abc import Collection, Iterable, Iterator
 from dataclasses import dataclass
 
 from homebot.planning.atoms import Atom, is_variable
-from homebot.planning.lang.ast import Domain, Literal
+from homebot.planning.lang.ast import ActionDecl, Domain, Effect, Literal
 from homebot.planning.lang.check import ASSUME
 
 __all__ = ["Model", "StepCheck", "State", "model_for", "unify"]
@@ -58,6 +58,9 @@ class Model:
         self._state_index: dict[int, tuple[State, dict[str, Collection[Atom]]]] = {}
         self._fluent = {p.name for p in domain.predicates if p.fluent} | {ASSUME}
         self._patterns: dict[int, tuple[tuple[Literal, ...], tuple[tuple[_Pattern, ...], ...]]] = {}
+        self._effect_patterns: dict[
+            int, tuple[ActionDecl, tuple[tuple[Effect, _Pattern], ...]]
+        ] = {}
 
     # ---- public API -----------------------------------------------------
     @property
@@ -67,22 +70,35 @@ class Model:
 
     def check(self, action: str, args: tuple[str, ...], state: State) -> StepCheck:
         """Test the preconditions of ``action(args)`` in ``state``."""
+        return self.step(action, args, state, apply=False)[0]
+
+    def step(
+        self, action: str, args: tuple[str, ...], state: State, *, apply: bool = True
+    ) -> tuple[StepCheck, State | None]:
+        """:meth:`check` and, when the step is applicable, :meth:`apply`, in one pass.
+
+        The preconditions are matched once: the binding :meth:`apply` would
+        find first is the one the check found first (same literals, same
+        state, same order). The state is ``None`` when the check fails (or
+        ``apply`` is false).
+        """
         decl = self.domain.action(action)
         label = f"{action}({','.join(args)})"
         if decl is None:
-            return StepCheck(label, (f"unknown action {action!r}",))
+            return StepCheck(label, (f"unknown action {action!r}",)), None
         if len(args) != len(decl.params):
-            return StepCheck(label, (f"{action} takes {len(decl.params)} arguments",))
+            return StepCheck(label, (f"{action} takes {len(decl.params)} arguments",)), None
         binding = dict(zip(decl.param_names, args, strict=True))
         failed: list[str] = []
         for p in decl.params:
             if Atom(p.type, (binding[p.name],)) not in self.statics:
                 failed.append(f"{binding[p.name]} is not a {p.type}")
         if failed:
-            return StepCheck(label, tuple(failed))
-        if not any(True for _ in self.solutions(decl.pre, binding, state)):
-            failed = self._explain(decl.pre, binding, state)
-        return StepCheck(label, tuple(failed))
+            return StepCheck(label, tuple(failed)), None
+        pre_b = next(self.solutions(decl.pre, binding, state), None)
+        if pre_b is None:
+            return StepCheck(label, tuple(self._explain(decl.pre, binding, state))), None
+        return StepCheck(label, ()), (self._after(decl, pre_b, state) if apply else None)
 
     def apply(self, action: str, args: tuple[str, ...], state: State) -> State:
         """The state after ``action(args)`` (preconditions are not checked here)."""
@@ -91,11 +107,18 @@ class Model:
             raise ValueError(f"unknown action {action!r}")
         binding = dict(zip(decl.param_names, args, strict=True))
         pre_b = next(self.solutions(decl.pre, binding, state), binding)
+        return self._after(decl, pre_b, state)
+
+    def _after(self, decl: ActionDecl, pre_b: dict[str, str], state: State) -> State:
+        """The effects of ``decl`` under the precondition binding ``pre_b``."""
         adds: set[Atom] = set()
         dels: set[Atom] = set()
-        for eff in decl.effects:
+        for eff, pat in self._effects(decl):
+            if not eff.condition:  # one solution, pre_b itself
+                (adds if eff.add else dels).add(pat.ground(pre_b))
+                continue
             for b in self.solutions(eff.condition, pre_b, state):
-                (adds if eff.add else dels).add(eff.atom.substitute(b))
+                (adds if eff.add else dels).add(pat.ground(b))
         dels &= state
         adds = {a for a in adds if a in dels or a not in state}
         if not adds and not dels:
@@ -103,6 +126,15 @@ class Model:
         after = frozenset((state - dels) | adds)
         self._derive_index(state, after, adds, dels)
         return after
+
+    def _effects(self, decl: ActionDecl) -> tuple[tuple[Effect, _Pattern], ...]:
+        """``decl``'s effects with their atoms compiled (once per action, kept by identity)."""
+        hit = self._effect_patterns.get(id(decl))
+        if hit is not None and hit[0] is decl:
+            return hit[1]
+        compiled = tuple((e, _Pattern(e.atom, e.atom.pred in self._fluent)) for e in decl.effects)
+        self._effect_patterns[id(decl)] = (decl, compiled)
+        return compiled
 
     def _derive_index(self, before: State, after: State, adds: set[Atom], dels: set[Atom]) -> None:
         """Index ``after`` from ``before``'s index: only the predicates a step changed are rebuilt.
