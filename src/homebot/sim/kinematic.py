@@ -336,15 +336,18 @@ class KinematicBackend(SymbolicBackend):
             s = np.array([[math.sin(p.yaw)] for p in poses])
             x0 = np.array([[p.x] for p in poses])
             y0 = np.array([[p.y] for p in poses])
-        px = (pts[None, :, 0] + shifts[:, None]).ravel()  # (S * P,)
-        py = np.broadcast_to(pts[None, :, 1], (shifts.size, pts.shape[0])).ravel()
-        xs, ys = x0 + c * px - s * py, y0 + s * px + c * py  # (n, S * P), or (S * P,) for one
         grid = self.body.truth_grid
-        rows, cols = grid.world_to_cells(np.ravel(xs), np.ravel(ys))
-        inside = (rows >= 0) & (cols >= 0) & (rows < grid.rows) & (cols < grid.cols)
-        hit = ~inside
-        hit[inside] = grid.blocked[rows[inside], cols[inside]]
-        bad = np.asarray(hit.reshape(n, shifts.size, -1).any(axis=2))  # (n, S)
+        if self._clear_around(c, s, x0, y0, pts, shifts):
+            bad = np.zeros((n, shifts.size), dtype=bool)
+        else:
+            px = (pts[None, :, 0] + shifts[:, None]).ravel()  # (S * P,)
+            py = np.broadcast_to(pts[None, :, 1], (shifts.size, pts.shape[0])).ravel()
+            xs, ys = x0 + c * px - s * py, y0 + s * px + c * py  # (n, S * P), or (S * P,)
+            rows, cols = grid.world_to_cells(np.ravel(xs), np.ravel(ys))
+            inside = (rows >= 0) & (cols >= 0) & (rows < grid.rows) & (cols < grid.cols)
+            hit = ~inside
+            hit[inside] = grid.blocked[rows[inside], cols[inside]]
+            bad = np.asarray(hit.reshape(n, shifts.size, -1).any(axis=2))  # (n, S)
         hx, hy = fp.half
         for cx, cy, r in self.body.people_circles():
             lx = c * (cx - x0) + s * (cy - y0) - shifts  # (S,), or (n, S)
@@ -353,6 +356,36 @@ class KinematicBackend(SymbolicBackend):
             ey = max(abs(ly) - hy, 0.0) if n == 1 else np.maximum(np.abs(ly) - hy, 0.0)
             bad |= np.hypot(ex, ey) < r
         return bad
+
+    def _clear_around(
+        self,
+        c: float | np.ndarray,
+        s: float | np.ndarray,
+        x0: float | np.ndarray,
+        y0: float | np.ndarray,
+        pts: np.ndarray,
+        shifts: np.ndarray,
+    ) -> bool:
+        """True when no sample of the footprint (at any pose and shift) can be in a blocked cell.
+
+        Every sample lies in the rectangle of the samples' extremes (shifted
+        by the extreme shifts), whose cells lie between those of its corners;
+        one cell more on every side covers rounding. When all those cells are
+        on the map and free, every sample's cell is free: the exact answer
+        without placing the samples. Otherwise the caller places them.
+        """
+        bx = (pts[:, 0].min() + shifts.min(), pts[:, 0].max() + shifts.max())
+        by = (pts[:, 1].min(), pts[:, 1].max())
+        px = np.array([bx[0], bx[0], bx[1], bx[1]])
+        py = np.array([by[0], by[1], by[0], by[1]])
+        xs, ys = x0 + c * px - s * py, y0 + s * px + c * py
+        grid = self.body.truth_grid
+        rows, cols = grid.world_to_cells(np.ravel(xs), np.ravel(ys))
+        r0, r1 = int(rows.min()) - 1, int(rows.max()) + 1
+        c0, c1 = int(cols.min()) - 1, int(cols.max()) + 1
+        if r0 < 0 or c0 < 0 or r1 >= grid.rows or c1 >= grid.cols:
+            return False
+        return not bool(grid.blocked[r0 : r1 + 1, c0 : c1 + 1].any())
 
     def _ahead(self, pose: Pose, d: float) -> Pose:
         return Pose(pose.x + d * math.cos(pose.yaw), pose.y + d * math.sin(pose.yaw), pose.yaw)
