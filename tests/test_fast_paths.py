@@ -27,6 +27,7 @@ from homebot.planning.planner import get_planner
 from homebot.planning.semantics import Model, State, model_for, unify
 from homebot.robot.arm import ArmJoints
 from homebot.robot.arm_batch import arm_reach_many, unreachable_at_any_elevator
+from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import DEFAULT_SPEC
 from homebot.session import DEMO_COMMAND, Episode, run_episode
 from homebot.sim.camera import PERSON_POINTS, camera_pose, in_view, line_of_sight, people_seen
@@ -458,3 +459,54 @@ def test_step_checks_and_applies_as_check_then_apply(
                 else:
                     assert after is None
     assert applicable >= 3
+
+
+def _then_reference(a: JointTrajectory, b: JointTrajectory) -> JointTrajectory:
+    """JointTrajectory.then as it was: a dict per row."""
+    names = a.joints + tuple(n for n in b.joints if n not in a.joints)
+    end, first = a.end, b.start
+    shift = a.end_time - b.start_time
+    rows = [
+        tuple(dict(zip(a.joints, r, strict=True)).get(n, first.get(n, 0.0)) for n in names)
+        for r in a.positions
+    ]
+    times = list(a.times)
+    for t, r in zip(b.times, b.positions, strict=True):
+        row = dict(zip(b.joints, r, strict=True))
+        rows.append(tuple(row.get(n, end.get(n, 0.0)) for n in names))
+        times.append(t + shift)
+    return JointTrajectory(names, tuple(times), tuple(rows))
+
+
+def test_joined_trajectories_equal_the_row_by_row_join() -> None:
+    rng = np.random.default_rng(17)
+    pool = ("yaw", "shoulder", "elbow", "wrist_pitch", "elevator", "gripper")
+
+    def traj(t0: float, dup: bool) -> JointTrajectory:
+        k = int(rng.integers(1, 5))
+        names = tuple(str(n) for n in rng.choice(pool, size=k, replace=False))
+        if dup:
+            names = names + names[:1]
+        m = int(rng.integers(1, 4))
+        steps = np.concatenate([[0.0], rng.uniform(0.0, 1.0, m - 1)])
+        times = tuple(float(t) for t in t0 + np.cumsum(steps))  # starts at t0: no rounding
+        rows = tuple(tuple(float(v) for v in rng.uniform(-1, 1, len(names))) for _ in range(m))
+        return JointTrajectory(names, times, rows)
+
+    for k in range(300):
+        a, b = traj(0.0, k % 7 == 0), traj(0.0, k % 5 == 0)
+        assert a.then(b) == _then_reference(a, b)
+
+
+def test_world_now_follows_people_and_truth() -> None:
+    world = load_world("kejia_home")
+    backend = KinematicBackend(world, seed=0)
+    first = backend.world_now()
+    assert backend.world_now() is first  # nothing moved
+    name = world.people[0].name
+    backend.body.set_person(name, 1.0, 1.0)
+    moved = backend.world_now()
+    assert moved is not first and moved.person(name).pose.x == 1.0
+    assert moved.person(name).room == (world.room_at(1.0, 1.0) or world.person(name).room)
+    backend.attach(world.objects[0].name)  # the truth changes
+    assert world.objects[0].name not in {o.name for o in backend.world_now().objects}

@@ -164,18 +164,27 @@ class JointTrajectory:
         Joints that only one of the two moves hold their last (or first) value
         in the other part.
         """
-        names = self.joints + tuple(n for n in other.joints if n not in self.joints)
+        new = tuple(n for n in other.joints if n not in self.joints)
+        names = self.joints + new
         end = self.end
         first = other.start
         shift = self.end_time - other.start_time
-        rows = [
-            tuple(dict(zip(self.joints, r, strict=True)).get(n, first.get(n, 0.0)) for n in names)
-            for r in self.positions
-        ]
+        if len(set(self.joints)) == len(self.joints):
+            # a row keeps its values and gains the new joints' first values
+            pad = tuple(first.get(n, 0.0) for n in new)
+            rows = [tuple(r) + pad for r in self.positions]
+        else:  # a repeated name: the last value wins, as a dict of the row has it
+            rows = [
+                tuple(
+                    dict(zip(self.joints, r, strict=True)).get(n, first.get(n, 0.0)) for n in names
+                )
+                for r in self.positions
+            ]
         times = list(self.times)
+        where = {n: i for i, n in enumerate(other.joints)}  # the last index of a repeated name
+        fill = [(where.get(n), end.get(n, 0.0)) for n in names]
         for t, r in zip(other.times, other.positions, strict=True):
-            row = dict(zip(other.joints, r, strict=True))
-            rows.append(tuple(row.get(n, end.get(n, 0.0)) for n in names))
+            rows.append(tuple(r[i] if i is not None else v for i, v in fill))
             times.append(t + shift)
         return JointTrajectory(names, tuple(times), tuple(rows))
 

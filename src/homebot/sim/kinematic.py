@@ -102,6 +102,7 @@ class KinematicBackend(SymbolicBackend):
         self._moves_done = len(self.faults.person_moves)
         self.upper = UpperBody.rest(spec)
         self._lead_cache: dict[tuple[int, bool], tuple[np.ndarray, np.ndarray]] = {}
+        self._world_now: tuple[World, dict[str, tuple[float, float, float]], World] | None = None
 
     # ---- Backend protocol ------------------------------------------------------------
     @property
@@ -201,15 +202,24 @@ class KinematicBackend(SymbolicBackend):
         )
 
     def world_now(self) -> World:
-        """The truth with the people where the body has them (they may have moved)."""
+        """The truth with the people where the body has them (they may have moved).
+
+        Kept until the truth or a person's position changes (skills ask for it
+        at every look).
+        """
         w = self._world
+        hit = self._world_now
+        if hit is not None and hit[0] is w and hit[1] == self.body.people:
+            return hit[2]
         people = []
         for p in w.people:
             if p.name in self.body.people:
                 x, y, _ = self.body.people[p.name]
                 p = replace(p, room=w.room_at(x, y) or p.room, pose=Pose(x, y, p.pose.yaw))
             people.append(p)
-        return replace(w, people=tuple(people))
+        now = replace(w, people=tuple(people))
+        self._world_now = (w, dict(self.body.people), now)
+        return now
 
     # ---- navigation ----------------------------------------------------------------------
     def _do_moveIn(self, r2: str, r1: str, door: str, *, context: ActionContext) -> Outcome:
