@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Iterator
+from typing import Any
 
 import numpy as np
 import pytest
@@ -510,3 +511,36 @@ def test_world_now_follows_people_and_truth() -> None:
     assert moved.person(name).room == (world.room_at(1.0, 1.0) or world.person(name).room)
     backend.attach(world.objects[0].name)  # the truth changes
     assert world.objects[0].name not in {o.name for o in backend.world_now().objects}
+
+
+def test_states_handed_on_equal_states_recomputed() -> None:
+    # every beliefs value of the demos (both backends, with a binding and a replan) and
+    # random updates on top: the derived state is the one computed from all fluents
+    seen: list[Beliefs] = []
+    original = Beliefs.with_fluents
+
+    def spy(self: Beliefs, *a: Any, **k: Any) -> Beliefs:
+        out = original(self, *a, **k)
+        seen.append(out)
+        return out
+
+    world = load_world("kejia_home")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(Beliefs, "with_fluents", spy)
+        for backend in ("symbolic", "kinematic"):
+            result, _ = run_episode(Episode(world=world, command=DEMO_COMMAND, backend=backend))
+            assert str(result.status) == "success"
+    derived = [b for b in seen if "state" in b.__dict__]
+    assert len(derived) > 20
+    rng = np.random.default_rng(19)
+    atoms = sorted({a for b in seen for a in b.fluents})
+    for b in derived[::3]:
+        assert b.state == frozenset(
+            _rename(a, {r: h for h, r in b.bindings.items()}) for a in b.fluents
+        )
+        for _ in range(5):
+            add = [atoms[int(i)] for i in rng.integers(len(atoms), size=int(rng.integers(0, 4)))]
+            rem = [atoms[int(i)] for i in rng.integers(len(atoms), size=int(rng.integers(0, 4)))]
+            rem += list(b.fluents)[:1]
+            nb = b.with_fluents(add, rem + add[:1])
+            assert nb.state == dataclasses.replace(nb).state  # a fresh value recomputes it

@@ -197,14 +197,27 @@ class Beliefs:
         """New beliefs with ``add`` believed and ``remove`` no longer believed."""
         t = self.t if t is None else t
         real = dict(self.bindings)
-        f = _copy(self.fluents)
+        old = self.fluents
+        f = _copy(old)
+        gone: list[Atom] = []
         for a in remove:
-            f.pop(_rename(a, real), None)
+            k = _rename(a, real)
+            if f.pop(k, None) is not None:
+                gone.append(k)
+        fresh: list[Atom] = []
         for a in add:
-            f[_rename(a, real)] = Fact(provenance, t)
+            k = _rename(a, real)
+            if k not in f and k not in old:  # not re-adding one removed just now
+                fresh.append(k)
+            f[k] = Fact(provenance, t)
         new = replace(self, fluents=_frozen(f), t=max(self.t, t))
-        if "statics" in self.__dict__:  # only fluents changed: the statics are still these
-            new.__dict__["statics"] = self.__dict__["statics"]
+        cached = self.__dict__
+        if "statics" in cached:  # only fluents changed: the statics are still these
+            new.__dict__["statics"] = cached["statics"]
+        if "state" in cached:
+            state = _next_state(cached["state"], len(old), f, gone, fresh, self.bindings)
+            if state is not None:
+                new.__dict__["state"] = state
         return new
 
     def after_state(self, new_state: frozenset[Atom], t: float) -> Beliefs:
@@ -292,9 +305,14 @@ class Beliefs:
 
     # ---- helpers ---------------------------------------------------------------------
     def _seen(self, obj: str, category: str, location: str, t: float) -> Beliefs:
-        objs = dict(self.objects)
-        objs[obj] = category
-        b = replace(self, objects=MappingProxyType(objs))
+        if obj in self.objects and self.objects[obj] == category:
+            b = self  # known as that already: the same beliefs
+        else:
+            objs = dict(self.objects)
+            objs[obj] = category
+            b = replace(self, objects=MappingProxyType(objs))
+            if "state" in self.__dict__:  # the state does not depend on the objects
+                b.__dict__["state"] = self.__dict__["state"]
         room = self.static.locations.get(location)
         old = [
             a
@@ -341,6 +359,38 @@ class Beliefs:
         if obs.holder == ROBOT:
             add.append(Atom("inHand", (obj, obs.gripper)))
         return self.with_fluents(add, old, Provenance.OBSERVED, t)
+
+
+def _next_state(
+    state: frozenset[Atom],
+    n_before: int,
+    after: Mapping[Atom, Fact],
+    gone: list[Atom],
+    fresh: list[Atom],
+    bindings: Mapping[str, str],
+) -> frozenset[Atom] | None:
+    """:attr:`Beliefs.state` of ``after`` from the state before: only the changed keys renamed.
+
+    ``gone``: keys removed (and not added back); ``fresh``: keys that were
+    not there. Exact when renaming maps no two keys to one atom, which is
+    checked (every state had as many atoms as keys, no fresh atom is already
+    there); ``None`` otherwise, and the state is then computed from all keys.
+    """
+    if len(state) != n_before:
+        return None
+    rename = {real: hyp for hyp, real in bindings.items()}
+    out = set(state)
+    for k in gone:
+        if k not in after:
+            out.discard(_rename(k, rename))
+    for k in fresh:
+        a = _rename(k, rename)
+        if a in state:
+            return None
+        out.add(a)
+    if len(out) != len(after):
+        return None
+    return frozenset(out)
 
 
 def _inner_subject(a: Atom) -> str | None:

@@ -293,6 +293,9 @@ class _Pattern:
 
 _MODELS: dict[tuple[int, frozenset[Atom]], Model] = {}
 _MODELS_SIZE = 8
+# (id(domain), id(statics)) → (domain, statics, model): the same statics object asked
+# for again (beliefs hand theirs on) is found without comparing its atoms
+_RECENT: dict[tuple[int, int], tuple[Domain, frozenset[Atom], Model]] = {}
 
 
 def model_for(domain: Domain, statics: frozenset[Atom]) -> Model:
@@ -304,12 +307,18 @@ def model_for(domain: Domain, statics: frozenset[Atom]) -> Model:
     The domain is matched by identity (hashing a whole domain costs more
     than the lookup saves); the model keeps it alive, so the id stays its.
     """
+    hit = _RECENT.get((id(domain), id(statics)))
+    if hit is not None and hit[0] is domain and hit[1] is statics:
+        return hit[2]
     key = (id(domain), statics)
     model = _MODELS.get(key)
     if model is None or model.domain is not domain:
         if len(_MODELS) >= _MODELS_SIZE:
             _MODELS.pop(next(iter(_MODELS)))
         model = _MODELS[key] = Model(domain, statics)
+    if len(_RECENT) >= 4 * _MODELS_SIZE:
+        _RECENT.pop(next(iter(_RECENT)))
+    _RECENT[(id(domain), id(statics))] = (domain, statics, model)
     return model
 
 
