@@ -293,3 +293,28 @@ def test_a_local_plan_with_no_way_inside_its_box_looks_at_the_whole_map(home: Wo
             assert full[0].length > 5.0
         else:  # the kitchen's only door: no way at all
             assert full is None and near is None
+
+
+def test_a_drive_planned_in_its_window_drives_as_one_planned_on_the_whole_map(
+    home: World,
+) -> None:
+    """``NavConfig.plan_window``: the same drives, tick for tick, at a fraction of the search."""
+    from homebot.sim.body import NavConfig
+
+    def drive(window: float | None) -> list[NavResult]:
+        b = KinematicBody(home, np.random.default_rng(4), config=NavConfig(plan_window=window))
+        b.set_person("sam", -3.0, 0.9)  # in the living room: seen, marked, avoided
+        out = [b.move_in("study_corridor1", "study", "corridor1")]
+        out.append(b.move_in("living_room_corridor1", "corridor1", "living_room"))
+        out.append(b.go_to(b.standoff("tea_table")))
+        return out
+
+    whole, windowed = drive(None), drive(2.0)
+    assert [r.status for r in whole] == [Status.SUCCESS] * 3
+    for a, b in zip(whole, windowed, strict=True):
+        assert (a.status, a.trajectory, a.doors, a.replans) == (
+            b.status,
+            b.trajectory,
+            b.doors,
+            b.replans,
+        )

@@ -55,7 +55,7 @@ class DriveLoop:
         cfg = body.config
         self.b = body
         self.goal = goal
-        self.local = local
+        self.local = cfg.plan_window if local is None else local
         self.tol = cfg.tolerance if tolerance is None else tolerance
         self.yaw_tol = cfg.yaw_tolerance if yaw_tolerance is None else yaw_tolerance
         self.timeout = timeout

@@ -61,8 +61,11 @@ class NavConfig:
         replan_after: seconds without an admissible command before re-planning.
         door_cover: fraction of a door's width the laser must see covered to call it closed.
         door_pass: distance (m) before/behind a door's centre for ``move_in``.
-        pass_window: margin (m) round the straight drive through a door that its
-            global plan covers (``go_to(local=...)``).
+        plan_window: a drive's global plan covers the box spanned by start and goal
+            plus this margin (m), and the whole map only when no way lies inside
+            (``GlobalPlanner.navigation_function(local=...)``); ``None``: always the
+            whole map. Every action drives within a room or through one door, so the
+            best path lies in that box: Dijkstra then searches a fraction of the map.
         dwa: local planner tuning.
         compiled: run the control loop compiled (:mod:`homebot.nav.drive_kernel`)
             where it applies; false forces the Python reference loop (same behaviour).
@@ -75,7 +78,7 @@ class NavConfig:
     replan_after: float = 1.0
     door_cover: float = 0.6
     door_pass: float = 0.7
-    pass_window: float = 1.5
+    plan_window: float | None = 2.0
     dwa: DWAConfig = DWAConfig()
     compiled: bool = True
 
@@ -363,8 +366,9 @@ class KinematicBody:
             tolerance: position tolerance (m); default from the config.
             yaw_tolerance: heading tolerance (rad); default from the config.
             timeout: simulated seconds allowed; default ``60 + 4 × path length / v_max``.
-            local: plan only within this many metres of the start–goal box (whole grid
-                when no path lies inside; see ``GlobalPlanner.navigation_function``).
+            local: plan only within this many metres of the start–goal box (the whole
+                map when no path lies inside; see ``GlobalPlanner.navigation_function``);
+                default ``config.plan_window``.
 
         Returns:
             A :class:`NavResult`; ``status`` is success, unreachable, blocked, timeout
@@ -399,11 +403,7 @@ class KinematicBody:
             return first
         if self.doors_seen.get(door) is DoorState.CLOSED:
             return replace(first, status=Status.BLOCKED, reason=f"door {door} is closed", door=door)
-        # the straight drive through: its best path stays near the door, so Dijkstra
-        # covers the cells around it (the whole map only if no way lies there)
-        second = self.go_to(
-            beyond, timeout=timeout, yaw_tolerance=math.pi, local=self.config.pass_window
-        )
+        second = self.go_to(beyond, timeout=timeout, yaw_tolerance=math.pi)
         merged = NavResult(
             second.status,
             second.reason,
