@@ -544,3 +544,56 @@ def test_states_handed_on_equal_states_recomputed() -> None:
             rem += list(b.fluents)[:1]
             nb = b.with_fluents(add, rem + add[:1])
             assert nb.state == dataclasses.replace(nb).state  # a fresh value recomputes it
+
+
+# ---- the ASP planner's glue -----------------------------------------------------------------
+def test_answers_read_from_symbols_as_from_text() -> None:
+    import clingo
+
+    from homebot.planning.clingo_planner import _atom_of, decode_answer
+
+    texts = [
+        "occ(moveTo(cupboard,kitchen),3)",
+        "occ(findObj(o_a3_1,cupboard),4)",
+        "occ(pickup(o_a3_1,cupboard,gripper),5)",
+        "occ(give(o_a3_1,jamie,gripper),12)",
+        "occ(open(d1),1)",
+        "route(moveIn,kitchen,study,2)",
+    ]
+    symbols = [clingo.parse_term(t) for t in texts]
+    for t, sym in zip(texts, symbols, strict=True):
+        assert _atom_of(sym) == parse_atom(t)
+    assert decode_answer(symbols[:5]) == decode_answer(texts[:5])
+    for odd in ['f("quoted")', "f(-1)", "g", "h((a,b))"]:  # what only the text path reads
+        sym = clingo.parse_term(odd)
+        try:
+            want: object = parse_atom(str(sym))
+        except ValueError as exc:
+            want = type(exc)
+        try:
+            got: object = _atom_of(sym)
+        except ValueError as exc:
+            got = type(exc)
+        assert got == want
+
+
+def test_shared_watchdog_fires_once_and_not_after_cancel() -> None:
+    import threading
+    import time
+
+    from homebot.planning.clingo_planner import _TIMER
+
+    fired: list[int] = []
+    done = threading.Event()
+    now = time.perf_counter()
+    late = _TIMER.add(now + 3600.0, lambda: fired.append(0))
+    _TIMER.add(now + 0.01, lambda: (fired.append(1), done.set()))
+    gone = _TIMER.add(now + 60.0, lambda: fired.append(2))
+    _TIMER.remove(gone)
+    _TIMER.add(now - 1.0, lambda: fired.append(3))  # already due: at once
+    assert done.wait(10.0)
+    deadline = time.perf_counter() + 10.0
+    while 3 not in fired and time.perf_counter() < deadline:
+        time.sleep(0.001)
+    _TIMER.remove(late)
+    assert sorted(fired) == [1, 3]

@@ -58,9 +58,10 @@ always runs (:meth:`Planner.plan <homebot.planning.planner.Planner.plan>`).
 
 from __future__ import annotations
 
+import os
 import threading
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import clingo
 import clingo.ast
@@ -99,10 +100,34 @@ def _program(domain: Domain, compress: bool) -> tuple[AspProgram, tuple[clingo.a
     return prog, tuple(statements)
 
 
+def _atom_of(symbol: clingo.Symbol) -> Atom:
+    """``parse_atom(str(symbol))`` without the text, for functions of names and numbers."""
+    out = _symbol_atom(symbol)
+    return out if isinstance(out, Atom) else parse_atom(str(symbol))
+
+
+def _symbol_atom(symbol: clingo.Symbol) -> Atom | str | None:
+    """The atom (a name when it has no arguments), or ``None`` for what only text says."""
+    if symbol.type is clingo.SymbolType.Number:
+        n = symbol.number
+        return str(n) if n >= 0 else None
+    if symbol.type is not clingo.SymbolType.Function or not symbol.name or not symbol.positive:
+        return None
+    args: list[Atom | str] = []
+    for a in symbol.arguments:
+        sub = _symbol_atom(a)
+        if sub is None:
+            return None
+        args.append(sub)
+    return Atom(symbol.name, tuple(args)) if args else symbol.name
+
+
 def decode_answer(
-    symbols: Iterable[str], routes: dict[str, RouteTable] | None = None
+    symbols: Iterable[str | clingo.Symbol], routes: dict[str, RouteTable] | None = None
 ) -> tuple[GroundAction, ...]:
-    """Answer set (the shown ``occ/2`` and ``route/4`` atoms, as text) → the plan's steps.
+    """Answer set (the shown ``occ/2`` and ``route/4`` atoms) → the plan's steps.
+
+    The atoms come as text or as clingo symbols (read the same way).
 
     A route step ``occ(moveIn_route(R2),T)`` comes with ``route(moveIn,R1,R2,T)``
     naming where it starts; it is expanded through ``routes`` into the real
@@ -115,7 +140,7 @@ def decode_answer(
     timed: list[tuple[int, Atom]] = []
     sources: dict[tuple[str, str, int], str] = {}
     for s in symbols:
-        atom = parse_atom(s)
+        atom = parse_atom(s) if isinstance(s, str) else _atom_of(s)
         if atom.pred == "route" and len(atom.args) == 4:
             name, src, dst, when = (str(x) for x in atom.args)
             sources[(name, dst, int(when))] = src
@@ -235,8 +260,12 @@ def _search(
     h = 0
     while h <= max_horizon:
         if h > horizons.grounded:
-            horizons.ground(min(max_horizon, horizons.grounded + (
-                FIRST_CHUNK if horizons.grounded == 0 else CHUNK)))
+            horizons.ground(
+                min(
+                    max_horizon,
+                    horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK),
+                )
+            )
         # no plan is shorter than the first step at which the grounder can derive the goal
         h = horizons.first_reachable(h)
         if h > horizons.grounded:
@@ -251,8 +280,7 @@ def _search(
         h += 1
     return NoPlan(
         NoPlanReason.HORIZON,
-        f"no plan of at most {max_horizon} steps"
-        + (" (route steps count once)" if routes else ""),
+        f"no plan of at most {max_horizon} steps" + (" (route steps count once)" if routes else ""),
         "asp",
         0.0,
     )
@@ -296,7 +324,9 @@ class _Horizons:
         self.horizon = h
 
 
-def _solve_once(ctl: clingo.Control, deadline: float) -> tuple[bool, Sequence[str]] | None:
+def _solve_once(
+    ctl: clingo.Control, deadline: float
+) -> tuple[bool, Sequence[clingo.Symbol]] | None:
     """(satisfiable, the best model's shown atoms), or ``None`` on timeout.
 
     Solving runs in this thread (an asynchronous solve hands over to a solver
@@ -305,10 +335,10 @@ def _solve_once(ctl: clingo.Control, deadline: float) -> tuple[bool, Sequence[st
     """
     if deadline - time.perf_counter() <= 0:
         return None
-    best: list[str] = []
+    best: list[clingo.Symbol] = []
 
     def on_model(m: clingo.Model) -> None:
-        best[:] = [str(s) for s in m.symbols(shown=True)]
+        best[:] = m.symbols(shown=True)  # symbols are values: they outlive the model
 
     result = ctl.solve(on_model=on_model)
     if result.interrupted:
@@ -317,18 +347,68 @@ def _solve_once(ctl: clingo.Control, deadline: float) -> tuple[bool, Sequence[st
 
 
 class _Watchdog:
-    """Calls ``ctl.interrupt()`` at the deadline from a timer thread.
+    """Calls ``ctl.interrupt()`` at the deadline, from the one timer thread of :data:`_TIMER`.
 
     An interrupt between solves interrupts the next one, so a deadline that
-    passes while grounding still ends planning. The timer holds the control,
-    so it cannot be freed under a late interrupt.
+    passes while grounding still ends planning. The timer holds the control
+    until :meth:`cancel`, so it cannot be freed under a late interrupt; after
+    :meth:`cancel` returns it is never interrupted by this watchdog.
     """
 
     def __init__(self, ctl: clingo.Control, deadline: float) -> None:
-        self._timer = threading.Timer(max(0.0, deadline - time.perf_counter()), ctl.interrupt)
-        self._timer.daemon = True
-        self._timer.start()
+        self._key = _TIMER.add(deadline, ctl.interrupt)
 
     def cancel(self) -> None:
         """Stop the timer (a no-op once it fired)."""
-        self._timer.cancel()
+        _TIMER.remove(self._key)
+
+
+class _SharedTimer:
+    """Calls functions at their ``time.perf_counter()`` deadlines from one daemon thread.
+
+    One thread for every solve instead of one new timer thread per solve
+    (starting a thread cost a planning call about 0.2 ms of CPU). Functions
+    run with the lock held, so :meth:`remove` returns only when the function
+    has run or never will. A forked child starts its own thread.
+    """
+
+    def __init__(self) -> None:
+        self._reset()
+        if hasattr(os, "register_at_fork"):
+            os.register_at_fork(after_in_child=self._reset)
+
+    def _reset(self) -> None:
+        self._cond = threading.Condition()
+        self._due: dict[int, tuple[float, Callable[[], object]]] = {}
+        self._count = 0
+        self._thread: threading.Thread | None = None
+
+    def add(self, when: float, fn: Callable[[], object]) -> int:
+        """Call ``fn`` at ``when`` (at once if it has passed); returns a key for :meth:`remove`."""
+        with self._cond:
+            if self._thread is None or not self._thread.is_alive():
+                self._thread = threading.Thread(
+                    target=self._run, args=(self._cond,), name="clingo-watchdog", daemon=True
+                )
+                self._thread.start()
+            self._count += 1
+            self._due[self._count] = (when, fn)
+            self._cond.notify()
+            return self._count
+
+    def remove(self, key: int) -> None:
+        """Do not call the function of ``key`` (nothing when it has run)."""
+        with self._cond:
+            self._due.pop(key, None)
+
+    def _run(self, cond: threading.Condition) -> None:
+        with cond:
+            while cond is self._cond:
+                now = time.perf_counter()
+                for key in [k for k, (when, _) in self._due.items() if when <= now]:
+                    self._due.pop(key)[1]()
+                nxt = min((when for when, _ in self._due.values()), default=None)
+                cond.wait(None if nxt is None else max(0.0, nxt - now))
+
+
+_TIMER = _SharedTimer()
