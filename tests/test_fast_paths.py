@@ -597,3 +597,25 @@ def test_shared_watchdog_fires_once_and_not_after_cancel() -> None:
         time.sleep(0.001)
     _TIMER.remove(late)
     assert sorted(fired) == [1, 3]
+
+
+def test_fluent_updates_keep_every_other_field() -> None:
+    # with_fluents builds the new value field by field: a new field must be added there too
+    assert [f.name for f in dataclasses.fields(Beliefs)] == [
+        "static",
+        "fluents",
+        "objects",
+        "hypotheses",
+        "bindings",
+        "searched",
+        "t",
+    ]
+    world = load_world("kejia_home")
+    b = make_beliefs(world, "map_and_people").assume("o1", "beer", "kitchen_table", 2.0)
+    b = dataclasses.replace(b.bind("o1", "beer1"), searched=frozenset({("desk", "beer")}))
+    add, gone = Atom("open", ("study_corridor1",)), next(iter(b.fluents))
+    nb = b.with_fluents([add], [gone], t=5.0)
+    f = dict(b.fluents)
+    f.pop(gone)
+    f[add] = nb.fluents[add]
+    assert nb == dataclasses.replace(b, fluents=f, t=5.0)

@@ -210,7 +210,15 @@ class Beliefs:
             if k not in f and k not in old:  # not re-adding one removed just now
                 fresh.append(k)
             f[k] = Fact(provenance, t)
-        new = replace(self, fluents=_frozen(f), t=max(self.t, t))
+        new = type(self)(  # as replace() makes it, without its generic field walk
+            static=self.static,
+            fluents=_frozen(f),
+            objects=self.objects,
+            hypotheses=self.hypotheses,
+            bindings=self.bindings,
+            searched=self.searched,
+            t=max(self.t, t),
+        )
         cached = self.__dict__
         if "statics" in cached:  # only fluents changed: the statics are still these
             new.__dict__["statics"] = cached["statics"]
