@@ -40,6 +40,7 @@ from homebot.sim.sight import (
     object_centres,
     wall_geometry,
     walls_block,
+    world_walls,
 )
 from homebot.world.io import load_world
 from homebot.world.model import Pose, World
@@ -619,3 +620,44 @@ def test_fluent_updates_keep_every_other_field() -> None:
     f.pop(gone)
     f[add] = nb.fluents[add]
     assert nb == dataclasses.replace(b, fluents=f, t=5.0)
+
+
+def _boxes_block_reference(
+    start: np.ndarray, end: np.ndarray, boxes: np.ndarray, tol: float = 1e-6
+) -> np.ndarray:
+    """The slab test with the parallel case always handled (as before the shortcut)."""
+    lo = boxes[:, [0, 1, 4]] + tol
+    hi = boxes[:, [2, 3, 5]] - tol
+    d = end - start
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / d
+        t_lo = (lo[None, :, :] - start[:, None, :]) * inv[:, None, :]
+        t_hi = (hi[None, :, :] - start[:, None, :]) * inv[:, None, :]
+    t_near = np.minimum(t_lo, t_hi)
+    t_far = np.maximum(t_lo, t_hi)
+    parallel = d[:, None, :] == 0.0
+    inside = (start[:, None, :] > lo[None, :, :]) & (start[:, None, :] < hi[None, :, :])
+    t_near = np.where(parallel, np.where(inside, -np.inf, np.inf), t_near)
+    t_far = np.where(parallel, np.where(inside, np.inf, -np.inf), t_far)
+    enter = np.maximum(t_near.max(axis=2), 0.0)
+    leave = np.minimum(t_far.min(axis=2), 1.0)
+    return np.asarray((enter < leave).any(axis=1))
+
+
+def test_slab_test_shortcut_answers_as_the_full_test() -> None:
+    world = load_world("kejia_home")
+    boxes = np.concatenate([furniture_boxes(world), object_boxes(world)[1]])
+    rng = np.random.default_rng(23)
+    lo, hi = boxes[:, [0, 1, 4]].min(axis=0) - 1.0, boxes[:, [2, 3, 5]].max(axis=0) + 1.0
+    blocked = 0
+    for k in range(300):
+        start = rng.uniform(lo, hi, size=(4, 3))
+        end = rng.uniform(lo, hi, size=(4, 3))
+        if k % 3 == 0:  # some segments parallel to a slab
+            end[:, (k // 3) % 3] = start[:, (k // 3) % 3]
+        got = boxes_block(start, end, boxes)
+        assert np.array_equal(got, _boxes_block_reference(start, end, boxes))
+        blocked += int(got.sum())
+    assert 0 < blocked < 1200
+    assert world_walls(world) is wall_geometry(world.rooms, world.doors)
+    assert furniture_boxes(dataclasses.replace(world)) is furniture_boxes(world)

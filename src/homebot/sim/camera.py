@@ -39,8 +39,8 @@ from homebot.sim.sight import (
     furniture_boxes,
     object_boxes,
     object_centres,
-    wall_geometry,
     walls_block,
+    world_walls,
 )
 from homebot.world.model import Location, Pose, World
 
@@ -161,7 +161,7 @@ def line_of_sight(
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     n = pts.shape[0]
     start = np.tile(np.asarray(origin, dtype=np.float64), (n, 1))
-    blocked = walls_block(wall_geometry(world.rooms, world.doors), start, pts)
+    blocked = walls_block(world_walls(world), start, pts)
     furniture = furniture_boxes(world)
     idx, boxes = object_boxes(world) if objects else ([], furniture[:0])
     if idx:

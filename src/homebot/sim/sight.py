@@ -36,6 +36,7 @@ __all__ = [
     "wall_geometry",
     "walls_block",
     "furniture_boxes",
+    "world_walls",
     "object_boxes",
     "object_centres",
     "boxes_block",
@@ -92,7 +93,36 @@ def _furniture(locations: tuple[Location, ...]) -> FloatArray:
 
 def furniture_boxes(world: World) -> FloatArray:
     """``(L, 6)`` boxes ``(x1, y1, x2, y2, z1, z2)`` of the locations, in world order."""
-    return _furniture(world.locations)
+    key = (id(world.locations),)
+    hit = _BY_TUPLES.get(key)
+    if hit is not None and hit[0][0] is world.locations:
+        return hit[1]  # type: ignore[return-value]
+    out = _furniture(world.locations)
+    _remember(key, (world.locations,), out)
+    return out
+
+
+def world_walls(world: World) -> BaseGeometry:
+    """:func:`wall_geometry` of the world's rooms and doors."""
+    key = (id(world.rooms), id(world.doors))
+    hit = _BY_TUPLES.get(key)
+    if hit is not None and hit[0][0] is world.rooms and hit[0][1] is world.doors:
+        return hit[1]  # type: ignore[return-value]
+    out = wall_geometry(world.rooms, world.doors)
+    _remember(key, (world.rooms, world.doors), out)
+    return out
+
+
+# The value caches above hash tuples of dataclasses (~10 µs a look-up). A world's copies
+# share the tuples themselves, so a tuple seen before is found by identity first:
+# ids → (the tuples, kept alive so that the ids stay theirs; the value).
+_BY_TUPLES: dict[tuple[int, ...], tuple[tuple[object, ...], object]] = {}
+
+
+def _remember(key: tuple[int, ...], tuples: tuple[object, ...], value: object) -> None:
+    if len(_BY_TUPLES) >= 64:
+        _BY_TUPLES.pop(next(iter(_BY_TUPLES)))
+    _BY_TUPLES[key] = (tuples, value)
 
 
 def _placed(world: World) -> list[tuple[int, Location]]:
@@ -190,11 +220,12 @@ def boxes_block(
         t_hi = (hi[None, :, :] - start[:, None, :]) * inv[:, None, :]
     t_near = np.minimum(t_lo, t_hi)
     t_far = np.maximum(t_lo, t_hi)
-    # A zero direction component: inside the slab ↔ start inside it (NaN from 0 * inf).
-    parallel = d[:, None, :] == 0.0
-    inside = (start[:, None, :] > lo[None, :, :]) & (start[:, None, :] < hi[None, :, :])
-    t_near = np.where(parallel, np.where(inside, -np.inf, np.inf), t_near)
-    t_far = np.where(parallel, np.where(inside, np.inf, -np.inf), t_far)
+    if (d == 0.0).any():
+        # A zero direction component: inside the slab ↔ start inside it (NaN from 0 * inf).
+        parallel = d[:, None, :] == 0.0
+        inside = (start[:, None, :] > lo[None, :, :]) & (start[:, None, :] < hi[None, :, :])
+        t_near = np.where(parallel, np.where(inside, -np.inf, np.inf), t_near)
+        t_far = np.where(parallel, np.where(inside, np.inf, -np.inf), t_far)
     enter = np.maximum(t_near.max(axis=2), 0.0)
     leave = np.minimum(t_far.min(axis=2), 1.0)
     hit = enter < leave
