@@ -193,12 +193,7 @@ def run_compiled(loop: DriveLoop, timeout: float) -> NavResult:
             _writable(b.people_circles()),
             b._diff_pts,
             buf.laser,
-            doors,
-            leaves,
-            along_x,
-            closed,
-            door_new,
-            spread,
+            (doors, leaves, along_x, closed, door_new, spread),
             buf.traj,
         )
         # write the state back: the body, the clock, the marks, the counters

@@ -235,14 +235,10 @@ def _sense(
     sub: np.ndarray,
     full: np.ndarray,
     unexplained: np.ndarray,
-    doors: np.ndarray,
-    leaves: np.ndarray,
-    along_x: np.ndarray,
-    door_closed: np.ndarray,
-    door_new: np.ndarray,
-    spread: np.ndarray,
+    door_buf: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray],
 ) -> tuple[bool, bool]:  # pragma: no cover - compiled; KinematicBody._sense
     """One laser read for navigation: (marks changed, a door newly seen closed)."""
+    doors, leaves, along_x, door_closed, door_new, spread = door_buf
     x, y, yaw = s[S_X], s[S_Y], s[S_YAW]
     c, sn = math.cos(yaw), math.sin(yaw)
     lx = x + c * p[P_MOUNT_X] - sn * p[P_MOUNT_Y]
@@ -371,12 +367,7 @@ def drive_kernel(
     circles: np.ndarray,
     diff_pts: np.ndarray,
     laser_buf: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray],
-    doors: np.ndarray,
-    leaves: np.ndarray,
-    along_x: np.ndarray,
-    door_closed: np.ndarray,
-    door_new: np.ndarray,
-    spread: np.ndarray,
+    door_buf: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray],
     traj: np.ndarray,
 ) -> int:  # pragma: no cover - compiled
     """Run control ticks until Python is needed; return the ``EXIT_*`` code.
@@ -384,7 +375,8 @@ def drive_kernel(
     ``dwa`` is ``(fv, fw, limits, accel, weights, times, outline)`` of
     :class:`homebot.nav.dwa.DWA`; ``scratch`` its per-sample buffers ``(vs, ws, ok,
     clear)``; ``laser_buf`` ``(cover, picked, rel, sub, full, unexplained)``;
-    ``doors`` is ``(n, 3)`` of centre and width. The trajectory is appended to
+    ``door_buf`` ``(doors, leaves, along_x, seen closed, newly closed, spread)``,
+    ``doors`` being ``(n, 3)`` of centre and width. The trajectory is appended to
     ``traj`` from ``i[I_NTRAJ]``.
     """
     fv, fw, limits, accel, weights0, times, outline = dwa
@@ -407,8 +399,7 @@ def drive_kernel(
                 return EXIT_TIMEOUT
             changed, door_seen = _sense(p, s, i, rng, occ, angles, circles, diff_pts, marks,
                                         mark_buf, static_dist, frame, cover, picked, rel, sub,
-                                        full, unexplained, doors, leaves, along_x, door_closed,
-                                        door_new, spread)  # fmt: skip
+                                        full, unexplained, door_buf)  # fmt: skip
             if door_seen:
                 i[I_MODE] = MODE_AFTER_SENSE
                 return EXIT_DOORS
