@@ -17,6 +17,7 @@ import pytest
 
 from homebot.executive.loop import Executive
 from homebot.knowledge.beliefs import Beliefs, _rename
+from homebot.knowledge.observations import LocationSearched
 from homebot.knowledge.policies import make_beliefs
 from homebot.language.nlp import EXCLUDED_PIPES, MODEL_NAME, Token, analyse, load_model
 from homebot.outcome import Outcome
@@ -31,7 +32,18 @@ from homebot.robot.arm_batch import arm_reach_many, unreachable_at_any_elevator
 from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import DEFAULT_SPEC
 from homebot.session import DEMO_COMMAND, Episode, run_episode
-from homebot.sim.camera import PERSON_POINTS, camera_pose, in_view, line_of_sight, people_seen
+from homebot.sim.camera import (
+    PERSON_POINTS,
+    camera_pose,
+    in_view,
+    line_of_sight,
+    location_visible,
+    look_at,
+    observe,
+    people_seen,
+    search_location,
+    surface_point,
+)
 from homebot.sim.kinematic import KinematicBackend
 from homebot.sim.sight import (
     boxes_block,
@@ -661,3 +673,32 @@ def test_slab_test_shortcut_answers_as_the_full_test() -> None:
     assert 0 < blocked < 1200
     assert world_walls(world) is wall_geometry(world.rooms, world.doors)
     assert furniture_boxes(dataclasses.replace(world)) is furniture_boxes(world)
+
+
+def test_search_with_the_top_in_the_objects_sight_test_as_two_tests() -> None:
+    world = load_world("kejia_home")
+    rng_pose = np.random.default_rng(29)
+    found = searched = 0
+    for k in range(120):
+        loc = world.locations[k % len(world.locations)]
+        cx, cy = loc.rect.center
+        d, a0 = rng_pose.uniform(0.5, 3.0), rng_pose.uniform(-math.pi, math.pi)
+        x, y = cx + d * math.cos(a0), cy + d * math.sin(a0)
+        pose = Pose(float(x), float(y), math.atan2(cy - y, cx - x) + float(rng_pose.normal(0, 0.4)))
+        a, b = np.random.default_rng(k), np.random.default_rng(k)
+        kw: dict[str, Any] = {"miss_prob": 0.2, "false_prob": 0.1, "t": 1.0}
+        got = search_location(world, loc.name, pose, rng=a, **kw)
+        pan, tilt = look_at(pose, surface_point(loc))
+        seen = observe(world, pose, pan, tilt, rng=b, **kw)
+        here = [s for s in seen if s.location == loc.name]
+        cam = camera_pose(pose, pan, tilt)
+        visible = location_visible(world, loc.name, cam)
+        want = (
+            here,
+            LocationSearched(1.0, loc.name, tuple(s.obj for s in here), "") if visible else None,
+        )
+        assert got == want
+        assert a.random() == b.random()
+        found += len(here)
+        searched += int(visible)
+    assert found > 5 and 10 < searched < 120

@@ -280,12 +280,38 @@ def observe(
     cam = camera_pose(
         base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
     )
+    return _observe(world, cam, rng, miss, false, t, spec, None)[0]
+
+
+def _observe(
+    world: World,
+    cam: CameraPose,
+    rng: np.random.Generator,
+    miss: float,
+    false: float,
+    t: float,
+    spec: KejiaSpec,
+    extra: NDArray[np.float64] | None,
+) -> tuple[list[ObjectSeen], bool | None]:
+    """:func:`observe` from ``cam``; also whether the point ``extra`` is in sight.
+
+    ``extra`` joins the objects' sight test (sight lines are independent), so
+    a search learns whether the location's top is in sight without a second
+    test; ``None`` comes back when no object was in view (nothing was tested).
+    """
     idx, centres = object_centres(world)
     visible = in_view(cam, centres, spec)
+    extra_clear: bool | None = None
     if visible.any():
         sel = np.flatnonzero(visible)
         own = np.asarray(idx, dtype=np.intp)[sel]
-        clear = line_of_sight(world, cam.position, centres[sel], own_object=own)
+        pts = centres[sel]
+        if extra is not None:
+            pts = np.concatenate([pts, extra.reshape(1, 3)])
+            own = np.append(own, -1)  # no object's own point
+        clear = line_of_sight(world, cam.position, pts, own_object=own)
+        if extra is not None:
+            extra_clear, clear = bool(clear[-1]), clear[:-1]
         visible[sel[~clear]] = False
     out: list[ObjectSeen] = []
     for k in np.flatnonzero(visible):
@@ -296,7 +322,7 @@ def observe(
         out.append(ObjectSeen(t, o.name, o.category, o.location, (x, y, z)))
     if false > 0.0:
         out.extend(_false_detections(world, cam, idx, visible, rng, false, t, spec))
-    return out
+    return out, extra_clear
 
 
 def _false_detections(
@@ -366,24 +392,21 @@ def search_location(
         aim = look_at(base_pose, surface_point(loc), camera_height, elevator=elevator, spec=spec)
         pan = aim[0] if pan is None else pan
         tilt = aim[1] if tilt is None else tilt
+    miss = _check_prob("miss_prob", miss_prob)
+    false = _check_prob("false_prob", false_prob)
     cam = camera_pose(
         base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
     )
-    seen = observe(
-        world,
-        base_pose,
-        pan,
-        tilt,
-        rng=rng,
-        camera_height=camera_height,
-        elevator=elevator,
-        miss_prob=miss_prob,
-        false_prob=false_prob,
-        t=t,
-        spec=spec,
+    # what observe() sees; the top's centre rides along in its sight test when in view
+    top = np.asarray([surface_point(loc)])
+    top_in_view = bool(in_view(cam, top, spec)[0])
+    seen, top_clear = _observe(
+        world, cam, rng, miss, false, t, spec, top[0] if top_in_view else None
     )
     here = [s for s in seen if s.location == location]
-    if not location_visible(world, location, cam, spec=spec):
+    if top_in_view and top_clear is None:  # no object was in view: test the top alone
+        top_clear = bool(line_of_sight(world, cam.position, top)[0])
+    if not (top_in_view and top_clear):  # as location_visible(world, location, cam)
         return here, None
     return here, LocationSearched(t, location, tuple(s.obj for s in here), looked_for)
 
