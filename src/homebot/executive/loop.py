@@ -265,7 +265,8 @@ class Executive:
             beliefs = replace(
                 beliefs,
                 searched=frozenset(
-                    (place, cat) for place, cat in beliefs.searched
+                    (place, cat)
+                    for place, cat in beliefs.searched
                     if not (cats.is_a(hyp.category, cat) or cats.is_a(cat, hyp.category))
                 ),
             )
