@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from homebot.knowledge.observations import DoorObserved
 from homebot.outcome import Status
 from homebot.world.model import DoorState
@@ -64,6 +66,8 @@ class NavResult:
             "duration": round(self.duration, 4),
             "door": self.door,
             "replans": self.replans,
-            "trajectory": [[round(v, 4) for v in p] for p in traj],
+            # rounded by NumPy in one call (as the scan record): the same as round()
+            # but in the last digit of an exact half-way case
+            "trajectory": np.round(np.array(traj, dtype=np.float64).reshape(-1, 4), 4).tolist(),
             **({"scan": self.scan} if self.scan is not None else {}),
         }
