@@ -131,3 +131,17 @@ def test_a_damaged_results_file_names_its_line(tmp_path: Path, sample: list[Epis
     path.write_text(text)
     with pytest.raises(InputError, match=r"results\.csv:2: column 'success'"):
         read_rows(tmp_path)
+
+
+def test_warm_up_moves_what_it_loaded_out_of_the_collectors_reach() -> None:
+    import gc
+
+    from homebot.eval.runner import warm_up
+
+    gc.unfreeze()
+    assert gc.get_freeze_count() == 0
+    warm_up()
+    try:
+        assert gc.get_freeze_count() > 10_000  # the language model and the domain, at least
+    finally:
+        gc.unfreeze()

@@ -18,6 +18,7 @@ determinism check use. Results come back sorted by (scenario, planner, seed).
 
 from __future__ import annotations
 
+import gc
 import multiprocessing
 import os
 import time
@@ -37,7 +38,14 @@ GRACE = 30.0
 
 
 def warm_up() -> None:
-    """Load the language model and the domain once, so forked workers inherit them."""
+    """Load the language model and the domain once, so forked workers inherit them.
+
+    Then everything loaded so far is moved out of the garbage collector's reach
+    (``gc.freeze``): the model's hundreds of thousands of objects are never
+    freed, yet every full collection would walk them again (≈ 70 ms, about
+    once per ten episodes), and forked workers would copy the pages the
+    collector touches.
+    """
     from homebot.eval.episode import _domain
 
     _domain("kejia")
@@ -47,6 +55,8 @@ def warm_up() -> None:
         analyse("bring me a cup", 0)
     except Exception:  # noqa: BLE001 - warming is an optimisation; episodes report real errors
         pass
+    gc.collect()
+    gc.freeze()
 
 
 def _sorted(rows: list[Row]) -> list[Row]:
