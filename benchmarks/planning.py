@@ -97,8 +97,10 @@ def home_problem(rooms: int, objects: int, n_goals: int, seed: int = 1) -> Probl
     """The benchmark problem on a generated home: ``n_goals`` far beers to the speaker."""
     world = generate_home(rooms, objects, seed)
     dist = _room_distances(world)
-    far = sorted((loc for loc in world.locations if loc.placement),
-                 key=lambda loc: (-dist.get(loc.room, -1), loc.name))
+    far = sorted(
+        (loc for loc in world.locations if loc.placement),
+        key=lambda loc: (-dist.get(loc.room, -1), loc.name),
+    )
     chosen: list[str] = []
     used_rooms: set[str] = set()
     for loc in far:
@@ -128,8 +130,11 @@ def main(argv: list[str] | None = None) -> int:
     planner = ClingoPlanner()
     base = make_beliefs(world, "map_and_people")
     t3 = base.assume("o_a3_1", "beer", "kitchen_table").problem([GOAL])
-    t4 = (base.observe(RobotAt(5.0, "kitchen", "kitchen_table"))
-          .assume("o_a3_1", "beer", "cupboard").problem([GOAL]))
+    t4 = (
+        base.observe(RobotAt(5.0, "kitchen", "kitchen_table"))
+        .assume("o_a3_1", "beer", "cupboard")
+        .problem([GOAL])
+    )
     out: dict[str, object] = {
         "cpu_count": os.cpu_count(),
         "python": platform.python_version(),
@@ -149,8 +154,14 @@ def main(argv: list[str] | None = None) -> int:
     rooms, objects = (QUICK_SIZES if args.quick else SIZES)[-1]
     unpruned = ClingoPlanner(prune_rooms=False)
     out["homes_unpruned"] = [
-        {"rooms": rooms, "objects": objects, "goals": n_goals,
-         **_time(unpruned, domain, home_problem(rooms, objects, n_goals), 1 if args.quick else 3)}
+        {
+            "rooms": rooms,
+            "objects": objects,
+            "goals": n_goals,
+            **_time(
+                unpruned, domain, home_problem(rooms, objects, n_goals), 1 if args.quick else 3
+            ),
+        }
         for n_goals in (1, 2)
     ]
     out["targets"] = _targets(out)
@@ -164,6 +175,7 @@ def _targets(out: dict[str, object]) -> dict[str, object]:
     Each on the wall-time median and, as ``..._cpu``, on the CPU-time median
     (what a shared machine disturbs least).
     """
+
     def median(pick: Callable[[dict[str, object]], bool], key: str) -> float | None:
         for row in out["homes"]:  # type: ignore[attr-defined]
             if pick(row):

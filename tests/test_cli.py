@@ -132,8 +132,20 @@ def test_bench_report_and_pddl(tmp_path: Path, capsys: pytest.CaptureFixture[str
     assert (out / "results.csv").read_text().count("\n") == 4  # header + 3 rows
     assert main(["report", str(out)]) == 0
     assert (out / "report.md").exists()
-    assert main(["domain", "pddl", "kejia", "--out", str(tmp_path / "pddl"),
-                 "--goal", "inRoom(robot,kitchen)"]) == 0
+    assert (
+        main(
+            [
+                "domain",
+                "pddl",
+                "kejia",
+                "--out",
+                str(tmp_path / "pddl"),
+                "--goal",
+                "inRoom(robot,kitchen)",
+            ]
+        )
+        == 0
+    )
     assert "(define (problem" in (tmp_path / "pddl" / "problem.pddl").read_text()
     code, err = _err(capsys, ["bench", "smok"])
     assert code == 2 and "smoke" in err

@@ -26,8 +26,10 @@ from homebot.world.model import World
 
 def _far_problem(world: World, n_goals: int) -> Problem:
     beliefs = make_beliefs(world, "omniscient")
-    far = sorted((loc for loc in world.locations if loc.placement and loc.room != world.robot_room),
-                 key=lambda loc: loc.name)
+    far = sorted(
+        (loc for loc in world.locations if loc.placement and loc.room != world.robot_room),
+        key=lambda loc: loc.name,
+    )
     goal = []
     for i, loc in enumerate(far[:n_goals]):
         beliefs = beliefs.assume(f"h{i}", "beer", loc.name)
@@ -49,9 +51,11 @@ def test_route_steps_ground_once_per_target(kejia_domain: Domain, home: World) -
     ctl.add("base", [], prog.base + facts_to_asp(problem, reach))
     ctl.add("step", ["t"], prog.step)
     ctl.ground([("base", []), ("step", [clingo.Number(1)]), ("step", [clingo.Number(2)])])
-    choices = [a for a in ctl.symbolic_atoms.by_signature("possible", 2)
-               if a.symbol.arguments[1].number == 2
-               and a.symbol.arguments[0].name == "moveIn_route"]
+    choices = [
+        a
+        for a in ctl.symbolic_atoms.by_signature("possible", 2)
+        if a.symbol.arguments[1].number == 2 and a.symbol.arguments[0].name == "moveIn_route"
+    ]
     rooms = len(home.rooms)
     pairs = sum(len(t) for t in reach.values())
     assert pairs > 2 * rooms  # the old (target, source) encoding would ground every pair
@@ -64,8 +68,7 @@ def test_decode_expands_a_route_from_its_recorded_source(kejia_domain: Domain, h
     table = routes["moveIn"]
     (src, dst), path = max(table.paths.items(), key=lambda kv: len(kv[1]))
     steps = decode_answer(
-        [f"occ(moveIn_route({dst}),1)", f"route(moveIn,{src},{dst},1)",
-         "occ(moveTo(x,y),2)"],
+        [f"occ(moveIn_route({dst}),1)", f"route(moveIn,{src},{dst},1)", "occ(moveTo(x,y),2)"],
         routes,
     )
     assert steps == (*path, GroundAction("moveTo", ("x", "y")))
@@ -73,9 +76,7 @@ def test_decode_expands_a_route_from_its_recorded_source(kejia_domain: Domain, h
 
 
 @pytest.mark.parametrize("n_goals", [1, 2])
-def test_route_plans_are_as_short_as_plain_plans(
-    kejia_domain: Domain, n_goals: int
-) -> None:
+def test_route_plans_are_as_short_as_plain_plans(kejia_domain: Domain, n_goals: int) -> None:
     world = generate_home(6, 30, 5)
     problem = _far_problem(world, n_goals)
     fast = ClingoPlanner().plan(kejia_domain, problem)
@@ -96,8 +97,9 @@ def test_a_goal_no_step_can_reach_is_no_plan(kejia_domain: Domain, home: World) 
     beliefs = make_beliefs(home, "map_and_people").assume("h0", "beer", home.locations[0].name)
     # a location in no room: the robot can never stand near it, so nothing is put there
     problem = beliefs.problem([Atom("isPlaced", ("h0", "nowhere_at_all"))])
-    problem = Problem(problem.statics | {Atom("location", ("nowhere_at_all",))}, problem.init,
-                      problem.goal)
+    problem = Problem(
+        problem.statics | {Atom("location", ("nowhere_at_all",))}, problem.init, problem.goal
+    )
     res = ClingoPlanner().plan(kejia_domain, problem, Limits(max_horizon=12))
     assert isinstance(res, NoPlan)
     assert res.reason is NoPlanReason.HORIZON
@@ -116,8 +118,9 @@ def _solver_steps(plan: Plan) -> int:
     return steps
 
 
-def _goal_problem(world: World, goals: list[tuple[str, str]], policy: str = "omniscient",
-                  assume: bool = True) -> Problem:
+def _goal_problem(
+    world: World, goals: list[tuple[str, str]], policy: str = "omniscient", assume: bool = True
+) -> Problem:
     """Each (place, target): a hypothetical beer at place for target (a person or placement)."""
     beliefs = make_beliefs(world, policy)
     goal = []
@@ -132,15 +135,15 @@ def _goal_problem(world: World, goals: list[tuple[str, str]], policy: str = "omn
 def _holding(problem: Problem, obj: str) -> Problem:
     """``problem`` with ``obj`` in the robot's gripper instead of wherever it was."""
     init = frozenset(
-        f for f in problem.init
-        if f != Atom("empty", ("gripper",)) and obj not in f.names
+        f for f in problem.init if f != Atom("empty", ("gripper",)) and obj not in f.names
     ) | {Atom("inHand", (obj, "gripper")), Atom("isHeld", (obj, "robot"))}
     return Problem(problem.statics, init, problem.goal, problem.goal_not, problem.hypotheses)
 
 
 def _far_places(world: World) -> list[str]:
-    return sorted(loc.name for loc in world.locations
-                  if loc.placement and loc.room != world.robot_room)
+    return sorted(
+        loc.name for loc in world.locations if loc.placement and loc.room != world.robot_room
+    )
 
 
 @pytest.mark.parametrize("seed", [1, 2])
@@ -193,11 +196,15 @@ def test_no_room_pruning_without_its_premises(kejia_domain: Domain, kejia_home: 
     assert relevant_rooms(kejia_domain, held) is not None  # the goal's object: never parked
     other = Problem(held.statics, held.init, frozenset({Atom("inRoom", ("robot", "kitchen"))}))
     assert relevant_rooms(kejia_domain, other) is None  # a held object may be parked anywhere
-    two_grippers = Problem(problem.statics | {Atom("gripper", ("left",))},
-                           problem.init | {Atom("empty", ("left",))}, problem.goal)
+    two_grippers = Problem(
+        problem.statics | {Atom("gripper", ("left",))},
+        problem.init | {Atom("empty", ("left",))},
+        problem.goal,
+    )
     assert relevant_rooms(kejia_domain, two_grippers) is None
-    negated = Problem(problem.statics, problem.init, problem.goal,
-                      frozenset({Atom("inRoom", ("robot", "study"))}))
+    negated = Problem(
+        problem.statics, problem.init, problem.goal, frozenset({Atom("inRoom", ("robot", "study"))})
+    )
     assert relevant_rooms(kejia_domain, negated) is None
     doors = Problem(problem.statics, problem.init, frozenset({Atom("open", ("study_corridor1",))}))
     assert relevant_rooms(kejia_domain, doors) is None

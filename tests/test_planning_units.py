@@ -83,9 +83,7 @@ def test_route_steps_expand(kejia_home: World, kejia_domain: Domain) -> None:
     b = make_beliefs(kejia_home)
     p = b.problem([])
     routes = route_tables(kejia_domain, Model(kejia_domain, p.statics), p.init)
-    steps = decode_answer(
-        ["occ(moveIn_route(kitchen),1)", "route(moveIn,study,kitchen,1)"], routes
-    )
+    steps = decode_answer(["occ(moveIn_route(kitchen),1)", "route(moveIn,study,kitchen,1)"], routes)
     assert [str(s) for s in steps] == [
         "moveIn(corridor1,study,study_corridor1)",
         "moveIn(living_room,corridor1,living_room_corridor1)",

@@ -187,13 +187,20 @@ def test_misses_are_overcome_by_looking_again(kejia_home: World) -> None:
     looked_again = 0
     for seed in range(12):
         result, backend = run_episode(
-            Episode(world=kejia_home, command="Bring a beer from the kitchen for me",
-                    faults=Faults(miss_prob=0.3), seed=seed)
+            Episode(
+                world=kejia_home,
+                command="Bring a beer from the kitchen for me",
+                faults=Faults(miss_prob=0.3),
+                seed=seed,
+            )
         )
         assert result.status == "success", (seed, result.reason)
         assert backend.holders == {"beer1": "jamie"}
-        finds = [e for e in result.trace.events
-                 if e.kind == "action_end" and e.data["action"].startswith("findObj")]
+        finds = [
+            e
+            for e in result.trace.events
+            if e.kind == "action_end" and e.data["action"].startswith("findObj")
+        ]
         looked_again += len(finds) > 2
     assert looked_again > 0  # some seed missed the beer and had to look again
 
@@ -250,7 +257,10 @@ def test_after_the_priors_every_other_surface_of_the_room_is_searched(kejia_home
     world = kejia_home.with_object_on("coke1", "tv_cabinet")  # drinks' prior here: tea_table
     result, backend = _run(world, "Bring me a coke from the living room")
     assert result.status == "success", result.reason
-    finds = [e.data["action"] for e in result.trace.events
-             if e.kind == "action_end" and e.data["action"].startswith("findObj")]
+    finds = [
+        e.data["action"]
+        for e in result.trace.events
+        if e.kind == "action_end" and e.data["action"].startswith("findObj")
+    ]
     assert finds == ["findObj(o_a3_1,tea_table)", "findObj(o_a3_1,tv_cabinet)"]
     assert backend.holders == {"coke1": "jamie"}

@@ -41,8 +41,12 @@ class AspProgram:
     def text(self) -> str:
         """The whole program as one readable file."""
         return (
-            "#program base.\n" + self.base + "\n#program step(t).\n" + self.step
-            + "\n#program check(t).\n" + self.check
+            "#program base.\n"
+            + self.base
+            + "\n#program step(t).\n"
+            + self.step
+            + "\n#program check(t).\n"
+            + self.check
         )
 
 
@@ -168,7 +172,9 @@ def _effect_rules(
 
 def _self_delete(e: Effect) -> bool:
     return (
-        not e.add and len(e.condition) == 1 and e.condition[0].positive
+        not e.add
+        and len(e.condition) == 1
+        and e.condition[0].positive
         and e.condition[0].atom == e.atom
     )
 
@@ -186,14 +192,14 @@ def _route_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]:
     src, dst = r.source, r.target
     term = f"{route_term(a.name)}({dst})"
     at = next(
-        lit for lit in a.pre
-        if lit.positive and src in lit.atom.names and lit.atom.pred in fluents
+        lit for lit in a.pre if lit.positive and src in lit.atom.names and lit.atom.pred in fluents
     )
     here = _atom(at.atom, fluents)
     out = [f"% {a.name}, compressed into routes from {src} to {dst}  ({a.pos})"]
     out.append(f"possible({term},t) :- {here}, reach({a.name},{src},{dst},_).")
     effects = tuple(
-        e if src not in set(e.atom.names) | {n for c in e.condition for n in c.atom.names}
+        e
+        if src not in set(e.atom.names) | {n for c in e.condition for n in c.atom.names}
         else Effect(e.atom, e.add, (at, *e.condition), e.pos)
         for e in a.effects
     )

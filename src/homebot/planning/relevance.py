@@ -111,8 +111,10 @@ def is_bundled_kejia(domain: Domain) -> bool:
     """
     ref = _bundled_kejia()
     return domain is ref or (
-        domain.actions == ref.actions and domain.predicates == ref.predicates
-        and domain.types == ref.types and domain.constants == ref.constants
+        domain.actions == ref.actions
+        and domain.predicates == ref.predicates
+        and domain.types == ref.types
+        and domain.constants == ref.constants
     )
 
 

@@ -77,14 +77,13 @@ def route_tables(
     return dict(out)
 
 
-def _table(
-    a: ActionDecl, model: Model, init: State, places: frozenset[str] | None
-) -> RouteTable:
+def _table(a: ActionDecl, model: Model, init: State, places: frozenset[str] | None) -> RouteTable:
     r = a.route
     assert r is not None
     fluents = {p.name for p in model.domain.predicates if p.fluent}
     lits = tuple(
-        lit for lit in a.pre
+        lit
+        for lit in a.pre
         if not (lit.positive and r.source in lit.atom.names and lit.atom.pred in fluents)
     )
     edges: dict[str, list[tuple[str, GroundAction]]] = {}

@@ -201,8 +201,11 @@ class _Builder:
                 elif loc is not None:
                     goal.add(Atom("isNear", (ROBOT, loc)))
                 else:
-                    raise InputError("command", f"say where to look for the {f.object}",
-                                     f"e.g. 'find a {f.object} in the kitchen'")
+                    raise InputError(
+                        "command",
+                        f"say where to look for the {f.object}",
+                        f"e.g. 'find a {f.object} in the kitchen'",
+                    )
             return SubGoal(f, frozenset(goal))
         if f.action is FrameAction.GO:
             if f.object is not None and f.object in s.people:

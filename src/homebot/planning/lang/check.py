@@ -80,8 +80,9 @@ class _Checker:
             seen[t.name] = t.pos
             for parent in t.parents:
                 if parent not in self.types:
-                    self.err(t.pos, f"unknown parent type {parent!r}",
-                             did_you_mean(parent, self.types))
+                    self.err(
+                        t.pos, f"unknown parent type {parent!r}", did_you_mean(parent, self.types)
+                    )
         for c in self.d.constants:
             if c.type not in self.types:
                 self.err(c.pos, f"unknown type {c.type!r}", did_you_mean(c.type, self.types))
@@ -94,8 +95,9 @@ class _Checker:
             names[p.name] = p.pos
             for arg_type in p.arg_types:
                 if arg_type not in self.types:
-                    self.err(p.pos, f"unknown type {arg_type!r}",
-                             did_you_mean(arg_type, self.types))
+                    self.err(
+                        p.pos, f"unknown type {arg_type!r}", did_you_mean(arg_type, self.types)
+                    )
         for name in self.d.assumable:
             decl = self.d.predicate(name)
             if decl is None or not decl.fluent:
