@@ -132,6 +132,13 @@ class DriveLoop:
             return (f"no path: door {closed[-1]} is closed", closed[-1])
         return ("no path around the obstacles the laser sees", "")
 
+    def end_stuck(self) -> NavResult:
+        """End as blocked after too long without a safe way forward (named door if any)."""
+        reason, door = self._blocked_reason()
+        if not door:
+            reason = "blocked: no safe way forward"
+        return self._end(Status.BLOCKED, reason, door)
+
     def run(self) -> NavResult:
         b = self.b
         goal = self.goal
@@ -230,10 +237,7 @@ class DriveLoop:
                 else:
                     stuck += dt
                     if stuck >= b.config.blocked_time or stalled >= 2 * b.config.blocked_time:
-                        reason, door = self._blocked_reason()
-                        if not door:
-                            reason = "blocked: no safe way forward"
-                        return self._end(Status.BLOCKED, reason, door)
+                        return self.end_stuck()
                     if b.t - last_replan >= b.config.replan_after * (1 if not cmd.ok else 3):
                         self.replans += 1
                         last_replan = b.t

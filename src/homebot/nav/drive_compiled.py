@@ -19,7 +19,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from homebot.maps.grid import door_opening
 from homebot.nav import drive_kernel as K
 from homebot.nav.result import NavResult
 from homebot.outcome import Status
@@ -228,17 +227,10 @@ def run_compiled(loop: DriveLoop, timeout: float) -> NavResult:
                 Status.EXECUTION_FAILED, f"collision with {sorted(b.people)[int(i[K.I_PERSON])]}"
             )
         if code == K.EXIT_BLOCKED:
-            reason, door = loop._blocked_reason()
-            if not door:
-                reason = "blocked: no safe way forward"
-            return loop._end(Status.BLOCKED, reason, door)
+            return loop.end_stuck()
         if code == K.EXIT_DOORS:
-            thick = max(0.1, b.resolution)
-            for k in np.flatnonzero(door_new):
-                seen = b.world.doors[int(k)]
-                b.doors_seen[seen.name] = DoorState.CLOSED
-                cm.block(door_opening(seen, thick, margin=0.0))
-                loop.doors.append((b.t, seen.name, DoorState.CLOSED))
+            for name in b.close_doors(np.flatnonzero(door_new)):
+                loop.doors.append((b.t, name, DoorState.CLOSED))
         # a re-plan: doors seen closed, marks across the path, or stuck
         loop.replans += 1
         s[K.S_LAST_REPLAN] = b.t

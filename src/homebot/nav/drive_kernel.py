@@ -160,6 +160,14 @@ def _need(p: np.ndarray, here: float) -> float:  # pragma: no cover - compiled; 
 
 
 @njit(cache=True)
+def _brake(v: float, w: float, p: np.ndarray) -> tuple[float, float]:
+    # pragma: no cover - compiled; one tick of braking along the arc (DWA._brake)
+    ts = max(abs(v) / p[P_ALIN], abs(w) / p[P_AANG], 1e-9)
+    f = max(0.0, 1.0 - p[P_DT] / ts)
+    return v * f, w * f
+
+
+@njit(cache=True)
 def _limit(
     v_cmd: float, w_cmd: float, v: float, w: float, p: np.ndarray
 ) -> tuple[float, float]:  # pragma: no cover - compiled; diffdrive.limit_command
@@ -333,9 +341,8 @@ def _track(
                       one_ok, one_clear)  # fmt: skip
     if one_ok[0]:
         return vl, wl, True
-    ts = max(abs(v) / p[P_ALIN], abs(w) / p[P_AANG], 1e-9)
-    f = max(0.0, 1.0 - p[P_DT] / ts)
-    return v * f, w * f, False
+    vb, wb = _brake(v, w, p)
+    return vb, wb, False
 
 
 @njit(cache=True)
@@ -446,9 +453,8 @@ def drive_kernel(
                                  plan_rows, plan_cols, final, per_m, path[kc], rest[:40],
                                  weights, p[P_INFLATION], vs, ws, ok, clear)  # fmt: skip
             if best_i < 0:
-                ts = max(abs(v) / p[P_ALIN], abs(w) / p[P_AANG], 1e-9)
-                fb = max(0.0, 1.0 - dt / ts)
-                c_v, c_w, c_ok = v * fb, w * fb, False
+                c_v, c_w = _brake(v, w, p)
+                c_ok = False
             else:
                 c_v, c_w, c_ok = vs[best_i], ws[best_i], True
             turn_first = _ROTATE_FIRST if room > 0.3 else _ROTATE_FIRST / 2.0

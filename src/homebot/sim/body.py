@@ -320,9 +320,17 @@ class KinematicBody:
             return []
         spread = np.empty(centres.shape[0])
         leaf_cover(np.ascontiguousarray(hits, dtype=np.float64), leaves, along_x, usable, spread)
+        return self.close_doors(np.flatnonzero(spread >= self.config.door_cover * widths))
+
+    def close_doors(self, indices: np.ndarray) -> list[str]:
+        """Record the doors at ``indices`` of ``world.doors`` as seen closed; their names.
+
+        Each is remembered in :attr:`doors_seen` and its leaf blocked in the costmap
+        (both the Python and the compiled control loop land here).
+        """
         closed: list[str] = []
         thick = max(0.1, self.resolution)
-        for k in np.flatnonzero(spread >= self.config.door_cover * widths):
+        for k in indices:
             door = self.world.doors[int(k)]
             self.doors_seen[door.name] = DoorState.CLOSED
             self.costmap.block(door_opening(door, thick, margin=0.0))
