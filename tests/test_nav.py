@@ -318,3 +318,10 @@ def test_a_drive_planned_in_its_window_drives_as_one_planned_on_the_whole_map(
             b.doors,
             b.replans,
         )
+
+
+def test_a_local_plan_needs_a_positive_window(home: World) -> None:
+    pl = GlobalPlanner(Costmap(rasterise(home), DEFAULT_SPEC.base))
+    for bad in (0.0, -1.0, float("nan"), float("inf")):
+        with pytest.raises(InputError, match="window margin"):
+            pl.navigation_function((0.75, 0.0), (2.5, 3.6), local=bad)

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from homebot.errors import InputError
 from homebot.nav.costmap import Costmap
 from homebot.nav.dijkstra import dijkstra, walk_back
 
@@ -215,6 +216,12 @@ class GlobalPlanner:
         lies inside: for a short straight move such as driving through a door, whose
         best path cannot leave that box, at a fraction of the cost.
         """
+        if local is not None and not (math.isfinite(local) and local > 0.0):
+            raise InputError(
+                "navigation_function: local",
+                f"the window margin must be a positive number of metres, got {local}",
+                "pass None to plan on the whole map",
+            )
         found = self._path(start, goal, local)
         if found is None:
             return None
