@@ -237,11 +237,16 @@ def test_misses_are_overcome_by_looking_again(kejia_home: World) -> None:
         assert result.status is Status.SUCCESS, (seed, result.reason)
         assert backend.holders == {"beer1": "jamie"}  # type: ignore[attr-defined]
         finds = [
-            e.data["action"]
+            e.data
             for e in result.trace.events
             if e.kind == "action_end" and e.data["action"].startswith("findObj")
         ]
-        if len(finds) > 2:  # a place was searched more than once
+        looks = [
+            sum(ph.get("phase") == "observe" for ph in f["details"]["motion"]["phases"])
+            for f in finds
+        ]
+        # a place searched more than once, or one search that swept on past a miss
+        if len(finds) > 2 or any(n > 1 for n in looks[-1:]):
             looked_again += 1
             break
     assert looked_again == 1

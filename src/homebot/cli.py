@@ -293,16 +293,24 @@ def _pair(text: str) -> tuple[str, str]:
 
 # ---- world / domain ----------------------------------------------------------------
 @world_app.command("check")
-def world_check(path: Annotated[str, typer.Argument(help="world YAML or bundled name")]) -> None:
-    """Load a world and run check_world on it."""
-    from homebot.world.check import check_world
+def world_check(
+    path: Annotated[str, typer.Argument(help="world YAML or bundled name")],
+    strict: Annotated[bool, typer.Option("--strict", help="treat warnings as errors")] = False,
+) -> None:
+    """Load a world and check it: plausibility, then physical feasibility for the robot.
 
-    problems = check_world(_world(path))
+    Errors exit 1; warnings (a task needing that thing cannot succeed) are printed
+    and exit 0, or 1 with --strict.
+    """
+    from homebot.sim.feasible import check_all
+
+    problems = check_all(_world(path))
     for p in problems:
-        sys.stdout.write(f"{path}: {p.where}: {p.message}\n")
-    if problems:
+        tag = "" if p.severity == "error" else f"{p.severity}: "
+        sys.stdout.write(f"{path}: {tag}{p.where}: {p.message}\n")
+    if any(p.severity == "error" or strict for p in problems):
         raise _Exit(1)
-    out.print(f"{path}: ok")
+    out.print(f"{path}: ok" + (f" ({len(problems)} warning(s))" if problems else ""))
 
 
 @world_app.command("show")

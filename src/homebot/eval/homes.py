@@ -20,7 +20,7 @@ from __future__ import annotations
 import bisect
 import itertools
 import math
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
@@ -64,6 +64,7 @@ _DOOR_WIDTH = 1.0
 _DOOR_THICKNESS = 0.25
 _BODY = 0.45  # clearance radius of a person or the robot
 _PRIOR_HIT = 0.7  # chance an object stands where its category's priors say
+_LAYOUT_TRIES = 20  # draws of the robot's and the people's places before keeping the last
 
 
 @dataclass(frozen=True)
@@ -94,14 +95,14 @@ FURNITURE: Mapping[str, FurnitureKind] = _kinds(
     FurnitureKind("table", (1.0, 1.6), (0.7, 0.9), 0.75, True),
     FurnitureKind("cupboard", (0.6, 1.2), (0.4, 0.6), 0.9, True),
     FurnitureKind("counter", (1.2, 2.0), (0.6, 0.65), 0.9, True),
-    FurnitureKind("refrigerator", (0.6, 0.8), (0.65, 0.75), 1.8, True),
+    FurnitureKind("refrigerator", (0.6, 0.8), (0.65, 0.75), 1.3, True),
     FurnitureKind("oven", (0.6, 0.6), (0.6, 0.65), 0.9, False),
     FurnitureKind("sink", (0.5, 0.8), (0.45, 0.55), 0.85, True),
     FurnitureKind("sofa", (1.6, 2.2), (0.8, 0.95), 0.45, False),
     FurnitureKind("tea_table", (0.8, 1.2), (0.5, 0.7), 0.45, True),
     FurnitureKind("cabinet", (1.0, 1.6), (0.4, 0.5), 0.5, True),
     FurnitureKind("desk", (1.0, 1.4), (0.6, 0.7), 0.75, True),
-    FurnitureKind("shelf", (0.8, 1.2), (0.3, 0.4), 1.8, True),
+    FurnitureKind("shelf", (0.8, 1.2), (0.3, 0.4), 1.3, True),
     FurnitureKind("bed", (1.4, 1.8), (2.0, 2.1), 0.5, True),
     FurnitureKind("wardrobe", (1.0, 1.6), (0.6, 0.6), 2.0, False),
     FurnitureKind("nightstand", (0.4, 0.5), (0.4, 0.45), 0.5, True),
@@ -360,10 +361,14 @@ def _free_spot(
 ) -> Pose:
     """A pose on free floor: clear of furniture, door openings and other bodies."""
 
+    zones = [_door_zone(d.rect) for d in doors]
+
     def free(x: float, y: float) -> bool:
+        # off the furniture, and out of the floor a door needs (a body standing in a
+        # door's approach blocks the way through it)
         return (
             not any(loc.rect.contains(x, y, margin=_BODY) for loc in locations)
-            and not any(d.rect.contains(x, y, margin=_BODY) for d in doors)
+            and not any(z.contains(x, y, margin=_BODY) for z in zones)
             and all(math.hypot(x - p.x, y - p.y) >= 2 * _BODY for p in taken)
         )
 
@@ -429,7 +434,10 @@ def _place_objects(
     tree: CategoryTree,
     placements: Sequence[Location],
     rng: np.random.Generator,
+    reach: Callable[[Location, float, float, float], bool],
 ) -> list[Object]:
+    """``n_objects`` objects on the placements, clear of each other, each where ``reach``
+    (location, offset x, offset y, object height) says the robot can take it."""
     draw = _Uniforms(rng)
     by_name = {loc.name: loc for loc in placements}
     boxes: dict[str, list[Rect]] = {loc.name: [] for loc in placements}
@@ -459,12 +467,14 @@ def _place_objects(
                 dx = _r(draw.uniform(-free_x, free_x), 0.005)
                 dy = _r(draw.uniform(-free_y, free_y), 0.005)
                 box = Rect(dx - w / 2, dy - d / 2, dx + w / 2, dy + d / 2)
-                if not any(box.intersects(b, margin=0.01) for b in taken):
+                if not any(box.intersects(b, margin=0.01) for b in taken) and reach(loc, dx, dy, h):
                     spot = (loc.name, dx, dy)
                     taken.append(box)
                     break
             if spot is not None:
                 break
+        if spot is None:
+            spot = _reachable_spot(placements, boxes, (w, d, h), reach)
         if spot is None:  # every top tried is full: stand it among the others anyway
             loc = placements[draw.index(len(placements))]
             free_x = max(0.0, loc.rect.width / 2 - w / 2)
@@ -477,6 +487,31 @@ def _place_objects(
             Object(f"{leaf}{counts[leaf]}", leaf, spot[0], size=(w, d, h), offset=spot[1:])
         )
     return objects
+
+
+def _reachable_spot(
+    placements: Sequence[Location],
+    boxes: dict[str, list[Rect]],
+    size: tuple[float, float, float],
+    reach: Callable[[Location, float, float, float], bool],
+) -> tuple[str, float, float] | None:
+    """The first free, reachable offset on a 0.1 m grid of the tops (the draws found none)."""
+    w, d, h = size
+    for loc in placements:
+        free_x = loc.rect.width / 2 - w / 2
+        free_y = loc.rect.depth / 2 - d / 2
+        if free_x < 0 or free_y < 0:
+            continue
+        for dx in np.arange(-free_x, free_x + 1e-9, 0.1):
+            for dy in np.arange(-free_y, free_y + 1e-9, 0.1):
+                x, y = _r(float(dx), 0.005), _r(float(dy), 0.005)
+                box = Rect(x - w / 2, y - d / 2, x + w / 2, y + d / 2)
+                if any(box.intersects(b, margin=0.01) for b in boxes[loc.name]):
+                    continue
+                if reach(loc, x, y, h):
+                    boxes[loc.name].append(box)
+                    return (loc.name, x, y)
+    return None
 
 
 def generate_home(n_rooms: int, n_objects: int, seed: int, *, name: str | None = None) -> World:
@@ -514,15 +549,9 @@ def generate_home(n_rooms: int, n_objects: int, seed: int, *, name: str | None =
     locations: list[Location] = []
     for room, (_n, room_type) in zip(rooms, named, strict=True):
         locations += _furnish(room, room_type, [d for d in doors if room.name in d.rooms], rng)
-    placements = [loc for loc in locations if loc.placement]
+    from homebot.sim.feasible import physical_problems, reach_test  # the body's own geometry
 
-    priors = _priors(cat, placements, rng)
-    tree = CategoryTree(tuple(replace(c, priors=priors.get(c.name, ())) for c in cat.categories))
-    objects = _place_objects(n_objects, cat, tree, placements, rng) if placements else []
-
-    taken: list[Pose] = []
-
-    def spot(i: int) -> Pose:
+    def spot(i: int, taken: list[Pose]) -> Pose:
         here = rooms[i].name
         pose = _free_spot(
             rooms[i].rect,
@@ -534,21 +563,46 @@ def generate_home(n_rooms: int, n_objects: int, seed: int, *, name: str | None =
         taken.append(pose)
         return pose
 
-    robot_pose = spot(0)
-    n_people = int(rng.integers(1, 3))
-    people = []
-    for k, i in enumerate(rng.permutation(n_rooms)[:n_people]):
-        people.append(Person(_PEOPLE[k], rooms[int(i)].name, spot(int(i))))
+    # the robot and the people where world check accepts them: a person standing in
+    # front of the only free side of a piece of furniture is drawn again
+    problems: list[str] = []
+    for _layout in range(_LAYOUT_TRIES):
+        taken: list[Pose] = []
+        robot_pose = spot(0, taken)
+        n_people = int(rng.integers(1, 3))
+        people = []
+        for k, i in enumerate(rng.permutation(n_rooms)[:n_people]):
+            people.append(Person(_PEOPLE[k], rooms[int(i)].name, spot(int(i), taken)))
+        home = World(
+            name=name or f"home_{n_rooms}r_{n_objects}o_s{seed}",
+            rooms=tuple(rooms),
+            doors=tuple(doors),
+            locations=tuple(locations),
+            objects=(),
+            people=tuple(people),
+            robot_room=rooms[0].name,
+            robot_pose=robot_pose,
+            categories=CategoryTree(cat.categories),
+            speaker=people[0].name,
+        )
+        problems = [p.where for p in physical_problems(home)]
+        if not problems:
+            break
+    # what no draw of the people mends is the furniture's own place: leave such pieces out
+    locations = [loc for loc in locations if f"location {loc.name}" not in problems]
+    placements = [loc for loc in locations if loc.placement]
+    priors = _priors(cat, placements, rng) if placements else {}
+    tree = CategoryTree(tuple(replace(c, priors=priors.get(c.name, ())) for c in cat.categories))
+    home = replace(home, locations=tuple(locations), categories=tree)
+    if not (placements and n_objects):
+        return home
+    # objects last, each where the robot's arm reaches it from a free base pose
+    test = reach_test(home)
 
-    return World(
-        name=name or f"home_{n_rooms}r_{n_objects}o_s{seed}",
-        rooms=tuple(rooms),
-        doors=tuple(doors),
-        locations=tuple(locations),
-        objects=tuple(objects),
-        people=tuple(people),
-        robot_room=rooms[0].name,
-        robot_pose=robot_pose,
-        categories=tree,
-        speaker=people[0].name,
+    def reach(loc: Location, dx: float, dy: float, h: float) -> bool:
+        cx, cy = loc.rect.center
+        return test(loc, (cx + dx, cy + dy, loc.height + h / 2.0))
+
+    return replace(
+        home, objects=tuple(_place_objects(n_objects, cat, tree, placements, rng, reach))
     )

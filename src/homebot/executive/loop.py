@@ -16,6 +16,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, replace
 
+from homebot.executive.memory import FailureMemory
 from homebot.executive.trace import Trace
 from homebot.knowledge.beliefs import Beliefs
 from homebot.outcome import Outcome, Status
@@ -78,6 +79,7 @@ class Executive:
         self._bindings: dict[str, str] = {}
         self._rounds: dict[str, int] = {}
         self._kinds = {h.name: h.category for h in task.hypotheses}
+        self._memory = FailureMemory()
         trace.goals = [g.describe() for g in task.subgoals]
         for a in beliefs.assumptions():
             trace.add(self.backend.time, "assumption", change="made", atom=str(a))
@@ -185,6 +187,10 @@ class Executive:
                 )
                 trace.add(self.backend.time, "replan", cause=check.describe(steps[i:]))
                 return beliefs, False, False
+            refused = self._memory.refuse(step, state)
+            if refused is not None:
+                trace.add(self.backend.time, "refused", action=str(step), reason=refused[1])
+                raise _Fail(*refused)
             ctx = ActionContext(dict(self._bindings), dict(self._kinds))
             t0 = self.backend.time
             trace.add(t0, "action_start", action=str(step))
@@ -199,6 +205,8 @@ class Executive:
                 **({"details": out.details} if out.details else {}),
             )
             before = beliefs
+            if not out.ok:
+                self._memory.record(step, state, out)
             if out.ok:
                 # the state this step leads to was predicted from this very state and model
                 k = i - offset + 1

@@ -32,15 +32,16 @@ from homebot.nav.footprint import Footprint
 from homebot.nav.marks_kernel import beam_select_kernel
 from homebot.nav.planner import GlobalPlanner
 from homebot.nav.result import NavResult
-from homebot.nav.standoff import furniture_standoff, person_standoff
+from homebot.nav.standoff import door_passage, door_points, furniture_standoff, person_standoff
 from homebot.outcome import Status
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.clock import SimClock
 from homebot.sim.laser import Laser, LaserScan, mount_pose
 from homebot.sim.raycast import leaf_cover
-from homebot.world.model import Door, DoorState, Pose, Rect, World
+from homebot.sim.sight import clear_line
+from homebot.world.model import Door, DoorState, Pose, World
 
-__all__ = ["KinematicBody", "NavConfig", "PERSON_RADIUS"]
+__all__ = ["KinematicBody", "NavConfig", "PERSON_RADIUS", "door_passage"]
 
 PERSON_RADIUS = 0.25
 """Radius of the circle a person occupies."""
@@ -351,7 +352,14 @@ class KinematicBody:
                 yaw = self.world.person(name).pose.yaw
             except InputError:
                 yaw = math.atan2(self.pose.y - y, self.pose.x - x)
-            pose = person_standoff(self.costmap, Pose(x, y, yaw), radius=r)
+            room = self.world.room_at(x, y)
+            pose = person_standoff(
+                self.costmap,
+                Pose(x, y, yaw),
+                radius=r,
+                room=self.world.room(room).rect if room else None,
+                clear=lambda sx, sy: clear_line(self.world, (sx, sy), (x, y)),
+            )
         else:
             pose = furniture_standoff(self.costmap, self.world.location(name))
         if pose is None:
@@ -432,19 +440,18 @@ class KinematicBody:
         return merged
 
     def _door_points(self, door: Door, from_room: str) -> tuple[Pose, Pose]:
-        """The two ``move_in`` poses: ``door_pass`` before and beyond the door, closer
-        in where furniture stands too near the door for the full distance."""
-        rect = self.world.room(from_room).rect
-        picks: list[Pose] = []
-        for side in (0, 1):
-            dist = self.config.door_pass
-            while True:
-                pose = door_passage(door, rect, dist)[side]
-                if not self.costmap.is_lethal(pose.x, pose.y) or dist <= 0.3:
-                    break
-                dist -= 0.05
-            picks.append(pose)
-        return picks[0], picks[1]
+        """The two ``move_in`` poses (:func:`homebot.nav.standoff.door_points`): ``door_pass``
+        before and beyond the door, moved where furniture or a person stands there."""
+        from_rect = self.world.room(from_room).rect
+        to_rect = self.world.room(door.other(from_room)).rect
+        return door_points(
+            self.costmap,
+            door,
+            from_rect,
+            to_rect,
+            self.config.door_pass,
+            self.people_circles(),
+        )
 
     def snapshot(self) -> dict[str, object]:
         """A JSON-able picture: time, pose, speeds, people, doors seen."""
@@ -457,19 +464,3 @@ class KinematicBody:
             "people": {k: [round(v, 4) for v in p] for k, p in sorted(self.people.items())},
             "doors_seen": {k: str(v) for k, v in sorted(self.doors_seen.items())},
         }
-
-
-def door_passage(door: Door, from_rect: Rect, distance: float) -> tuple[Pose, Pose]:
-    """The poses ``distance`` before and beyond a door's centre, facing through it."""
-    cx, cy = door.rect.center
-    if door.rect.width >= door.rect.depth:  # wall along x: pass along y
-        ny = 1.0 if from_rect.center[1] < cy else -1.0
-        nx = 0.0
-    else:
-        nx = 1.0 if from_rect.center[0] < cx else -1.0
-        ny = 0.0
-    yaw = math.atan2(ny, nx)
-    return (
-        Pose(cx - nx * distance, cy - ny * distance, yaw),
-        Pose(cx + nx * distance, cy + ny * distance, yaw),
-    )

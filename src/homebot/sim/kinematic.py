@@ -514,7 +514,24 @@ class KinematicBackend(SymbolicBackend):
             return Outcome(Status.PRECONDITION_FAILED, f"the robot is not near {loc}")
         w.location(loc)
         motion = self._motion()
-        look = look_at_location(self, motion, loc, looked_for=obj)
+        target = context.resolve(obj)
+        kind = context.kinds.get(obj)
+        taken = set(context.bindings.values())
+
+        def matching(seen: list[ObjectSeen]) -> str:
+            if kind is not None and obj not in context.bindings:
+                cands = [
+                    s.obj
+                    for s in seen
+                    if w.categories.is_a(s.category, kind) and s.obj not in taken
+                ]
+                return cands[0] if cands else ""
+            return target if any(s.obj == target for s in seen) else ""
+
+        # sweep the top until what is looked for is seen (a wide top is not one view)
+        look = look_at_location(
+            self, motion, loc, looked_for=obj, until=lambda seen: bool(matching(seen)), looks=9
+        )
         self.upper = motion.body
         dt = motion.duration
         obs: list[Observation] = list(look.objects)
@@ -525,18 +542,8 @@ class KinematicBackend(SymbolicBackend):
             searched = LocationSearched(self._t(dt), loc, tuple(o.obj for o in look.objects), obj)
         if searched is not None:
             obs.append(searched)
-        target = context.resolve(obj)
-        kind = context.kinds.get(obj)
-        taken = set(context.bindings.values())
-        match = ""
         seen: list[ObjectSeen] = list(look.objects)
-        if kind is not None and obj not in context.bindings:
-            cands = [
-                s.obj for s in seen if w.categories.is_a(s.category, kind) and s.obj not in taken
-            ]
-            match = cands[0] if cands else ""
-        elif any(s.obj == target for s in seen):
-            match = target
+        match = matching(seen)
         if not match and kind is not None and obj not in context.bindings:
             match, obs = self._mistake([s.obj for s in seen if s.obj not in taken], obs, kind)
         details: dict[str, Any] = {"motion": look.motion}

@@ -40,6 +40,8 @@ __all__ = [
     "object_boxes",
     "object_centres",
     "boxes_block",
+    "clear_line",
+    "HAND_HEIGHT",
 ]
 
 DOOR_MARGIN = 0.02
@@ -232,3 +234,19 @@ def boxes_block(
     if exclude is not None:
         hit &= ~exclude
     return np.asarray(hit.any(axis=1), dtype=bool)
+
+
+HAND_HEIGHT = 1.0
+"""Height (m) of the line a hand-over needs clear between the robot's hand and a person."""
+
+
+def clear_line(
+    world: World, a: tuple[float, float], b: tuple[float, float], z: float = HAND_HEIGHT
+) -> bool:
+    """Whether the level line at height ``z`` from ``a`` to ``b`` crosses no wall (closed
+    doors included) and no furniture taller than ``z`` (objects do not count)."""
+    start = np.array([[a[0], a[1], z]], dtype=np.float64)
+    end = np.array([[b[0], b[1], z]], dtype=np.float64)
+    if walls_block(world_walls(world), start, end)[0]:
+        return False
+    return not bool(boxes_block(start, end, furniture_boxes(world))[0])

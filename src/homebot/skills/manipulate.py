@@ -37,6 +37,7 @@ from homebot.robot.arm import ArmJoints, IKFailureCode
 from homebot.robot.gripper import close_on, grasp_width, open_gripper
 from homebot.robot.joints import ELEVATOR, GRIPPER, rest_pose
 from homebot.sim.camera import people_seen
+from homebot.sim.sight import clear_line
 from homebot.skills.geometry import free_spots, object_point, ray_to_rect
 from homebot.skills.motion import Motion
 from homebot.skills.perceive import (
@@ -48,6 +49,7 @@ from homebot.skills.perceive import (
 )
 from homebot.skills.reach import ReachFailure, ReachPlan, plan_reach
 from homebot.skills.rig import Rig
+from homebot.skills.stance import reaching_stances
 from homebot.world.model import Pose, Rect
 
 __all__ = [
@@ -55,6 +57,7 @@ __all__ = [
     "putdown",
     "handover",
     "HANDOVER_WAIT",
+    "HANDOVER_REACH",
     "APPROACH_GAP",
     "ALIGN_MIN",
     "SLIDE_SPEED",
@@ -62,6 +65,9 @@ __all__ = [
 
 HANDOVER_WAIT = 3.0
 """Seconds between announcing a handover and opening the gripper."""
+HANDOVER_REACH = 0.7
+"""Metres a person reaches out to take an object from the robot's hand."""
+_HAND_MAX = 0.75  # farthest the hand is held out from the base centre in a hand-over
 APPROACH_GAP = 0.04
 """Closest the chassis comes to furniture (m)."""
 ALIGN_MIN = 0.08
@@ -69,6 +75,9 @@ ALIGN_MIN = 0.08
 SLIDE_SPEED = 0.3
 """Base speed (m/s) of a slide along the furniture at the standoff distance."""
 _SPOTS_TRIED = 24
+_STANCES_TRIED = 3
+_SPOTS_ALIGNED = 4
+_STANDOFF = 0.44  # metres from the furniture's edge when the robot is not beside it
 
 
 def _rnd(p: tuple[float, ...]) -> list[float]:
@@ -123,51 +132,52 @@ class _Session:
         self.base.append({"phase": phase, "distance": round(moved, 4)})
         return why
 
-    def align(self, point: tuple[float, float], rect: Rect) -> None:
-        """Step b: stand square to the side of ``rect`` nearest ``point``, facing ``point``.
+    def align(self, target: tuple[float, float, float], rect: Rect) -> bool:
+        """Step b: go to a free stance beside ``rect`` from which the arm reaches ``target``.
 
-        The candidates keep the distance from the furniture that the robot
-        has now (its standoff), one per side, slid along the side to face the
-        point; the side where the point is least deep wins (a little travel
-        counts against a side). Small offsets are left to the arm's yaw.
+        The stances (:func:`~homebot.skills.stance.reaching_stances`) lie on every
+        side of the furniture at the distance the robot stands at now (its
+        standoff), slid along each side; the first that is free and in reach
+        wins, reached by a slide along the same side or else by navigation.
+        False when no stance reaches (or none could be driven to).
         """
         p = self.rig.pose
         dist = ray_to_rect(p, rect)
-        d = 0.45 if dist is None or dist <= 0.0 else dist
-        x = min(max(point[0], rect.x1 + 0.05), rect.x2 - 0.05)
-        y = min(max(point[1], rect.y1 + 0.05), rect.y2 - 0.05)
-        cands = [
-            (point[1] - rect.y1, Pose(x, rect.y1 - d, math.pi / 2)),
-            (rect.y2 - point[1], Pose(x, rect.y2 + d, -math.pi / 2)),
-            (point[0] - rect.x1, Pose(rect.x1 - d, y, 0.0)),
-            (rect.x2 - point[0], Pose(rect.x2 + d, y, math.pi)),
-        ]
-        ranked = sorted(cands, key=lambda c: c[0] + 0.1 * math.hypot(c[1].x - p.x, c[1].y - p.y))
-        for depth, goal in ranked:
+        d = dist if dist is not None and 0.3 < dist < 1.0 else _STANDOFF
+        tried = 0
+        for st in reaching_stances(
+            rect,
+            target,
+            d,
+            self.rig.free_to_stand,
+            elevator=self.motion.body.elevator,
+            spec=self.rig.spec,
+        ):
+            goal = st.pose
             here = math.hypot(goal.x - p.x, goal.y - p.y) < ALIGN_MIN and _same_yaw(goal, p)
             if here:
-                return
-            if not self.rig.free_to_stand(goal):
-                continue
+                return True
+            if tried >= _STANCES_TRIED:
+                return False
+            tried += 1
+            step = {
+                "to": _rnd((goal.x, goal.y, goal.yaw)),
+                "side": st.side,
+                "depth": round(st.depth, 3),
+            }
             if _same_yaw(goal, p) and self.slide(goal):
-                self.base.append(
-                    {
-                        "phase": "slide",
-                        "to": _rnd((goal.x, goal.y, goal.yaw)),
-                        "depth": round(depth, 3),
-                    }
-                )
-                return
+                self.base.append({"phase": "slide", **step})
+                return True
             self.sync()
             t0 = self.rig.time
             r = self.rig.go_to(goal)
             self.motion.base("align", self.rig.time - t0, ok=r.ok)
             self.catch_up()
-            self.base.append(
-                {"phase": "align", "to": _rnd((goal.x, goal.y, goal.yaw)), "depth": round(depth, 3)}
-            )
+            self.base.append({"phase": "align", **step})
             if r.ok:
-                return
+                return True
+            p = self.rig.pose
+        return False
 
     def slide(self, goal: Pose) -> bool:
         """Along the same side: turn a quarter, drive, turn back (no path planning needed,
@@ -288,8 +298,13 @@ def pickup(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outco
             f"{rig.spec.gripper.max_opening:.3f} m",
         )
     # b) adjust the base for observation and grasping
-    if not _plan(s, point).ok:  # from here the arm cannot: move along the furniture first
-        s.align((point[0], point[1]), world.location(location).rect)
+    if not _plan(s, point).ok and not s.align(point, world.location(location).rect):
+        # from no free place beside the furniture does the arm reach it
+        return s.finish(
+            Status.UNREACHABLE,
+            f"{obj} on {location} is not reachable: no free base pose beside {location} "
+            f"reaches ({point[0]:.2f}, {point[1]:.2f}, {point[2]:.2f})",
+        )
     s.approach()
     # c) observe the object from here and compute translation, elevator and arm angles
     again = look_for_object(rig, s.motion, obj, [point], looks=1)
@@ -363,8 +378,17 @@ def putdown(rig: Rig, obj: str, location: str, gripper: str = "gripper") -> Outc
     p0 = rig.pose
     spots.sort(key=lambda q: (math.hypot(q[0] - p0.x, q[1] - p0.y), q))
     z = loc.height + held.size[2] / 2.0 + 0.005
-    if not _plan(s, (*spots[0], z)).ok:
-        s.align(spots[0], loc.rect)
+    r = loc.rect
+    shallow = sorted(
+        spots, key=lambda q: (min(q[0] - r.x1, r.x2 - q[0], q[1] - r.y1, r.y2 - q[1]), q)
+    )
+    if not _plan(s, (*spots[0], z)).ok and not any(
+        s.align((x, y, z), r) for x, y in [spots[0], *shallow[:_SPOTS_ALIGNED]]
+    ):
+        return s.finish(
+            Status.UNREACHABLE,
+            f"no free spot on {location} is reachable from a free base pose beside it",
+        )
     s.approach()
     p1 = rig.pose
     spots.sort(key=lambda q: (math.hypot(q[0] - p1.x, q[1] - p1.y), q))
@@ -418,6 +442,25 @@ def handover(rig: Rig, obj: str, person: str, gripper: str = "gripper") -> Outco
     who = world.person(person)
     held = rig.held_object(obj)
     p = rig.pose
+    here = world.room_at(p.x, p.y)
+    if here != who.room:
+        return s.finish(
+            Status.UNREACHABLE,
+            f"cannot hand over to {person}: {person} is in {who.room}, the robot in {here}",
+        )
+    dist = math.hypot(who.pose.x - p.x, who.pose.y - p.y)
+    if dist > HANDOVER_REACH + _HAND_MAX:
+        return s.finish(
+            Status.UNREACHABLE,
+            f"cannot hand over to {person}: {dist:.2f} m away, beyond the arm's "
+            f"{_HAND_MAX:.2f} m and the person's {HANDOVER_REACH:.2f} m",
+        )
+    if not clear_line(world, (p.x, p.y), (who.pose.x, who.pose.y)):
+        return s.finish(
+            Status.UNREACHABLE,
+            f"cannot hand over to {person}: no clear line from the robot at "
+            f"({p.x:.2f}, {p.y:.2f}) to {person} at ({who.pose.x:.2f}, {who.pose.y:.2f})",
+        )
     bearing = math.atan2(who.pose.y - p.y, who.pose.x - p.x) - p.yaw
     bearing = math.atan2(math.sin(bearing), math.cos(bearing))
     if abs(bearing) > 0.15:
@@ -444,7 +487,7 @@ def handover(rig: Rig, obj: str, person: str, gripper: str = "gripper") -> Outco
     )
     s.obs.extend(x for x in seen if isinstance(x, PersonSeen))
     dist = math.hypot(who.pose.x - p.x, who.pose.y - p.y)
-    reach = max(0.45, min(0.75, dist - 0.35))
+    reach = max(0.45, min(_HAND_MAX, dist - 0.35))
     ux, uy = (who.pose.x - p.x) / (dist or 1.0), (who.pose.y - p.y) / (dist or 1.0)
     target = (p.x + reach * ux, p.y + reach * uy, 1.0)
     plan = plan_reach(

@@ -10,7 +10,7 @@ costs sim time; the joint trajectory goes into the outcome's details.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -63,25 +63,54 @@ def aim(rig: Rig, motion: Motion, point: Vec3, phase: str = "look") -> tuple[flo
     return pan, tilt
 
 
-def look_at_location(rig: Rig, motion: Motion, location: str, looked_for: str = "") -> Look:
-    """Point the camera at the top of ``location`` and search it once (the core of findObj)."""
+def look_at_location(
+    rig: Rig,
+    motion: Motion,
+    location: str,
+    looked_for: str = "",
+    *,
+    until: Callable[[list[ObjectSeen]], bool] | None = None,
+    looks: int = 1,
+) -> Look:
+    """Point the camera at the top of ``location`` and search it (the core of findObj).
+
+    The first look aims at the top's centre. With ``until`` and ``looks`` > 1 the
+    camera then sweeps the top (:func:`sweep_points`: a wide top does not fit in
+    one view from its standoff) until ``until(seen so far)`` holds; what every
+    look saw is merged, and the search counts when any look saw the top.
+    """
     world = rig.world_now()
-    pan, tilt = aim(rig, motion, surface_point(world.location(location)))
-    motion.wait("observe", LOOK_TIME)
-    seen, searched = search_location(
-        world,
-        location,
-        rig.pose,
-        pan,
-        tilt,
-        rng=rig.rng,
-        looked_for=looked_for,
-        elevator=motion.body.elevator,
-        miss_prob=rig.miss_prob,
-        t=motion.t,
-        spec=rig.spec,
-    )
-    return Look(tuple(seen), searched, (), motion.record())
+    loc = world.location(location)
+    points = sweep_points(loc, rig.pose, n=looks) if until is not None else [surface_point(loc)]
+    merged: dict[str, ObjectSeen] = {}
+    searched: LocationSearched | None = None
+    done = 0
+    for point in points:
+        done += 1
+        pan, tilt = aim(rig, motion, point)
+        motion.wait("observe", LOOK_TIME)
+        seen, found = search_location(
+            world,
+            location,
+            rig.pose,
+            pan,
+            tilt,
+            rng=rig.rng,
+            looked_for=looked_for,
+            elevator=motion.body.elevator,
+            miss_prob=rig.miss_prob,
+            t=motion.t,
+            spec=rig.spec,
+        )
+        for s in seen:
+            merged[s.obj] = s
+        searched = found or searched
+        if until is None or until(list(merged.values())):
+            break
+    objects = tuple(merged.values())
+    if searched is not None and done > 1:
+        searched = LocationSearched(motion.t, location, tuple(o.obj for o in objects), looked_for)
+    return Look(objects, searched, (), motion.record())
 
 
 def sweep_points(location: Location, base: Pose, n: int = 5) -> list[Vec3]:

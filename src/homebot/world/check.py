@@ -30,10 +30,13 @@ class Problem:
     Attributes:
         where: what it is about, e.g. ``"door study_corridor1"``.
         message: what is wrong, for a person.
+        severity: ``"error"`` (the world is broken) or ``"warning"`` (a task that needs
+            this thing cannot succeed; ``world check --strict`` treats it as an error).
     """
 
     where: str
     message: str
+    severity: str = "error"
 
     def __str__(self) -> str:
         return f"{self.where}: {self.message}"

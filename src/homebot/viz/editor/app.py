@@ -26,13 +26,13 @@ from typing import Any
 
 import numpy as np
 
-from homebot.errors import InputError
+from homebot.errors import HomebotError, InputError
 from homebot.maps.editor_format import format_map_text, read_map_text
 from homebot.maps.grid import OccupancyGrid, load_map
 from homebot.maps.import_world import read_facts, world_from_semantic
 from homebot.maps.semantic import SemanticMap, validate
+from homebot.sim.feasible import check_all
 from homebot.viz.editor.model import entities_to_map, map_to_entities, problems_json
-from homebot.world.check import check_world
 from homebot.world.io import atomic_write_text, dumps_world
 from homebot.world.schema import SourceMap
 
@@ -147,7 +147,27 @@ def create_app(
     async def check(request: Request) -> Any:
         data = await body(request)
         smap, index = entities_to_map(data["entities"])
-        return {"problems": problems_json(validate(smap), index)}
+        problems = problems_json(validate(smap), index)
+        if not problems:  # a usable map: what would the robot make of the world?
+            problems = world_problems(smap)
+        return {"problems": problems}
+
+    def world_problems(smap: SemanticMap) -> list[dict[str, Any]]:
+        """The world's plausibility and physical problems (world check), as live problems."""
+        try:
+            world = world_from_semantic(smap, facts, name=_name(sem), source=facts_src)
+        except HomebotError:
+            return []  # the save reports what the facts lack
+        return [
+            {
+                "entity": -1,
+                "type": p.severity,
+                "name": p.where,
+                "message": p.message,
+                "hint": "",
+            }
+            for p in check_all(world)
+        ]
 
     @app.post("/api/save")
     async def save(request: Request) -> Any:
@@ -163,7 +183,7 @@ def create_app(
         world_text = ""
         if want_world:
             world = world_from_semantic(smap, facts, name=_name(sem), source=facts_src)
-            bad = check_world(world)
+            bad = [p for p in check_all(world) if p.severity == "error"]
             if bad:
                 listed = [
                     {"entity": -1, "type": "", "name": p.where, "message": p.message, "hint": ""}
