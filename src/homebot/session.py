@@ -50,7 +50,20 @@ def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
     return backend
 
 
-_BACKENDS: dict[str, BackendFactory] = {"symbolic": _symbolic, "kinematic": _kinematic}
+def _mujoco(world: World, seed: int, faults: Faults) -> Backend:
+    from homebot.sim.mujoco.mj import mujoco_module
+
+    mujoco_module()  # a clear message when MuJoCo is not installed
+    module = importlib.import_module("homebot.sim.mujoco.backend3d")
+    backend: Backend = module.MujocoBackend(world, seed=seed, faults=faults)
+    return backend
+
+
+_BACKENDS: dict[str, BackendFactory] = {
+    "symbolic": _symbolic,
+    "kinematic": _kinematic,
+    "mujoco": _mujoco,
+}
 
 
 def backend_names() -> list[str]:

@@ -245,15 +245,27 @@ class DriveLoop:
                             reason, door = self._blocked_reason()
                             return self._end(Status.BLOCKED, reason, door)
             v, w = limit_command(v_cmd, w_cmd, b.v, b.w, dt, b.spec.base)
-            nxt = integrate(b.pose, v, w, dt)
-            hit = self._collision(nxt)
-            if hit:
-                b.v = b.w = 0.0
-                return self._end(Status.EXECUTION_FAILED, f"collision with {hit}")
-            b.odometer += math.hypot(nxt.x - b.pose.x, nxt.y - b.pose.y)
-            b.pose, b.v, b.w = nxt, v, w
-            b.clock.tick()
-            self.traj.append(self._sample())
+            ended = self.advance(v, w, dt)
+            if ended is not None:
+                return ended
+
+    def advance(self, v: float, w: float, dt: float) -> NavResult | None:
+        """Carry out one tick's command ``(v, w)``; the drive's end if it collided.
+
+        Here the body is kinematic: integrate, check the footprint, move. A
+        physical body's loop overrides this (the command drives its wheels).
+        """
+        b = self.b
+        nxt = integrate(b.pose, v, w, dt)
+        hit = self._collision(nxt)
+        if hit:
+            b.v = b.w = 0.0
+            return self._end(Status.EXECUTION_FAILED, f"collision with {hit}")
+        b.odometer += math.hypot(nxt.x - b.pose.x, nxt.y - b.pose.y)
+        b.pose, b.v, b.w = nxt, v, w
+        b.clock.tick()
+        self.traj.append(self._sample())
+        return None
 
     def _track(self, rest: np.ndarray, dt: float) -> tuple[float, float, bool]:
         """A slow path-tracking command (turn on the spot, then drive) and whether it is safe."""

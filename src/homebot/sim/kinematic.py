@@ -44,6 +44,7 @@ from homebot.knowledge.observations import (
 from homebot.nav.result import NavResult
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
+from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.backend import ActionContext
 from homebot.sim.body import KinematicBody, NavConfig
@@ -292,8 +293,11 @@ class KinematicBackend(SymbolicBackend):
         """The camera's miss probability (from the faults)."""
         return self.faults.miss_prob
 
-    def advance_to(self, t: float) -> None:
-        """Run the body's clock up to ``t`` (a timed joint motion), with due door events."""
+    def advance_to(self, t: float, trajectory: JointTrajectory | None = None) -> None:
+        """Run the body's clock up to ``t`` (a timed joint motion), with due door events.
+
+        A kinematic body needs only the time: ``trajectory`` is not read.
+        """
         if t > self.body.t:
             self.body.clock.advance(t - self.body.t)
             self.body.run_due_events()

@@ -36,7 +36,6 @@ from homebot.outcome import Outcome, Status
 from homebot.robot.arm import ArmJoints, IKFailureCode
 from homebot.robot.gripper import close_on, grasp_width, open_gripper
 from homebot.robot.joints import ELEVATOR, GRIPPER, rest_pose
-from homebot.sim.camera import people_seen
 from homebot.skills.geometry import free_spots, object_point, ray_to_rect
 from homebot.skills.motion import Motion
 from homebot.skills.perceive import (
@@ -47,7 +46,7 @@ from homebot.skills.perceive import (
     sweep_points,
 )
 from homebot.skills.reach import ReachFailure, ReachPlan, plan_reach
-from homebot.skills.rig import Rig
+from homebot.skills.rig import Rig, camera_of
 from homebot.world.model import Pose, Rect
 
 __all__ = [
@@ -99,7 +98,7 @@ class _Session:
     def sync(self) -> None:
         """Bring the rig's clock and upper body up to the motion."""
         if self.motion.t > self.rig.time:
-            self.rig.advance_to(self.motion.t)
+            self.rig.advance_to(self.motion.t, self.motion.trajectory)
         self.rig.upper = self.motion.body
 
     def catch_up(self) -> None:
@@ -431,7 +430,7 @@ def handover(rig: Rig, obj: str, person: str, gripper: str = "gripper") -> Outco
     p = rig.pose
     pan, tilt = aim(rig, s.motion, (who.pose.x, who.pose.y, 1.5))
     s.motion.wait("observe", LOOK_TIME)
-    seen = people_seen(
+    seen = camera_of(rig).people_seen(
         rig.world_now(),
         p,
         pan,

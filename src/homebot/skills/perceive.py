@@ -16,10 +16,10 @@ from typing import Any
 
 from homebot.knowledge.observations import LocationSearched, ObjectSeen, PersonSeen
 from homebot.robot.joints import NECK_PAN, NECK_TILT
-from homebot.sim.camera import look_at, observe, people_seen, search_location, surface_point
+from homebot.sim.camera import look_at, surface_point
 from homebot.skills.geometry import Vec3
 from homebot.skills.motion import Motion
-from homebot.skills.rig import Rig
+from homebot.skills.rig import Rig, camera_of
 from homebot.world.model import Location, Pose
 
 __all__ = [
@@ -68,7 +68,7 @@ def look_at_location(rig: Rig, motion: Motion, location: str, looked_for: str = 
     world = rig.world_now()
     pan, tilt = aim(rig, motion, surface_point(world.location(location)))
     motion.wait("observe", LOOK_TIME)
-    seen, searched = search_location(
+    seen, searched = camera_of(rig).search_location(
         world,
         location,
         rig.pose,
@@ -111,7 +111,7 @@ def look_for_object(
     for k in range(max(1, looks)):
         pan, tilt = aim(rig, motion, points[k % len(points)])
         motion.wait("observe", LOOK_TIME)
-        seen = observe(
+        seen: list[ObjectSeen] = camera_of(rig).observe(
             rig.world_now(),
             rig.pose,
             pan,
@@ -137,7 +137,7 @@ def look_for_person(rig: Rig, motion: Motion, person: str, point: Vec3) -> Look:
         pan = min(max(pan + dpan, lo), hi)
         motion.move("look", {NECK_PAN: pan, NECK_TILT: 0.1})
         motion.wait("observe", LOOK_TIME)
-        seen = people_seen(
+        seen = camera_of(rig).people_seen(
             rig.world_now(),
             rig.pose,
             pan,

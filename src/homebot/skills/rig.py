@@ -10,16 +10,18 @@ clock is brought up to date with :meth:`Rig.advance_to`.
 
 from __future__ import annotations
 
-from typing import Protocol
+from types import ModuleType
+from typing import Any, Protocol
 
 import numpy as np
 
 from homebot.nav.result import NavResult
+from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import KejiaSpec
 from homebot.skills.motion import UpperBody
 from homebot.world.model import Object, Pose, World
 
-__all__ = ["Rig"]
+__all__ = ["Rig", "camera_of"]
 
 
 class Rig(Protocol):
@@ -54,8 +56,12 @@ class Rig(Protocol):
         """The truth as the sensors see it now (people where they are)."""
         ...
 
-    def advance_to(self, t: float) -> None:
-        """Run the clock up to ``t`` (the end of a timed joint motion), with due events."""
+    def advance_to(self, t: float, trajectory: JointTrajectory | None = None) -> None:
+        """Run the clock up to ``t`` (the end of a timed joint motion), with due events.
+
+        ``trajectory`` is the skill's joint trajectory so far: a body with
+        actuators follows it (a kinematic body needs only the time).
+        """
         ...
 
     def translate(self, distance: float, speed: float | None = None) -> str:
@@ -96,3 +102,16 @@ class Rig(Protocol):
     def hand_to(self, name: str, person: str) -> None:
         """The held object ``name`` is now held by ``person``."""
         ...
+
+
+def camera_of(rig: Any) -> Any:
+    """The camera a rig perceives with: its ``camera`` (a rendered one), else the geometric
+    model :mod:`homebot.sim.camera`; either offers ``observe``, ``search_location`` and
+    ``people_seen`` with the same signatures."""
+    cam = getattr(rig, "camera", None)
+    if cam is not None:
+        return cam
+    from homebot.sim import camera
+
+    module: ModuleType = camera
+    return module
