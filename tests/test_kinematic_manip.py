@@ -100,9 +100,9 @@ def test_every_placement_surface_can_be_reached_for_pickup_and_putdown(
         assert up.details["object"]["grasped_at"] == pytest.approx(was, abs=2e-3)
         assert b.object_pose("probe") == pytest.approx(b.upper.hand(b.body.pose, b.spec), abs=1e-9)
         traj = up.details["motion"]["trajectory"]
-        assert {"arm_shoulder", "arm_elbow", "gripper"} <= set(traj["joints"])
+        assert {"arm_shoulder", "arm_elbow", "left_finger_joint"} <= set(traj["joints"])
         if location.height < 0.7:  # low surfaces need the elevator down
-            assert "elevator" in traj["joints"]
+            assert "elevator_joint" in traj["joints"]
         assert up.duration == pytest.approx(traj["t"][-1] - traj["t"][0], abs=5.0)
         down = act(b, f"putdown(probe,{loc},gripper)")
         assert down.status is Status.SUCCESS, (loc, down.reason)
@@ -191,7 +191,7 @@ def test_find_person_points_the_camera(kejia_home: World) -> None:
     out = act(b, "findPerson(jamie,bookshelf)")
     assert out.status is Status.SUCCESS, out.reason
     assert any(isinstance(o, PersonSeen) and o.person == "jamie" for o in out.observations)
-    assert "neck_pan" in out.details["motion"]["trajectory"]["joints"]
+    assert "neck_pan_joint" in out.details["motion"]["trajectory"]["joints"]
     out = act(b, "findPerson(alex,bookshelf)")
     assert out.status is Status.NOT_FOUND and out.duration > 1.0
 
@@ -206,7 +206,7 @@ def test_demo_beer_travels_in_the_gripper_to_jamie(capsys: pytest.CaptureFixture
     assert [e["status"] for e in finds] == ["not_found", "success"]
     assert finds[0]["reason"] == "no beer seen on kitchen_table"
     for e in finds:  # the camera was pointed: the neck moved, then it looked
-        assert {"neck_pan", "neck_tilt"} <= set(e["details"]["motion"]["trajectory"]["joints"])
+        assert {"neck_pan_joint", "neck_tilt_joint"} <= set(e["details"]["motion"]["trajectory"]["joints"])
     assert finds[1]["details"]["bound"] == "beer1"
     pick = next(e for e in ends if e["action"].startswith("pickup"))
     beer = pick["details"]["object"]

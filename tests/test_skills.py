@@ -28,7 +28,7 @@ def test_motions_take_their_time_at_the_joint_speeds() -> None:
     rec = m.record()
     assert [p["phase"] for p in rec["phases"]] == ["lower", "observe", "pan"]
     traj = rec["trajectory"]
-    assert traj["joints"] == [ELEVATOR, NECK_PAN]  # only the joints that moved
+    assert traj["joints"] == ["elevator_joint", "neck_pan_joint"]  # moved ones, URDF names
     # the elevator holds still while the camera looks, then the neck pans
     assert traj["t"] == pytest.approx([5.0, 6.0, 6.5, 7.0])
     assert [row[0] for row in traj["q"]] == pytest.approx([0.7, 0.4, 0.4, 0.4])

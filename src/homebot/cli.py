@@ -1,8 +1,11 @@
 """The ``homebot`` command: a thin typer shell over the library.
 
 Each subcommand parses options, calls one library function and prints.
-Errors the user can fix (:class:`~homebot.errors.HomebotError`) print one
-line and exit 2; an outcome other than success exits 1.
+Errors the user can fix (:class:`~homebot.errors.HomebotError`) and every
+usage error print one line and exit 2 (:mod:`homebot.cli_checks`); an
+outcome other than success exits 1. Start-up stays cheap: rich, the
+language model and the backends are imported only by the commands that use
+them, and help is plain click text.
 """
 
 from __future__ import annotations
@@ -14,9 +17,16 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
-from rich.console import Console
-from rich.table import Table
 
+from homebot.cli_checks import (
+    ANIMATION_SUFFIXES,
+    PICTURE_SUFFIXES,
+    click_exception_types,
+    input_path,
+    output_dir,
+    output_file,
+    usage_error_line,
+)
 from homebot.errors import HomebotError, InputError
 
 __all__ = ["app", "main", "entry"]
@@ -25,16 +35,54 @@ app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,
     help="homebot: a fast simulator of a domestic service robot for task planning.",
 )
-world_app = typer.Typer(no_args_is_help=True, help="Check and show worlds.")
-domain_app = typer.Typer(no_args_is_help=True, help="Compile and check action domains.")
-map_app = typer.Typer(no_args_is_help=True, help="2D and topological maps.")
+world_app = typer.Typer(
+    no_args_is_help=True, rich_markup_mode=None, help="Check and show worlds."
+)
+domain_app = typer.Typer(
+    no_args_is_help=True, rich_markup_mode=None, help="Compile and check action domains."
+)
+map_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None, help="2D and topological maps.")
 app.add_typer(world_app, name="world")
 app.add_typer(domain_app, name="domain")
 app.add_typer(map_app, name="map")
 
-out = Console(highlight=False)
+
+
+class _Console:
+    """rich's console, made on first use (importing rich costs start-up time)."""
+
+    def __init__(self) -> None:
+        self._c: Any = None
+
+    def print(self, *objects: Any) -> None:
+        if all(isinstance(o, str) and "[" not in o for o in objects):
+            sys.stdout.write(" ".join(objects) + "\n")  # plain text needs no rich
+            return
+        if self._c is None:
+            from rich.console import Console
+
+            self._c = Console(highlight=False)
+        self._c.print(*objects)
+
+
+out = _Console()
+
+
+def _table(title: str) -> Any:
+    from rich.table import Table
+
+    return Table(title=title)
+
+
+# Allowed values, listed in --help (a test keeps them equal to the registries).
+BACKENDS_HELP = "symbolic | kinematic"
+PLANNERS_HELP = "asp | fd | up"
+BELIEFS_HELP = "map_and_people | map_only | omniscient"
+SUITES_HELP = "smoke | standard"
+AGENTS_HELP = "asp_replan | random"
 
 WorldOpt = Annotated[str, typer.Option("--world", "-w", help="bundled world name or YAML path")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="print JSON")]
@@ -46,14 +94,14 @@ class _Exit(Exception):
 
 
 def _world(name: str) -> Any:
-    from homebot.world.io import load_world
+    from homebot.api import load_world
 
     return load_world(name)
 
 
 # ---- run / demo -------------------------------------------------------------------
 def _run(
-    command: str,
+    command: str | None,
     world: str,
     backend: str,
     planner: str,
@@ -63,30 +111,37 @@ def _run(
     timeline: Path | None,
     render: Path | None,
     animate: Path | None,
+    domain: str = "kejia",
+    goal: str | None = None,
 ) -> None:
-    from homebot.session import Episode, run_episode
+    from homebot.api import run as api_run
 
-    ep = Episode(
+    # every output is checked before the run starts (a typo costs nothing)
+    output_file("--timeline", timeline, PICTURE_SUFFIXES)
+    output_file("--render", render, (".png",))
+    output_file("--animate", animate, ANIMATION_SUFFIXES)
+    r = api_run(
+        command,
         world=_world(world),
-        command=command,
+        goal=goal,
         backend=backend,
         planner=planner,
+        domain=domain,
         beliefs=beliefs,
         seed=seed,
     )
-    result, be = run_episode(ep)
-    data = result.trace.to_json()
+    data = r.to_json()
     if timeline is not None:
         from homebot.viz.timeline import save_timeline
 
         save_timeline(data, timeline)
     if render is not None or animate is not None:
-        _pictures(ep.world, be, data, render, animate)
+        _pictures(r.episode.world, r.backend, data, render, animate)
     if as_json:
         sys.stdout.write(json.dumps(data, indent=2) + "\n")
     else:
         _print_run(data)
-    if result.status != "success":
+    if not r.ok:
         raise _Exit(1)
 
 
@@ -117,8 +172,8 @@ def _print_run(data: dict[str, Any]) -> None:
     for e in data["events"]:
         k = e["kind"]
         if k == "plan":
-            t = Table(
-                title=f"plan {plan_i} at t={e['t']:.1f} s "
+            t = _table(
+                f"plan {plan_i} at t={e['t']:.1f} s "
                 f"({e['planning_time'] * 1000:.0f} ms, {e['planner']})"
             )
             t.add_column("#", justify="right")
@@ -148,20 +203,31 @@ def _print_run(data: dict[str, Any]) -> None:
     )
 
 
-BackendOpt = Annotated[str, typer.Option("--backend", help="symbolic or kinematic")]
-PlannerOpt = Annotated[str, typer.Option("--planner", help="planner registry name")]
-BeliefOpt = Annotated[str, typer.Option("--beliefs", help="belief policy")]
-PathOpt = Annotated[Path | None, typer.Option(help="save a figure here")]
+_PLUGIN = ", an installed plug-in or package.module:Class"
+BackendOpt = Annotated[str, typer.Option("--backend", help=f"{BACKENDS_HELP}{_PLUGIN}")]
+PlannerOpt = Annotated[str, typer.Option("--planner", help=f"{PLANNERS_HELP}{_PLUGIN}")]
+BeliefOpt = Annotated[str, typer.Option("--beliefs", help=f"belief policy: {BELIEFS_HELP}")]
+DomainOpt = Annotated[
+    str, typer.Option("--domain", help="bundled domain (kejia) or a .hbd file of your own")
+]
+SeedOpt = Annotated[int, typer.Option("--seed", min=0, help="random seed (0 or more)")]
+TimelineOpt = Annotated[
+    Path | None, typer.Option("--timeline", help="save the timeline figure (.png, .svg or .pdf)")
+]
+RenderOpt = Annotated[Path | None, typer.Option("--render", help="draw the run's map (.png)")]
+AnimateOpt = Annotated[Path | None, typer.Option("--animate", help="animate the run (.gif)")]
 
 
 @app.command()
 def demo(
     backend: BackendOpt = "symbolic",
     as_json: JsonOpt = False,
-    timeline: PathOpt = None,
-    render: PathOpt = None,
-    animate: PathOpt = None,
-    seed: Annotated[int, typer.Option(help="random seed")] = 0,
+    timeline: TimelineOpt = None,
+    render: RenderOpt = None,
+    animate: AnimateOpt = None,
+    seed: SeedOpt = 0,
+    domain: DomainOpt = "kejia",
+    planner: PlannerOpt = "asp",
 ) -> None:
     """The paper's serving-drink task: "Bring a beer from the kitchen for me"."""
     from homebot.session import DEMO_COMMAND
@@ -170,31 +236,54 @@ def demo(
         DEMO_COMMAND,
         "kejia_home",
         backend,
-        "asp",
+        planner,
         "map_and_people",
         seed,
         as_json,
         timeline,
         render,
         animate,
+        domain,
     )
 
 
 @app.command()
 def run(
-    command: Annotated[str, typer.Argument(help="the command in English")],
+    command: Annotated[
+        str | None, typer.Argument(help="the command in English (or give --goal)")
+    ] = None,
     world: WorldOpt = "kejia_home",
     backend: BackendOpt = "symbolic",
     planner: PlannerOpt = "asp",
     beliefs: BeliefOpt = "map_and_people",
-    seed: Annotated[int, typer.Option(help="random seed")] = 0,
+    seed: SeedOpt = 0,
     as_json: JsonOpt = False,
-    timeline: PathOpt = None,
-    render: PathOpt = None,
-    animate: PathOpt = None,
+    timeline: TimelineOpt = None,
+    render: RenderOpt = None,
+    animate: AnimateOpt = None,
+    domain: DomainOpt = "kejia",
+    goal: Annotated[
+        str | None,
+        typer.Option("--goal", help="goal atoms instead of a command, e.g. 'clean(kitchen_table)'"),
+    ] = None,
 ) -> None:
     """Run one command in a world: parse, plan, execute, monitor, replan."""
-    _run(command, world, backend, planner, beliefs, seed, as_json, timeline, render, animate)
+    if (command is None) == (goal is None):
+        raise InputError("run", "give a command or --goal (exactly one)")
+    _run(
+        command,
+        world,
+        backend,
+        planner,
+        beliefs,
+        seed,
+        as_json,
+        timeline,
+        render,
+        animate,
+        domain,
+        goal,
+    )
 
 
 @app.command()
@@ -224,7 +313,7 @@ def plan(
     ] = None,
     beliefs: BeliefOpt = "map_and_people",
     planner: PlannerOpt = "asp",
-    domain: Annotated[str, typer.Option(help="bundled domain name or .hbd path")] = "kejia",
+    domain: DomainOpt = "kejia",
     as_json: JsonOpt = False,
 ) -> None:
     """Plan once from the beliefs a policy gives, and print the plan."""
@@ -276,7 +365,7 @@ def plan(
             + "\n"
         )
         return
-    t = Table(title=f"plan ({len(result)} actions, {result.planning_time * 1000:.1f} ms)")
+    t = _table(f"plan ({len(result)} actions, {result.planning_time * 1000:.1f} ms)")
     t.add_column("#", justify="right")
     t.add_column("action")
     for i, action in enumerate(result.actions, 1):
@@ -313,6 +402,7 @@ def world_show(
     """Describe a world (and draw it with --out)."""
     from homebot.world.io import describe_world
 
+    output_file("--out", out_path, (".png",))
     w = _world(name)
     out.print(describe_world(w))
     if out_path is not None:
@@ -366,6 +456,7 @@ def domain_pddl(
     from homebot.planning.problem import goal_from_text
 
     d = load_domain(path)
+    output_dir("--out", out_dir)
     problem = None
     if goal is not None:
         problem = make_beliefs(_world(world), beliefs).problem(goal_from_text(goal))
@@ -381,34 +472,57 @@ def domain_pddl(
 # ---- evaluation ---------------------------------------------------------------------
 @app.command()
 def bench(
-    suite: Annotated[str, typer.Argument(help="bundled suite (smoke, standard) or a suite file")],
-    planner: Annotated[list[str] | None, typer.Option(help="planner(s) to compare")] = None,
-    workers: Annotated[int, typer.Option(help="local worker processes (0: one per CPU)")] = 1,
+    suite: Annotated[str, typer.Argument(help=f"bundled suite ({SUITES_HELP}) or a suite file")],
+    planner: Annotated[
+        list[str] | None,
+        typer.Option(help=f"planner(s) to compare: {PLANNERS_HELP}{_PLUGIN}"),
+    ] = None,
+    agent: Annotated[
+        list[str] | None,
+        typer.Option(
+            help=f"closed-loop agent(s), scored like planners: {AGENTS_HELP}{_PLUGIN}",
+        ),
+    ] = None,
+    workers: Annotated[int, typer.Option(min=1, help="local worker processes (1 or more)")] = 1,
     ray: Annotated[str | None, typer.Option(help="address of a Ray cluster")] = None,
-    out_dir: Annotated[Path | None, typer.Option("--out", help="folder for results")] = None,
-    seeds: Annotated[int | None, typer.Option(help="number of seeds per scenario")] = None,
+    out_dir: Annotated[
+        Path | None, typer.Option("--out", help="folder for results (made if missing)")
+    ] = None,
+    seeds: Annotated[
+        int | None, typer.Option(min=1, help="number of seeds per scenario (1 or more)")
+    ] = None,
     level: Annotated[str | None, typer.Option(help="run every scenario at this level")] = None,
-    backend: Annotated[str | None, typer.Option(help="run every scenario on this backend")] = None,
-    limit: Annotated[int | None, typer.Option(help="only the first N episodes")] = None,
+    backend: Annotated[
+        str | None, typer.Option(help=f"run every scenario on this backend: {BACKENDS_HELP}")
+    ] = None,
+    domain: Annotated[
+        str | None, typer.Option(help="run every scenario with this domain (name or .hbd)")
+    ] = None,
+    limit: Annotated[
+        int | None, typer.Option(min=1, help="only the first N episodes (1 or more)")
+    ] = None,
 ) -> None:
     """Run every scenario × planner × seed of a suite and summarise."""
-    from homebot.eval.bench import bench as run_bench
+    from homebot.api import bench as run_bench
 
+    output_dir("--out", out_dir)
     res = run_bench(
         suite,
         planner or (),
-        workers,
-        ray,
-        out_dir,
+        agents=agent or (),
+        workers=workers,
+        ray_address=ray,
+        out=out_dir,
         seeds=seeds,
         level=level,
         backend=backend,
+        domain=domain,
         limit=limit,
         progress=True,
     )
     s = res.summary
-    t = Table(
-        title=f"{s['suite']}: {s['episodes']} episodes, {s['wall_time']:.1f} s, "
+    t = _table(
+        f"{s['suite']}: {s['episodes']} episodes, {s['wall_time']:.1f} s, "
         f"{s['episodes_per_hour']:.0f} episodes/h"
     )
     for col in (
@@ -445,6 +559,7 @@ def report(
     """Write a Markdown report with plots from a bench folder."""
     from homebot.eval.report import report as make_report
 
+    input_path("DIRECTORY", directory, folder=True)
     out.print(f"wrote {make_report(directory)}")
 
 
@@ -453,10 +568,14 @@ def report(
 def map_export(
     world: Annotated[str, typer.Argument(help="world YAML or bundled name")],
     out_yaml: Annotated[Path, typer.Argument(help="map_server YAML to write (PGM beside it)")],
-    resolution: Annotated[float, typer.Option(help="metres per cell")] = 0.05,
+    resolution: Annotated[
+        float, typer.Option(min=0.005, max=1.0, help="metres per cell (0.005 to 1)")
+    ] = 0.05,
 ) -> None:
     """Rasterise a world into a ROS map_server map (PGM + YAML)."""
     from homebot.maps.grid import rasterise, save_map
+
+    output_file("OUT_YAML", out_yaml, (".yaml", ".yml"))
 
     save_map(rasterise(_world(world), resolution), out_yaml)
     out.print(f"wrote {out_yaml}")
@@ -471,6 +590,7 @@ def map_topo(
     """Draw the topological graph (rooms as nodes, doors as edges), like figure 4."""
     from homebot.viz.topo_draw import draw_world_topology
 
+    output_file("--out", out_path, PICTURE_SUFFIXES)
     draw_world_topology(_world(world), out_path, with_grid=grid)
     out.print(f"wrote {out_path}")
 
@@ -485,6 +605,10 @@ def world_import_map(
     """Build a homebot world from the map editor's text format (+ grid + facts)."""
     from homebot.maps.import_world import import_map_to_file
 
+    input_path("MAP_TXT", map_txt)
+    input_path("--grid", grid)
+    input_path("--facts", facts)
+    output_file("--out", out_path, (".yaml", ".yml"))
     import_map_to_file(map_txt, out_path, grid_yaml=grid, facts_yaml=facts)
     out.print(f"wrote {out_path}")
 
@@ -498,6 +622,8 @@ def world_export_map(
     """Write a world as the map editor's text format plus a facts file."""
     from homebot.maps.import_world import export_map
 
+    output_file("--map", map_txt, (".txt",))
+    output_file("--facts", facts, (".yaml", ".yml"))
     export_map(_world(world), map_txt, facts)
     out.print(f"wrote {map_txt} and {facts}")
 
@@ -511,36 +637,55 @@ def edit(
     facts: Annotated[Path | None, typer.Option(help="facts YAML for saving a world")] = None,
     world_out: Annotated[Path | None, typer.Option(help="where 'save world' writes")] = None,
     host: Annotated[str, typer.Option(help="address to listen on")] = "127.0.0.1",
-    port: Annotated[int, typer.Option(help="port")] = 8000,
+    port: Annotated[int, typer.Option(min=1, max=65535, help="port (1 to 65535)")] = 8000,
 ) -> None:
     """Serve the map editor in the browser (rooms, furniture, ways, doors)."""
     from homebot.viz.editor.app import serve_editor
+
+    input_path("GRID", grid)
+    input_path("--facts", facts)
+    output_file("--semantic", semantic, (".txt",))
+    output_file("--world-out", world_out, (".yaml", ".yml"))
 
     out.print(f"map editor on http://{host}:{port}/  (Ctrl-C to stop)")
     serve_editor(grid, semantic, host, port, world_path=world_out, facts_path=facts)
 
 
+def _fail(line: str) -> int:
+    sys.stderr.write("error: " + " ".join(line.split()) + "\n")
+    return 2
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Run the CLI; returns the exit code (0 ok, 1 task failed, 2 bad input)."""
+    """Run the CLI; returns the exit code (0 ok, 1 task failed, 2 bad input).
+
+    Every usage error, bad value and file problem ends here as exit 2 and one
+    line on stderr; a traceback means a bug in homebot.
+    """
+    click_errors = click_exception_types()
     try:
-        app(args=argv, standalone_mode=False, prog_name="homebot")
+        rv = app(args=argv, standalone_mode=False, prog_name="homebot")
     except _Exit as e:
         return e.code
     except HomebotError as e:
-        sys.stderr.write(f"error: {e}\n")
-        return 2
+        return _fail(str(e))
     except typer.Exit as e:
         return int(e.exit_code or 0)
     except typer.Abort:
         return 130
-    except Exception as e:  # click usage errors
-        import click
-
-        if isinstance(e, click.ClickException):
-            e.show()
-            return e.exit_code
-        raise
-    return 0
+    except KeyboardInterrupt:
+        return 130
+    except click_errors as e:
+        if type(e).__name__ == "NoArgsIsHelpError":  # a bare group: its help, as asked
+            ctx = getattr(e, "ctx", None)
+            if ctx is not None:
+                sys.stdout.write(ctx.get_help() + "\n")
+            return 0
+        return _fail(usage_error_line(e))
+    except OSError as e:  # a file problem the checks before the run could not foresee
+        where = f"{e.filename}: " if e.filename else ""
+        return _fail(f"{where}{e.strerror or e}")
+    return int(rv) if isinstance(rv, int) else 0
 
 
 if __name__ == "__main__":  # pragma: no cover

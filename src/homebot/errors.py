@@ -61,9 +61,15 @@ def did_you_mean(word: str, known: Iterable[str]) -> str:
     "did you mean 'kitchen'?"
     >>> did_you_mean("zzz", ["kitchen"])
     ''
+    >>> did_you_mean("ASP", ["asp", "fd"])  # case does not hide a match
+    "did you mean 'asp'?"
     """
     choices = sorted(set(known))
-    close = difflib.get_close_matches(word, choices, n=3, cutoff=0.6)
+    by_lower: dict[str, list[str]] = {}
+    for c in choices:
+        by_lower.setdefault(c.lower(), []).append(c)
+    close_lower = difflib.get_close_matches(word.lower(), list(by_lower), n=3, cutoff=0.6)
+    close = [c for lo in close_lower for c in by_lower[lo]][:3]
     if not close:
         return ""
     return "did you mean " + " or ".join(repr(c) for c in close) + "?"

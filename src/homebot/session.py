@@ -10,6 +10,7 @@ import importlib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 from homebot.errors import InputError, UnknownNameError
 from homebot.executive.loop import Budget, Executive, RunResult
@@ -18,6 +19,7 @@ from homebot.knowledge.policies import make_beliefs
 from homebot.planning.domain import load_domain
 from homebot.planning.planner import get_planner
 from homebot.sim.backend import Backend
+from homebot.sim.capability import check_backend_can_run
 from homebot.sim.faults import Faults
 from homebot.sim.symbolic import SymbolicBackend
 from homebot.tasks.goals import make_task
@@ -29,6 +31,9 @@ __all__ = [
     "search_budget",
     "backend_names",
     "make_backend",
+    "register_backend",
+    "backend_factory",
+    "check_backend",
     "DEMO_COMMAND",
 ]
 
@@ -42,6 +47,9 @@ def _symbolic(world: World, seed: int, faults: Faults) -> Backend:
 
 
 def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
+    from homebot.sim.compile_note import note_if_cold
+
+    note_if_cold()
     try:
         module = importlib.import_module("homebot.sim.kinematic")
     except ImportError as exc:
@@ -53,18 +61,56 @@ def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
 _BACKENDS: dict[str, BackendFactory] = {"symbolic": _symbolic, "kinematic": _kinematic}
 
 
-def backend_names() -> list[str]:
-    """The registered backend names."""
-    return sorted(_BACKENDS)
+def backend_names(*, plugins: bool = True) -> list[str]:
+    """The registered backend names (and, with ``plugins``, installed plug-ins)."""
+    names = set(_BACKENDS)
+    if plugins:
+        from homebot.plugins import BACKENDS_GROUP, entry_point_names
+
+        names.update(entry_point_names(BACKENDS_GROUP))
+    return sorted(names)
+
+
+def register_backend(name: str, factory: BackendFactory) -> None:
+    """Make ``factory(world, seed, faults)`` available as ``backend=name`` in this process."""
+    if not name or name in _BACKENDS:
+        raise ValueError(f"backend name {name!r} is empty or taken")
+    _BACKENDS[name] = factory
+
+
+def backend_factory(name: str) -> BackendFactory:
+    """The factory of backend ``name``: registered, a plug-in, or ``package.module:Name``.
+
+    A plug-in is called as ``factory(world, seed=..., faults=...)``.
+    """
+    if name in _BACKENDS:
+        return _BACKENDS[name]
+    from homebot.plugins import BACKENDS_GROUP, find_plugin
+
+    found = find_plugin(BACKENDS_GROUP, name, "--backend")
+    if found is None:
+        raise UnknownNameError("--backend", "backend", name, backend_names())
+    if not callable(found):
+        raise InputError("--backend", f"{name!r} is not a backend class or factory")
+
+    def plugin(world: World, seed: int, faults: Faults) -> Backend:
+        backend: Backend = found(world, seed=seed, faults=faults)
+        return backend
+
+    return plugin
+
+
+def check_backend(name: str, where: str = "--backend") -> None:
+    """Raise an :class:`InputError` at ``where`` unless ``name`` is a backend."""
+    try:
+        backend_factory(name)
+    except InputError as exc:
+        raise InputError(where, exc.problem, exc.hint) from None
 
 
 def make_backend(name: str, world: World, seed: int = 0, faults: Faults | None = None) -> Backend:
     """A new backend of the registered kind ``name``."""
-    try:
-        factory = _BACKENDS[name]
-    except KeyError:
-        raise UnknownNameError("--backend", "backend", name, _BACKENDS) from None
-    return factory(world, seed, faults or Faults())
+    return backend_factory(name)(world, seed, faults or Faults())
 
 
 @dataclass(frozen=True)
@@ -81,6 +127,8 @@ class Episode:
     speaker: str | None = None
     faults: Faults = field(default_factory=Faults)
     budget: Budget = field(default_factory=Budget)
+    goal: str | None = None
+    """Goal atoms (``"clean(kitchen_table)"``) to achieve instead of parsing ``command``."""
 
 
 def search_budget(budget: Budget, faults: Faults) -> Budget:
@@ -99,20 +147,30 @@ def search_budget(budget: Budget, faults: Faults) -> Budget:
 
 
 def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
-    """Parse, make the task, run it; returns the result and the backend (for pictures)."""
-    from homebot.language import parse_command
+    """Parse, make the task, run it; returns the result and the backend (for pictures).
 
-    frames = parse_command(ep.command, ep.world, speaker=ep.speaker)
+    Everything the run needs is checked before it starts: the domain, the
+    planner, the backend, and that the backend can run every action of the
+    domain (:func:`homebot.sim.capability.check_backend_can_run`).
+    """
+    domain = load_domain(ep.domain)
+    planner = get_planner(ep.planner)
     beliefs = make_beliefs(ep.world, ep.beliefs)
-    task, beliefs = make_task(frames, beliefs)
+    if ep.goal is not None:
+        from homebot.planning.problem import goal_from_text
+        from homebot.tasks.goals import goal_task
+
+        frames: list[Any] = []
+        task = goal_task(goal_from_text(ep.goal))
+    else:
+        from homebot.language import parse_command
+
+        frames = list(parse_command(ep.command, ep.world, speaker=ep.speaker))
+        task, beliefs = make_task(frames, beliefs)
     backend = make_backend(ep.backend, ep.world, ep.seed, ep.faults)
+    check_backend_can_run(backend, domain)
     trace = Trace(command=ep.command, frames=[str(f) for f in frames])
-    executive = Executive(
-        load_domain(ep.domain),
-        get_planner(ep.planner),
-        backend,
-        search_budget(ep.budget, ep.faults),
-    )
+    executive = Executive(domain, planner, backend, search_budget(ep.budget, ep.faults))
     result = executive.run(task, beliefs, trace)
     result.trace.metrics["backend"] = ep.backend
     result.trace.metrics["seed"] = ep.seed

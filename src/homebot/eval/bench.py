@@ -44,22 +44,26 @@ def episodes_of(
     level: str | None = None,
     backend: str | None = None,
     limit: int | None = None,
+    domain: str | None = None,
 ) -> tuple[Suite, list[EpisodeSpec]]:
     """The suite and its episodes with the overrides applied (checked before anything runs)."""
     s = load_suite(suite) if isinstance(suite, str) else suite
     if level is not None:
         s = s.at_level(level)
     if backend is not None:
-        from homebot.session import backend_names
+        from homebot.session import check_backend
 
-        if backend not in backend_names():
-            raise UnknownNameError("--backend", "backend", backend, backend_names())
+        check_backend(backend)
         s = replace(s, scenarios=tuple(replace(sc, backend=backend) for sc in s.scenarios))
-    from homebot.planning.planner import planner_names
+    if domain is not None:
+        from homebot.planning.domain import load_domain
+
+        load_domain(domain)  # a bad domain is refused before anything runs
+        s = replace(s, scenarios=tuple(replace(sc, domain=domain) for sc in s.scenarios))
+    from homebot.planning.planner import check_planner
 
     for p in planners:
-        if p not in planner_names():
-            raise UnknownNameError("--planner", "planner", p, planner_names())
+        check_planner(p)  # a name, a plug-in or package.module:Class
     seed_list: tuple[int, ...] | None
     if seeds is None:
         seed_list = None
@@ -106,6 +110,7 @@ def bench(
     backend: str | None = None,
     limit: int | None = None,
     progress: bool | Progress = False,
+    domain: str | None = None,
 ) -> BenchResult:
     """Run every scenario × planner × seed of ``suite``.
 
@@ -120,6 +125,7 @@ def bench(
         backend: run every scenario on this backend (e.g. ``kinematic``).
         limit: run only the first ``limit`` episodes.
         progress: ``True`` for a progress bar on stderr, or a callable per finished row.
+        domain: run every scenario with this domain (a bundled name or a ``.hbd`` path).
 
     Returns:
         The rows (sorted), the output folder and the summary.
@@ -127,7 +133,9 @@ def bench(
     Raises:
         InputError: a bad suite, planner, level, backend or seed count (before anything runs).
     """
-    s, eps = episodes_of(suite, planners, seeds=seeds, level=level, backend=backend, limit=limit)
+    s, eps = episodes_of(
+        suite, planners, seeds=seeds, level=level, backend=backend, limit=limit, domain=domain
+    )
     bar = _Bar(len(eps), s.name) if progress is True else None
     callback: Progress | None = bar if bar is not None else (progress or None)  # type: ignore[assignment]
     t0 = time.perf_counter()

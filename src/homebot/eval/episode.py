@@ -192,6 +192,13 @@ def _run(spec: EpisodeSpec) -> Row:
     from homebot.session import make_backend
 
     backend = make_backend(s.backend, truth, backend_seed, faults)
+    from homebot.sim.capability import check_backend_can_run
+
+    domain = _domain(s.domain)
+    try:
+        check_backend_can_run(backend, domain)
+    except InputError as exc:
+        return _row(spec, "rejected", str(exc))
     lim = s.limits
     budget = Budget(
         max_replans=lim.max_replans,
@@ -200,7 +207,7 @@ def _run(spec: EpisodeSpec) -> Row:
         planning=PlanLimits(timeout=lim.planning_timeout),
     )
     trace = Trace(command=s.command or "", frames=[str(f) for f in frames])
-    result = Executive(_domain("kejia"), get_planner(spec.planner), backend, budget).run(
+    result = Executive(domain, get_planner(spec.planner), backend, budget).run(
         task, beliefs, trace
     )
     m = result.trace.metrics

@@ -9,6 +9,7 @@ the world, and any problem is an :class:`~homebot.errors.InputError` naming
     beliefs: map_and_people           # a belief policy
     command: Bring a beer from the kitchen for me
     # goal: ["action(robot, get, beer, kitchen, jamie)"]   # frames instead of a command
+    domain: kejia                     # a bundled domain or a .hbd path (default kejia)
     expect: ["held(beer, jamie)"]     # checked against the truth at the end
     seed: 0
     level: medium                     # a label for reports (uncertainty level)
@@ -63,7 +64,7 @@ __all__ = [
 
 SCENARIO_KEYS = (
     "name", "world", "beliefs", "command", "goal", "expect", "seed", "level",
-    "budget", "uncertainty", "backend", "speaker", "kind",
+    "budget", "uncertainty", "backend", "speaker", "kind", "domain",
 )  # fmt: skip
 UNCERTAINTY_KEYS = (
     "misplaced", "stale", "doors_closed", "doors_locked", "door_closing", "door_events",
@@ -113,6 +114,8 @@ class Scenario:
     backend: str = "symbolic"
     speaker: str | None = None
     kind: str = ""
+    domain: str = "kejia"
+    """A bundled domain name or a ``.hbd`` path (relative to where the run starts)."""
 
 
 @lru_cache(maxsize=64)
@@ -243,10 +246,11 @@ def scenario_from_fields(f: Fields, *, default_name: str = "scenario") -> Scenar
     if beliefs not in policy_names():
         raise UnknownNameError(f.where("beliefs"), "belief policy", beliefs, policy_names())
     backend = f.text("backend", "symbolic")
-    from homebot.session import backend_names
+    from homebot.session import check_backend
 
-    if backend not in backend_names():
-        raise UnknownNameError(f.where("backend"), "backend", backend, backend_names())
+    check_backend(backend, f.where("backend"))  # a name, a plug-in or package.module:Class
+    domain = f.text("domain", "kejia")
+    _check_domain(domain, f.where("domain"))
     s = Scenario(
         name=f.text("name", default_name),
         world=_world_value(f),
@@ -261,9 +265,19 @@ def scenario_from_fields(f: Fields, *, default_name: str = "scenario") -> Scenar
         backend=backend,
         speaker=f.text("speaker") if f.has("speaker") else None,
         kind=f.text("kind", "custom"),
+        domain=domain,
     )
     check_scenario(s, f)
     return s
+
+
+def _check_domain(domain: str, where: str) -> None:
+    from homebot.planning.domain import load_domain
+
+    try:
+        load_domain(domain)
+    except InputError as exc:
+        raise InputError(where, f"cannot load domain {domain!r}: {exc}") from None
 
 
 def check_scenario(s: Scenario, f: Fields) -> None:

@@ -162,12 +162,11 @@ def _generate(g: Fields, levels: dict[str, Uncertainty]) -> list[Scenario]:
 
 def _suite(f: Fields, base: Path | None, default_name: str) -> Suite:
     f.only(SUITE_KEYS)
-    from homebot.planning.planner import planner_names
+    from homebot.planning.planner import check_planner
 
     planners = f.texts("planners", ("asp",))
     for i, p in enumerate(planners):
-        if p not in planner_names():
-            raise UnknownNameError(f.where("planners", i), "planner", p, planner_names())
+        check_planner(p, f.where("planners", i))  # a name, a plug-in or package.module:Class
     raw_seeds = f.raw("seeds", 1)
     if isinstance(raw_seeds, int) and not isinstance(raw_seeds, bool):
         seeds = tuple(range(f.integer("seeds", 1, low=1)))

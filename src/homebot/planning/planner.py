@@ -16,7 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import ClassVar, TypeVar
 
-from homebot.errors import HomebotError, UnknownNameError
+from homebot.errors import HomebotError, InputError, UnknownNameError
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, Plan, validate_plan
 from homebot.planning.problem import Problem
@@ -29,6 +29,7 @@ __all__ = [
     "register_planner",
     "get_planner",
     "planner_names",
+    "check_planner",
 ]
 
 
@@ -81,7 +82,11 @@ _P = TypeVar("_P", bound=type[Planner])
 
 
 def register_planner(cls: _P) -> _P:
-    """Class decorator: make ``cls`` available as ``--planner cls.name``."""
+    """Class decorator: make ``cls`` available as ``--planner cls.name`` in this process.
+
+    For the command line, declare the class as an entry point of group
+    ``homebot.planners`` instead, or name it ``--planner package.module:Class``.
+    """
     if not cls.name:
         raise ValueError(f"{cls.__name__} has no registry name")
     _REGISTRY[cls.name] = cls
@@ -99,16 +104,47 @@ def _load_builtin() -> None:
             pass
 
 
-def planner_names() -> list[str]:
-    """The names of every registered planner."""
+def planner_names(*, plugins: bool = True) -> list[str]:
+    """The names of every registered planner (and, with ``plugins``, installed plug-ins)."""
     _load_builtin()
-    return sorted(_REGISTRY)
+    names = set(_REGISTRY)
+    if plugins:
+        from homebot.plugins import PLANNERS_GROUP, entry_point_names
+
+        names.update(entry_point_names(PLANNERS_GROUP))
+    return sorted(names)
 
 
 def get_planner(name: str) -> Planner:
-    """A new planner of the registered class ``name`` (with a "did you mean")."""
+    """A new planner: a registered name, an installed plug-in or ``package.module:Class``.
+
+    Raises:
+        UnknownNameError: no such planner (with a "did you mean").
+        InputError: the plug-in cannot be imported or is not a :class:`Planner`.
+    """
     _load_builtin()
-    try:
+    if name in _REGISTRY:
         return _REGISTRY[name]()
-    except KeyError:
-        raise UnknownNameError("--planner", "planner", name, _REGISTRY) from None
+    from homebot.plugins import PLANNERS_GROUP, find_plugin
+
+    found = find_plugin(PLANNERS_GROUP, name, "--planner")
+    if found is None:
+        raise UnknownNameError("--planner", "planner", name, planner_names())
+    planner = found() if callable(found) and not isinstance(found, Planner) else found
+    if not isinstance(planner, Planner):
+        raise InputError(
+            "--planner",
+            f"{name!r} gives a {type(planner).__name__}, not a homebot Planner",
+            "subclass homebot.planning.planner.Planner and define _plan",
+        )
+    if not planner.name:
+        planner.name = name  # type: ignore[misc]  # the plug-in's name is how it was named
+    return planner
+
+
+def check_planner(name: str, where: str = "--planner") -> None:
+    """Raise an :class:`InputError` at ``where`` unless ``name`` gives a planner."""
+    try:
+        get_planner(name)
+    except InputError as exc:
+        raise InputError(where, exc.problem, exc.hint) from None

@@ -31,6 +31,9 @@ __all__ = [
     "GRIPPER",
     "ARM_JOINTS",
     "ALL_JOINTS",
+    "URDF_JOINT_NAMES",
+    "FINGER_JOINTS",
+    "urdf_columns",
     "JointTrajectory",
     "joint_speeds",
     "joint_limits",
@@ -49,6 +52,40 @@ GRIPPER = "gripper"
 """Distance between the fingers in metres."""
 ALL_JOINTS: tuple[str, ...] = (ELEVATOR, NECK_PAN, NECK_TILT, *ARM_JOINTS, GRIPPER)
 """Every position-controlled joint of Kejia (the wheels are velocity controlled)."""
+
+URDF_JOINT_NAMES: dict[str, str] = {
+    ELEVATOR: "elevator_joint",
+    NECK_PAN: "neck_pan_joint",
+    NECK_TILT: "neck_tilt_joint",
+    **{a: a for a in ARM_JOINTS},
+}
+"""The bundled URDF's name of each joint (the gripper is its two fingers, below)."""
+FINGER_JOINTS: tuple[str, str] = ("left_finger_joint", "right_finger_joint")
+"""The URDF's prismatic fingers; each opens half the gripper's opening."""
+
+
+def urdf_columns(
+    names: Iterable[str], rows: Iterable[Iterable[float]]
+) -> tuple[list[str], list[list[float]]]:
+    """Joint columns renamed to the URDF's names; ``gripper`` becomes its two fingers.
+
+    This is how trajectories are written into traces, so a trace replays on
+    the URDF (``kejia.urdf``) as it is.
+
+    >>> urdf_columns(["neck_pan", "gripper"], [[0.5, 0.16]])
+    (['neck_pan_joint', 'left_finger_joint', 'right_finger_joint'], [[0.5, 0.08, 0.08]])
+    """
+    names = list(names)
+    out_names: list[str] = []
+    for n in names:
+        out_names.extend(FINGER_JOINTS if n == GRIPPER else (URDF_JOINT_NAMES.get(n, n),))
+    out_rows = []
+    for r in rows:
+        row: list[float] = []
+        for n, q in zip(names, r, strict=True):
+            row.extend((q / 2.0, q / 2.0) if n == GRIPPER else (q,))
+        out_rows.append(row)
+    return out_names, out_rows
 
 
 def joint_speeds(spec: KejiaSpec = DEFAULT_SPEC) -> dict[str, float]:

@@ -123,6 +123,10 @@ class KinematicBackend(SymbolicBackend):
         }
         return snap
 
+    def can_execute(self, name: str) -> bool:
+        """True when this body has a skill for action ``name`` (checked before a run)."""
+        return callable(getattr(self, f"_do_{name}", None))
+
     def execute(self, action: GroundAction, context: ActionContext) -> Outcome:
         """Run one action; navigation advances the clock tick by tick, others by their time."""
         self.body.run_due_events()

@@ -28,7 +28,9 @@ from homebot.knowledge.observations import (
 )
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
+from homebot.planning.lang.ast import Domain
 from homebot.sim.backend import ActionContext
+from homebot.sim.domain_actions import DomainActions, unsupported_actions
 from homebot.sim.faults import Faults, apply_door_events, apply_person_moves
 from homebot.world.model import DoorState, Object, World
 
@@ -80,6 +82,18 @@ class SymbolicBackend:
         self.distance = 0.0
         self._events_done = 0
         self._moves_done = 0
+        self._generic: DomainActions | None = None
+
+    # ---- the domain's own actions ----------------------------------------------------
+    def bind_domain(self, domain: Domain) -> list[tuple[str, str]]:
+        """Run ``domain``'s actions that have no handler by its semantics.
+
+        Returns ``(action, why)`` for the actions that cannot run here at all
+        (see :func:`homebot.sim.domain_actions.unsupported_actions`).
+        """
+        self._generic = DomainActions(domain)
+        handled = [n[4:] for n in dir(self) if n.startswith("_do_")]
+        return unsupported_actions(domain, handled)
 
     # ---- Backend protocol --------------------------------------------------------
     @property
@@ -111,6 +125,15 @@ class SymbolicBackend:
         self._moves_done += len(moves)
         self._world = apply_person_moves(self._world, moves)
         handler = getattr(self, f"_do_{action.name}", None)
+        if handler is None and self._generic is not None and self._generic.handles(action.name):
+            generic = self._generic
+            args = tuple(context.resolve(a) for a in action.args)
+
+            def handler(*_args: str, context: ActionContext) -> Outcome:
+                return generic.execute(
+                    action.name, args, self._world, self.room, self.near, self.holders
+                )
+
         if handler is None:
             return Outcome(Status.EXECUTION_FAILED, f"the symbolic backend cannot do {action.name}")
         failed = self.faults.action_fails(action.name, self.rng)

@@ -34,6 +34,7 @@ from homebot.robot.joints import (
     joint_speeds,
     plan_motion,
     rest_pose,
+    urdf_columns,
 )
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.world.model import Pose
@@ -190,9 +191,12 @@ class Motion:
                 for j, name in enumerate(traj.joints)
                 if any(abs(r[j] - rows[0][j]) > 1e-9 for r in rows)
             ]
+            names, q = urdf_columns(  # the trace speaks the URDF's joint names
+                [traj.joints[j] for j in moving], [[r[j] for j in moving] for r in rows]
+            )
             out["trajectory"] = {
-                "joints": [traj.joints[j] for j in moving],
+                "joints": names,
                 "t": [round(t, 3) for t in traj.times],
-                "q": [[round(r[j], 4) for j in moving] for r in rows],
+                "q": [[round(v, 4) for v in r] for r in q],
             }
         return out

@@ -21,7 +21,7 @@ from homebot.knowledge.beliefs import GRIPPER, ROBOT, Beliefs, Provenance
 from homebot.language.frames import Frame, FrameAction
 from homebot.planning.atoms import Atom
 
-__all__ = ["Hypothesis", "SubGoal", "Task", "make_task", "hypothesis_name"]
+__all__ = ["Hypothesis", "SubGoal", "Task", "make_task", "goal_task", "hypothesis_name"]
 
 
 def hypothesis_name(index: int) -> str:
@@ -40,9 +40,9 @@ class Hypothesis:
 
 @dataclass(frozen=True)
 class SubGoal:
-    """The goal of one frame."""
+    """The goal of one frame (``frame`` is ``None`` for a goal given as atoms)."""
 
-    frame: Frame
+    frame: Frame | None
     goal: frozenset[Atom]
     goal_not: frozenset[Atom] = frozenset()
 
@@ -76,6 +76,17 @@ def make_task(frames: Sequence[Frame], beliefs: Beliefs) -> tuple[Task, Beliefs]
     builder = _Builder(beliefs)
     subgoals = tuple(builder.subgoal(f) for f in frames)
     return Task(tuple(frames), subgoals, tuple(builder.hyps)), builder.beliefs
+
+
+def goal_task(goal: frozenset[Atom], goal_not: frozenset[Atom] = frozenset()) -> Task:
+    """A task of one sub-goal given as atoms (no command, no hypotheses).
+
+    This is how a goal of a user's own domain (``clean(kitchen_table)``) is run:
+    the language knows only the bundled verbs.
+    """
+    if not goal and not goal_not:
+        raise InputError("goal", "the goal is empty", "e.g. goal='isHeld(beer1,jamie)'")
+    return Task((), (SubGoal(None, goal, goal_not),), ())
 
 
 def _merge_finds(frames: list[Frame]) -> list[Frame]:
