@@ -206,7 +206,9 @@ def test_demo_beer_travels_in_the_gripper_to_jamie(capsys: pytest.CaptureFixture
     assert [e["status"] for e in finds] == ["not_found", "success"]
     assert finds[0]["reason"] == "no beer seen on kitchen_table"
     for e in finds:  # the camera was pointed: the neck moved, then it looked
-        assert {"neck_pan_joint", "neck_tilt_joint"} <= set(e["details"]["motion"]["trajectory"]["joints"])
+        assert {"neck_pan_joint", "neck_tilt_joint"} <= set(
+            e["details"]["motion"]["trajectory"]["joints"]
+        )
     assert finds[1]["details"]["bound"] == "beer1"
     pick = next(e for e in ends if e["action"].startswith("pickup"))
     beer = pick["details"]["object"]

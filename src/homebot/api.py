@@ -56,6 +56,7 @@ def __getattr__(name: str) -> Any:
         raise AttributeError(f"module 'homebot.api' has no attribute {name!r}")
     return getattr(importlib.import_module(module), name)
 
+
 __all__ = [
     "load_world",
     "load_domain",
@@ -93,7 +94,7 @@ def load_domain(source: str | os.PathLike[str] = "kejia") -> Domain:
     """A checked action domain: a bundled name (``"kejia"``) or a ``.hbd`` path."""
     from homebot.planning.domain import load_domain as _load
 
-    return _load(source)
+    return _load(str(source))
 
 
 @dataclass(frozen=True)
@@ -215,25 +216,16 @@ def bench(
     level: str | None = None,
     backend: str | None = None,
     domain: str | None = None,
-    agents: Sequence[str] = (),
     limit: int | None = None,
     progress: bool = False,
 ) -> Any:
     """Run every scenario × planner × seed of a suite; see :func:`homebot.eval.bench.bench`.
 
-    ``agents`` are closed-loop agents (:mod:`homebot.agents`), scored like planners
-    under the name ``agent:NAME``. Returns a :class:`~homebot.eval.bench.BenchResult`
-    (``rows``, ``out``, ``summary``).
+    Returns a :class:`~homebot.eval.bench.BenchResult` (``rows``, ``out``, ``summary``).
     """
     from homebot.eval.bench import bench as _bench
 
     names = list(planners)
-    if agents:
-        from homebot.agents import agent_planner_name, check_agent
-
-        for a in agents:
-            check_agent(a)
-        names += [agent_planner_name(a) for a in agents]
     return _bench(
         suite,
         names,

@@ -38,9 +38,7 @@ app = typer.Typer(
     rich_markup_mode=None,
     help="homebot: a fast simulator of a domestic service robot for task planning.",
 )
-world_app = typer.Typer(
-    no_args_is_help=True, rich_markup_mode=None, help="Check and show worlds."
-)
+world_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None, help="Check and show worlds.")
 domain_app = typer.Typer(
     no_args_is_help=True, rich_markup_mode=None, help="Compile and check action domains."
 )
@@ -48,7 +46,6 @@ map_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None, help="2D and 
 app.add_typer(world_app, name="world")
 app.add_typer(domain_app, name="domain")
 app.add_typer(map_app, name="map")
-
 
 
 class _Console:
@@ -82,7 +79,6 @@ BACKENDS_HELP = "symbolic | kinematic"
 PLANNERS_HELP = "asp | fd | up"
 BELIEFS_HELP = "map_and_people | map_only | omniscient"
 SUITES_HELP = "smoke | standard"
-AGENTS_HELP = "asp_replan | random"
 
 WorldOpt = Annotated[str, typer.Option("--world", "-w", help="bundled world name or YAML path")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="print JSON")]
@@ -477,12 +473,6 @@ def bench(
         list[str] | None,
         typer.Option(help=f"planner(s) to compare: {PLANNERS_HELP}{_PLUGIN}"),
     ] = None,
-    agent: Annotated[
-        list[str] | None,
-        typer.Option(
-            help=f"closed-loop agent(s), scored like planners: {AGENTS_HELP}{_PLUGIN}",
-        ),
-    ] = None,
     workers: Annotated[int, typer.Option(min=1, help="local worker processes (1 or more)")] = 1,
     ray: Annotated[str | None, typer.Option(help="address of a Ray cluster")] = None,
     out_dir: Annotated[
@@ -509,7 +499,6 @@ def bench(
     res = run_bench(
         suite,
         planner or (),
-        agents=agent or (),
         workers=workers,
         ray_address=ray,
         out=out_dir,

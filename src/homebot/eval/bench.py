@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from homebot.errors import InputError, UnknownNameError
+from homebot.errors import InputError
 from homebot.eval.episode import EpisodeSpec, Row
 from homebot.eval.metrics import by_level, by_planner, summarise
 from homebot.eval.results import write_rows

@@ -207,9 +207,7 @@ def _run(spec: EpisodeSpec) -> Row:
         planning=PlanLimits(timeout=lim.planning_timeout),
     )
     trace = Trace(command=s.command or "", frames=[str(f) for f in frames])
-    result = Executive(domain, get_planner(spec.planner), backend, budget).run(
-        task, beliefs, trace
-    )
+    result = Executive(domain, get_planner(spec.planner), backend, budget).run(task, beliefs, trace)
     m = result.trace.metrics
     plans = result.trace.plans
     sim_time = round(float(m.get("sim_time", 0.0)), 3)

@@ -130,11 +130,15 @@ def get_planner(name: str) -> Planner:
     found = find_plugin(PLANNERS_GROUP, name, "--planner")
     if found is None:
         raise UnknownNameError("--planner", "planner", name, planner_names())
-    planner = found() if callable(found) and not isinstance(found, Planner) else found
+    if isinstance(found, type):
+        planner = found() if issubclass(found, Planner) else found
+    else:
+        planner = found() if callable(found) and not isinstance(found, Planner) else found
     if not isinstance(planner, Planner):
         raise InputError(
             "--planner",
-            f"{name!r} gives a {type(planner).__name__}, not a homebot Planner",
+            f"{name!r} is {getattr(planner, '__name__', type(planner).__name__)}, "
+            "not a homebot Planner",
             "subclass homebot.planning.planner.Planner and define _plan",
         )
     if not planner.name:

@@ -27,8 +27,8 @@ from homebot.knowledge.observations import (
     RobotAt,
 )
 from homebot.outcome import Outcome, Status
-from homebot.planning.plan import GroundAction
 from homebot.planning.lang.ast import Domain
+from homebot.planning.plan import GroundAction
 from homebot.sim.backend import ActionContext
 from homebot.sim.domain_actions import DomainActions, unsupported_actions
 from homebot.sim.faults import Faults, apply_door_events, apply_person_moves
