@@ -75,7 +75,7 @@ def _table(title: str) -> Any:
 
 
 # Allowed values, listed in --help (a test keeps them equal to the registries).
-BACKENDS_HELP = "symbolic | kinematic"
+BACKENDS_HELP = "symbolic | mujoco | kinematic"
 PLANNERS_HELP = "asp | fd | up"
 BELIEFS_HELP = "map_and_people | map_only | omniscient"
 SUITES_HELP = "smoke | standard"
@@ -109,6 +109,7 @@ def _run(
     animate: Path | None,
     domain: str = "kejia",
     goal: str | None = None,
+    video: Path | None = None,
 ) -> None:
     from homebot.api import run as api_run
 
@@ -116,6 +117,9 @@ def _run(
     output_file("--timeline", timeline, PICTURE_SUFFIXES)
     output_file("--render", render, (".png",))
     output_file("--animate", animate, ANIMATION_SUFFIXES)
+    output_file("--video", video, (".mp4",))
+    if video is not None and backend != "mujoco":
+        raise InputError("--video", f"videos are rendered by the mujoco backend, not {backend}")
     r = api_run(
         command,
         world=_world(world),
@@ -133,6 +137,8 @@ def _run(
         save_timeline(data, timeline)
     if render is not None or animate is not None:
         _pictures(r.episode.world, r.backend, data, render, animate)
+    if video is not None:
+        r.backend.render_video(video)  # type: ignore[attr-defined]
     if as_json:
         sys.stdout.write(json.dumps(data, indent=2) + "\n")
     else:
@@ -151,7 +157,9 @@ def _pictures(
     fn = getattr(viz_render, "render_trace", None)
     if fn is None:
         raise InputError("--render", "this build cannot draw runs yet")
-    if render is not None:
+    if render is not None and hasattr(backend, "render_views"):
+        backend.render_views(render)  # a 3D backend draws the scene itself
+    elif render is not None:
         fn(world, data, render)
     if animate is not None:
         viz_animate = importlib.import_module("homebot.viz.animate")
@@ -212,6 +220,9 @@ TimelineOpt = Annotated[
 ]
 RenderOpt = Annotated[Path | None, typer.Option("--render", help="draw the run's map (.png)")]
 AnimateOpt = Annotated[Path | None, typer.Option("--animate", help="animate the run (.gif)")]
+VideoOpt = Annotated[
+    Path | None, typer.Option("--video", help="a video of the run (.mp4; --backend mujoco)")
+]
 
 
 @app.command()
@@ -224,6 +235,7 @@ def demo(
     seed: SeedOpt = 0,
     domain: DomainOpt = "kejia",
     planner: PlannerOpt = "asp",
+    video: VideoOpt = None,
 ) -> None:
     """The paper's serving-drink task: "Bring a beer from the kitchen for me"."""
     from homebot.session import DEMO_COMMAND
@@ -240,6 +252,7 @@ def demo(
         render,
         animate,
         domain,
+        video=video,
     )
 
 
@@ -262,6 +275,7 @@ def run(
         str | None,
         typer.Option("--goal", help="goal atoms instead of a command, e.g. 'clean(kitchen_table)'"),
     ] = None,
+    video: VideoOpt = None,
 ) -> None:
     """Run one command in a world: parse, plan, execute, monitor, replan."""
     if (command is None) == (goal is None):
@@ -279,6 +293,7 @@ def run(
         animate,
         domain,
         goal,
+        video,
     )
 
 

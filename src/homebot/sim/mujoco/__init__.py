@@ -20,3 +20,8 @@ through EGL or OSMesa). It is built from parts, each a small module:
 MuJoCo is imported lazily (:func:`homebot.sim.mujoco.mj.mujoco_module`), so
 homebot works without it and says how to install it when it is asked for.
 """
+
+import os as _os
+
+# MuJoCo reads its OpenGL platform when first imported: without a display, Mesa's EGL
+_os.environ.setdefault("MUJOCO_GL", "egl")

@@ -73,7 +73,7 @@ class MujocoBackend(KinematicBackend):
         grasp: ``"weld"`` or ``"contact"`` (see the module docstring).
         rgb: render the colour image at every look too (pictures of what the robot saw).
         record_every: keep the physics state every this many sim seconds for a video
-            (``0``: keep none).
+            (``0``: keep none; a kept state is a copy of ``qpos``).
     """
 
     name = "mujoco"
@@ -90,7 +90,7 @@ class MujocoBackend(KinematicBackend):
         nav: NavConfig | None = None,
         grasp: str = "weld",
         rgb: bool = False,
-        record_every: float = 0.0,
+        record_every: float = 0.25,
     ) -> None:
         if grasp not in GRASPS:
             from homebot.errors import UnknownNameError
@@ -121,11 +121,8 @@ class MujocoBackend(KinematicBackend):
         self._motion_open: Motion | None = None
         self.missed_grasps: list[str] = []
         """Objects the gripper closed beside (no weld was made)."""
-        self.record_every = float(record_every)
-        self.frames: list[tuple[float, np.ndarray, np.ndarray]] = []
-        """Kept states ``(t, qpos, mocap_pos)`` for a video."""
+        self.plant.record_every = float(record_every)
         self.body.catch_up()
-        self._keep_frame()
 
     # ---- Backend protocol --------------------------------------------------------------
     def execute(self, action: GroundAction, context: ActionContext) -> Outcome:
@@ -135,7 +132,6 @@ class MujocoBackend(KinematicBackend):
         traj = self._motion_open.trajectory if self._motion_open is not None else None
         self.body.catch_up(traj)
         self._motion_open = None
-        self._keep_frame()
         return out
 
     def snapshot(self) -> dict[str, Any]:
@@ -327,13 +323,17 @@ class MujocoBackend(KinematicBackend):
         return ""
 
     # ---- pictures --------------------------------------------------------------------------
-    def _keep_frame(self) -> None:
-        if self.record_every <= 0.0:
-            return
-        t = self.body.t
-        if self.frames and t - self.frames[-1][0] < self.record_every:
-            return
-        self.frames.append((t, self.plant.data.qpos.copy(), self.plant.data.mocap_pos.copy()))
+    def render_views(self, path: Any) -> None:
+        """Save a 3D picture: a view from behind the robot beside what its camera saw last."""
+        from homebot.sim.mujoco.views import save_views
+
+        save_views(self, path)
+
+    def render_video(self, path: Any) -> None:
+        """Save a video of the run (the kept states, seen from behind the robot)."""
+        from homebot.sim.mujoco.views import save_video
+
+        save_video(self, path)
 
     def world_after(self) -> World:
         """The truth now, with each object's offset as it rests in the simulation."""

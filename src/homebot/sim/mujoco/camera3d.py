@@ -81,6 +81,7 @@ class Camera3D:
         self.spec = spec
         self.rgb = rgb
         self._renderer: Any = None
+        self._options: Any = None
         mj = plant.mj
         self._cam = int(mj.mj_name2id(plant.model, mj.mjtObj.mjOBJ_CAMERA, "rgbd"))
         self.frames = 0
@@ -108,6 +109,15 @@ class Camera3D:
             self._renderer = self.plant.mj.Renderer(self.plant.model, c.height, c.width)
         return self._renderer
 
+    def options(self) -> Any:
+        """What the camera shows: every geom group (home, robot, objects, people), no sites."""
+        if self._options is None:
+            opt = self.plant.mj.MjvOption()
+            opt.geomgroup[:] = 1
+            opt.sitegroup[:] = 0
+            self._options = opt
+        return self._options
+
     def place(self, cam: CameraPose) -> None:
         """Put the scene's ``rgbd`` camera at ``cam`` (MuJoCo cameras look along -z)."""
         mj, m, d = self.plant.mj, self.plant.model, self.plant.data
@@ -131,7 +141,7 @@ class Camera3D:
         self.place(cam)
         r = self.renderer()
         d = self.plant.data
-        r.update_scene(d, camera=self._cam)
+        r.update_scene(d, camera=self._cam, scene_option=self.options())
         r.enable_depth_rendering()
         depth = np.array(r.render(), dtype=np.float64)
         r.disable_depth_rendering()

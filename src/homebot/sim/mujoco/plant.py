@@ -13,6 +13,7 @@ sleeping), so a home full of objects costs little while nothing touches them.
 from __future__ import annotations
 
 import math
+import time
 from typing import Any
 
 import numpy as np
@@ -65,6 +66,10 @@ class Plant:
         """Physics steps taken."""
         self.step_seconds = 0.0
         """Process time spent stepping (for the benchmark)."""
+        self.record_every = 0.25
+        """Keep the state every this many seconds (for a video; 0: never)."""
+        self.recorded: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
+        """Kept states ``(t, qpos, mocap_pos, mocap_quat)``."""
         d = self.data
         self._base_q = scene.joint_qpos("base_free")
         self._base_v = scene.joint_dof("base_free")
@@ -92,15 +97,37 @@ class Plant:
         return float(self.data.time)
 
     def step(self, n: int) -> None:
-        """Advance ``n`` physics steps."""
+        """Advance ``n`` physics steps (keeping a state every :attr:`record_every` seconds)."""
         if n <= 0:
             return
-        import time
-
         t0 = time.process_time()
-        self.mj.mj_step(self.model, self.data, n)
+        if self.record_every <= 0.0:
+            self.mj.mj_step(self.model, self.data, n)
+        else:
+            chunk = max(1, self.steps_for(self.record_every))
+            done = 0
+            while done < n:
+                k = min(chunk, n - done)
+                self.mj.mj_step(self.model, self.data, k)
+                done += k
+                self._record()
         self.step_seconds += time.process_time() - t0
         self.steps += n
+
+    def _record(self) -> None:
+        t = float(self.data.time)
+        if self.recorded and t - self.recorded[-1][0] < self.record_every - 1e-9:
+            return
+        d = self.data
+        self.recorded.append((t, d.qpos.copy(), d.mocap_pos.copy(), d.mocap_quat.copy()))
+
+    def restore(self, state: tuple[float, np.ndarray, np.ndarray, np.ndarray]) -> None:
+        """Put the scene in a kept state (for pictures; the run is over)."""
+        _, qpos, mpos, mquat = state
+        self.data.qpos[:] = qpos
+        self.data.mocap_pos[:] = mpos
+        self.data.mocap_quat[:] = mquat
+        self.mj.mj_forward(self.model, self.data)
 
     def steps_for(self, seconds: float) -> int:
         """The number of physics steps in ``seconds``."""

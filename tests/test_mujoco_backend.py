@@ -1,0 +1,157 @@
+"""The MuJoCo backend's physics and sensors: resting objects, grasps, doors, laser, camera."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+pytest.importorskip("mujoco")
+
+from homebot.knowledge.observations import ObjectSeen  # noqa: E402
+from homebot.outcome import Status  # noqa: E402
+from homebot.planning.plan import GroundAction  # noqa: E402
+from homebot.sim.backend import ActionContext  # noqa: E402
+from homebot.sim.laser import Laser  # noqa: E402
+from homebot.sim.mujoco.backend3d import MujocoBackend  # noqa: E402
+from homebot.sim.mujoco.camera3d import MIN_PIXELS  # noqa: E402
+from homebot.world.model import DoorState, Object, Pose, World  # noqa: E402
+
+
+def _resting(b: MujocoBackend, name: str, location: str) -> bool:
+    x, y, z = b.plant.object_position(name)
+    loc = b.truth.location(location)
+    o = next(o for o in b.scene.world.objects if o.name == name)
+    return loc.rect.contains(x, y) and abs(z - (loc.height + o.size[2] / 2.0)) < 0.01
+
+
+def test_objects_settle_on_their_tables_and_stay(kejia_home: World) -> None:
+    b = MujocoBackend(kejia_home)
+    start = {o.name: b.plant.object_position(o.name) for o in kejia_home.objects}
+    b.advance_to(3.0)
+    for o in kejia_home.objects:
+        now = b.plant.object_position(o.name)
+        assert math.dist(now, start[o.name]) < 0.005, o.name
+        assert b.plant.object_speed(o.name) < 1e-3, o.name
+        assert _resting(b, o.name, o.location), o.name
+        assert b.resting_on(o.name) == o.location
+
+
+def test_laser_agrees_with_the_2d_laser_within_a_cell(kejia_home: World) -> None:
+    b = MujocoBackend(kejia_home)
+    flat = Laser(b.spec.laser, b.body.truth_grid)
+    rng = np.random.default_rng(3)
+    poses = [kejia_home.robot_pose]
+    while len(poses) < 12:  # random free poses all over the home
+        x, y = rng.uniform(-8.3, 5.3), rng.uniform(-3.8, 4.2)
+        if b.body.truth_grid.is_free(x, y) and not b.body.costmap.is_lethal(x, y):
+            poses.append(Pose(float(x), float(y), float(rng.uniform(-math.pi, math.pi))))
+    for pose in poses:
+        r3 = b.body.laser.scan(pose).true_ranges
+        r2 = flat.scan(pose, people=b.body.people_circles()).true_ranges
+        assert np.abs(r3 - r2).max() <= b.body.resolution, pose
+    # and it is really the 3D scene that answers: a closed door's leaf is seen
+    assert b.body.laser.casts > 0
+
+
+def _at_cupboard(world: World, **kw: object) -> MujocoBackend:
+    b = MujocoBackend(world, **kw)  # type: ignore[arg-type]
+    goal = b.body.standoff("cupboard")
+    b.place_robot(goal, "kitchen", "cupboard")
+    return b
+
+
+def test_the_rendered_camera_finds_the_beer_and_not_behind_a_box(kejia_home: World) -> None:
+    b = _at_cupboard(kejia_home)
+    out = b.execute(GroundAction("findObj", ("beer1", "cupboard")), ActionContext())
+    assert out.status is Status.SUCCESS
+    seen = [o for o in out.observations if isinstance(o, ObjectSeen)]
+    assert "beer1" in {s.obj for s in seen}
+    assert b.camera.frames >= 1
+    beer = next(s for s in seen if s.obj == "beer1")
+    assert beer.pose is not None
+    assert math.dist(beer.pose, b.plant.object_position("beer1")) < 0.05  # measured, not looked up
+    # a box between the camera and the beer: the camera cannot see it any more
+    p = b.body.pose
+    cup = kejia_home.location("cupboard")
+    cx, cy = cup.rect.center
+    beer_obj = kejia_home.object("beer1")
+    bx, by = cx + beer_obj.offset[0], cy + beer_obj.offset[1]
+    d = math.hypot(p.x - bx, p.y - by)
+    ux, uy = (p.x - bx) / d, (p.y - by) / d
+    box = Object(
+        "box1", "bowl", "cupboard", (0.30, 0.30, 0.45), (bx - cx + 0.22 * ux, by - cy + 0.22 * uy)
+    )
+    hidden = replace(kejia_home, objects=(*kejia_home.objects, box))
+    b2 = _at_cupboard(hidden)
+    out2 = b2.execute(GroundAction("findObj", ("beer1", "cupboard")), ActionContext())
+    assert "beer1" not in {o.obj for o in out2.observations if isinstance(o, ObjectSeen)}
+    assert out2.status is Status.NOT_FOUND
+    # the frame shows why: hardly a pixel of the beer, plenty of the box
+    f = b2.camera.last
+    assert f is not None
+    beer_px = int((f.geom == b2.scene.object_geoms["beer1"]).sum())
+    box_px = int((f.geom == b2.scene.object_geoms["box1"]).sum())
+    assert beer_px < MIN_PIXELS <= box_px
+
+
+def test_pickup_lifts_and_putdown_leaves_it_resting(kejia_home: World) -> None:
+    b = _at_cupboard(kejia_home)
+    ctx = ActionContext()
+    was = b.plant.object_position("beer1")
+    out = b.execute(GroundAction("pickup", ("beer1", "cupboard", "gripper")), ctx)
+    assert out.status is Status.SUCCESS, out.reason
+    assert b.plant.holder_of("beer1") == "robot"
+    assert b.missed_grasps == []
+    now = b.plant.object_position("beer1")
+    assert math.dist(now, was) > 0.2 and not _resting(b, "beer1", "cupboard")  # off the top
+    assert math.dist(now, b.plant.gripper_point()) < 0.06  # in the hand
+    out = b.execute(GroundAction("moveTo", ("kitchen_table", "kitchen")), ctx)
+    assert out.status is Status.SUCCESS, out.reason
+    assert math.dist(b.plant.object_position("beer1"), b.plant.gripper_point()) < 0.06  # carried
+    out = b.execute(GroundAction("putdown", ("beer1", "kitchen_table", "gripper")), ctx)
+    assert out.status is Status.SUCCESS, out.reason
+    assert b.plant.holder_of("beer1") == ""
+    b.advance_to(b.time + 2.0)
+    assert _resting(b, "beer1", "kitchen_table")
+    assert b.plant.object_speed("beer1") < 1e-3
+    assert b.truth.object("beer1").location == "kitchen_table"
+    # the truth's offset is where physics left it
+    loc = kejia_home.location("kitchen_table")
+    px, py, _ = b.plant.object_position("beer1")
+    off = b.truth.object("beer1").offset
+    assert math.dist((loc.rect.center[0] + off[0], loc.rect.center[1] + off[1]), (px, py)) < 0.02
+
+
+def test_a_closed_door_stops_the_base_physically(kejia_home: World) -> None:
+    shut = kejia_home.with_door_state("study_corridor1", DoorState.CLOSED)
+    b = MujocoBackend(shut)
+    # in the corridor, facing the closed door 0.8 m ahead; straight on into it
+    b.place_robot(Pose(0.7, 2.8, 0.0), "corridor1")
+    why = b._drive_profile(1.5, 0.3, False)  # open loop, no map check: only physics stops it
+    assert "door:study_corridor1" in why
+    p = b.body.pose
+    assert p.x < 1.5 - 0.2  # the chassis is on the corridor side of the leaf
+    assert abs(b.plant.door_angle("study_corridor1")) < 0.05  # the leaf held
+    # the laser sees the leaf where it is
+    scan = b.body.laser.scan(Pose(0.5, 2.8, 0.0))
+    mid = b.spec.laser.beams // 2
+    leaf_x = 1.5 - 0.02
+    assert scan.true_ranges[mid] == pytest.approx(leaf_x - scan.pose.x, abs=0.005)
+
+
+def test_a_door_closed_during_a_drive_blocks_it(kejia_home: World) -> None:
+    from homebot.sim.faults import DoorEvent, Faults
+
+    faults = Faults(door_events=(DoorEvent(3.0, "study_corridor1", DoorState.CLOSED),))
+    b = MujocoBackend(kejia_home, faults=faults)
+    out = b.execute(
+        GroundAction("moveIn", ("corridor1", "study", "study_corridor1")), ActionContext()
+    )
+    assert out.status is Status.BLOCKED
+    assert "study_corridor1" in out.reason
+    assert b.truth.room_at(b.body.pose.x, b.body.pose.y) == "study"
+    assert abs(b.plant.door_angle("study_corridor1")) < 0.05
+    assert b.plant.robot_contacts() == []  # seen and stopped short, not bumped
