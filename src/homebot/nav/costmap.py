@@ -101,6 +101,12 @@ class Costmap:
         self._static[rs, cs] = True
         self._recompute_static()
 
+    def unblock(self, rect: Rect) -> None:
+        """Give the cells in ``rect`` back to the map (a door seen closed was opened)."""
+        rs, cs = self.grid.rect_slices(rect)
+        self._static[rs, cs] = self.grid.blocked[rs, cs]
+        self._recompute_static()
+
     @property
     def dist_pad(self) -> np.ndarray:
         """The static distance field padded by a ring of zeros, flat (for compiled look-ups)."""

@@ -337,6 +337,13 @@ class KinematicBody:
             closed.append(door.name)
         return closed
 
+    def door_opened(self, name: str) -> None:
+        """The robot opened door ``name``: its leaf leaves the costmap, it is seen open."""
+        door = self.world.door(name)
+        if self.doors_seen.get(name) is DoorState.CLOSED:
+            self.costmap.unblock(door_opening(door, max(0.1, self.resolution), margin=0.0))
+        self.doors_seen[name] = DoorState.OPEN
+
     # ---- navigation -------------------------------------------------------------
     def standoff(self, name: str) -> Pose:
         """Where to stand for location or person ``name`` (raises for an unknown name).

@@ -283,7 +283,7 @@ class KinematicBackend(SymbolicBackend):
             return Outcome(Status.EXECUTION_FAILED, f"door {door} is locked", obs, dt)
         self._world = self._world.with_door_state(door, DoorState.OPEN)
         self.body.set_door(door, DoorState.OPEN)
-        self.body.doors_seen[door] = DoorState.OPEN
+        self.body.door_opened(door)
         return Outcome(Status.SUCCESS, "", (DoorObserved(self._t(dt), door, DoorState.OPEN),), dt)
 
     # ---- the Rig the skills drive ------------------------------------------------------
