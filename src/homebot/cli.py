@@ -63,6 +63,11 @@ def _run(
     timeline: Path | None,
     render: Path | None,
     animate: Path | None,
+    *,
+    view: bool = False,
+    pace: float | None = None,
+    record: Path | None = None,
+    port: int = 8010,
 ) -> None:
     from homebot.session import Episode, run_episode
 
@@ -74,8 +79,18 @@ def _run(
         beliefs=beliefs,
         seed=seed,
     )
-    result, be = run_episode(ep)
+    server = None
+    if view:
+        from homebot.viz.viewer.live import run_live
+
+        result, be, _, server = run_live(ep, pace=pace or 10.0, port=port)
+    else:
+        result, be = run_episode(ep, pace=pace)
     data = result.trace.to_json()
+    if record is not None:
+        from homebot.viz.mcap_record import write_mcap
+
+        write_mcap(data, ep.world, record)
     if timeline is not None:
         from homebot.viz.timeline import save_timeline
 
@@ -86,8 +101,21 @@ def _run(
         sys.stdout.write(json.dumps(data, indent=2) + "\n")
     else:
         _print_run(data)
+    if server is not None:
+        _serve_until_interrupted(server)
     if result.status != "success":
         raise _Exit(1)
+
+
+def _serve_until_interrupted(server: Any) -> None:
+    import time
+
+    sys.stderr.write("the run has ended; the viewer stays open until Ctrl-C\n")
+    try:
+        while not server.should_exit:
+            time.sleep(0.2)
+    except KeyboardInterrupt:
+        server.should_exit = True
 
 
 def _pictures(
@@ -152,6 +180,14 @@ BackendOpt = Annotated[str, typer.Option("--backend", help="symbolic or kinemati
 PlannerOpt = Annotated[str, typer.Option("--planner", help="planner registry name")]
 BeliefOpt = Annotated[str, typer.Option("--beliefs", help="belief policy")]
 PathOpt = Annotated[Path | None, typer.Option(help="save a figure here")]
+ViewOpt = Annotated[bool, typer.Option("--view", help="watch the run live in the browser viewer")]
+PaceOpt = Annotated[
+    float | None, typer.Option(help="run at most this many times real time (--view: 10)")
+]
+RecordOpt = Annotated[
+    Path | None, typer.Option("--record", help="write the run as a ROS 2 recording (.mcap)")
+]
+ViewPortOpt = Annotated[int, typer.Option("--view-port", help="port of the live viewer")]
 
 
 @app.command()
@@ -162,6 +198,10 @@ def demo(
     render: PathOpt = None,
     animate: PathOpt = None,
     seed: Annotated[int, typer.Option(help="random seed")] = 0,
+    view: ViewOpt = False,
+    pace: PaceOpt = None,
+    record: RecordOpt = None,
+    view_port: ViewPortOpt = 8010,
 ) -> None:
     """The paper's serving-drink task: "Bring a beer from the kitchen for me"."""
     from homebot.session import DEMO_COMMAND
@@ -177,6 +217,10 @@ def demo(
         timeline,
         render,
         animate,
+        view=view,
+        pace=pace,
+        record=record,
+        port=view_port,
     )
 
 
@@ -192,9 +236,68 @@ def run(
     timeline: PathOpt = None,
     render: PathOpt = None,
     animate: PathOpt = None,
+    view: ViewOpt = False,
+    pace: PaceOpt = None,
+    record: RecordOpt = None,
+    view_port: ViewPortOpt = 8010,
 ) -> None:
     """Run one command in a world: parse, plan, execute, monitor, replan."""
-    _run(command, world, backend, planner, beliefs, seed, as_json, timeline, render, animate)
+    _run(
+        command,
+        world,
+        backend,
+        planner,
+        beliefs,
+        seed,
+        as_json,
+        timeline,
+        render,
+        animate,
+        view=view,
+        pace=pace,
+        record=record,
+        port=view_port,
+    )
+
+
+@app.command()
+def view(
+    path: Annotated[Path, typer.Argument(help="a trace JSON (run --json) or a bench --out folder")],
+    world: Annotated[
+        str | None, typer.Option("--world", "-w", help="the world, when the trace's is not found")
+    ] = None,
+    host: Annotated[str, typer.Option(help="address to listen on")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(help="port")] = 8010,
+) -> None:
+    """Replay a run, or browse a bench, in the browser (read-only)."""
+    from homebot.viz.viewer.app import serve_viewer
+    from homebot.viz.viewer.sources import open_source
+
+    source = open_source(path, _world(world) if world else None)
+    if source.kind == "run":
+        source.document()  # a bad trace is a one-line error here, not a 404 later
+    else:
+        source.rows()
+    sys.stderr.write(f"viewer at http://{host}:{port}/ (Ctrl-C to stop)\n")
+    serve_viewer(source, host, port).run()
+
+
+@app.command()
+def record(
+    trace: Annotated[Path, typer.Argument(help="a trace JSON (run --json)")],
+    out_path: Annotated[Path, typer.Option("--out", help="the .mcap file to write")],
+    world: Annotated[
+        str | None, typer.Option("--world", "-w", help="the world, when the trace's is not found")
+    ] = None,
+) -> None:
+    """Turn a saved trace into a ROS 2 recording (MCAP)."""
+    from homebot.viz.mcap_record import write_mcap
+    from homebot.viz.viewer.sources import TraceSource, resolve_world
+
+    data = TraceSource(trace).trace_data()
+    w = _world(world) if world else resolve_world(str(data.get("world", "")), (trace.parent,))
+    write_mcap(data, w, out_path)
+    out.print(f"wrote {out_path}")
 
 
 @app.command()

@@ -19,6 +19,7 @@ from homebot.planning.domain import load_domain
 from homebot.planning.planner import get_planner
 from homebot.sim.backend import Backend
 from homebot.sim.faults import Faults
+from homebot.sim.recording import TruthRecorder
 from homebot.sim.symbolic import SymbolicBackend
 from homebot.tasks.goals import make_task
 from homebot.world.model import World
@@ -98,21 +99,40 @@ def search_budget(budget: Budget, faults: Faults) -> Budget:
     return replace(budget, search_rounds=rounds)
 
 
-def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
-    """Parse, make the task, run it; returns the result and the backend (for pictures)."""
+def run_episode(
+    ep: Episode,
+    *,
+    pace: float | None = None,
+    follow: Callable[[Trace, TruthRecorder], None] | None = None,
+) -> tuple[RunResult, Backend]:
+    """Parse, make the task, run it; returns the result and the backend (for pictures).
+
+    The trace records the truth after every action (``trace.truth``, for the
+    viewer and recordings; the executive itself never sees it).
+
+    Args:
+        ep: what to run.
+        pace: run at most this many times faster than real time (a live viewer).
+        follow: called once with the trace and the recorder before the first
+            action, so that a live viewer can read them while the run goes on.
+    """
     from homebot.language import parse_command
 
     frames = parse_command(ep.command, ep.world, speaker=ep.speaker)
     beliefs = make_beliefs(ep.world, ep.beliefs)
     task, beliefs = make_task(frames, beliefs)
     backend = make_backend(ep.backend, ep.world, ep.seed, ep.faults)
-    trace = Trace(command=ep.command, frames=[str(f) for f in frames])
+    recorder = TruthRecorder(backend, pace=pace)
+    trace = Trace(command=ep.command, frames=[str(f) for f in frames], world=ep.world.name)
+    trace.truth = recorder.records
     executive = Executive(
         load_domain(ep.domain),
         get_planner(ep.planner),
-        backend,
+        recorder,
         search_budget(ep.budget, ep.faults),
     )
+    if follow is not None:
+        follow(trace, recorder)
     result = executive.run(task, beliefs, trace)
     result.trace.metrics["backend"] = ep.backend
     result.trace.metrics["seed"] = ep.seed

@@ -42,6 +42,11 @@ class Trace:
     metrics: dict[str, Any] = field(default_factory=dict)
     frames: list[str] = field(default_factory=list)
     goals: list[str] = field(default_factory=list)
+    world: str = ""
+    """The world's name (a bundled world, or a world file kept beside the trace)."""
+    truth: list[dict[str, Any]] = field(default_factory=list)
+    """What truly changed after each action (:mod:`homebot.sim.recording`); the
+    viewer and the ROS 2 recordings draw objects, people and doors from it."""
 
     def add(self, t: float, kind: str, **data: Any) -> None:
         """Append an event."""
@@ -57,6 +62,8 @@ class Trace:
             "events": [e.to_json() for e in self.events],
             "outcome": {"status": self.status, "reason": self.reason},
             "metrics": self.metrics,
+            **({"world": self.world} if self.world else {}),
+            **({"truth": self.truth} if self.truth else {}),
         }
 
     def dumps(self) -> str:

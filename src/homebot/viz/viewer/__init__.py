@@ -1,0 +1,1 @@
+"""The browser viewer of runs and benches (``homebot view``)."""
