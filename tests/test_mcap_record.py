@@ -104,7 +104,11 @@ def test_robot_poses_equal_the_trace(recorded: tuple[dict[str, Any], Path]) -> N
     for o in odom:
         t = o.header.stamp.sec + o.header.stamp.nanosec * 1e-9
         q = o.pose.pose.orientation
-        got[round(t, 3)] = (o.pose.pose.position.x, o.pose.pose.position.y, 2 * math.atan2(q.z, q.w))
+        got[round(t, 3)] = (
+            o.pose.pose.position.x,
+            o.pose.pose.position.y,
+            2 * math.atan2(q.z, q.w),
+        )
     for t, x, y, yaw in samples:
         gx, gy, gyaw = got[round(t, 3)]
         assert abs(gx - x) < 1e-9 and abs(gy - y) < 1e-9

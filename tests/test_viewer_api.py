@@ -38,7 +38,9 @@ def _client(source: Any, hosts: frozenset[str] | None) -> Any:
     return TestClient(create_viewer_app(source, hosts=hosts), base_url="http://127.0.0.1:8010")
 
 
-def test_truth_is_recorded_and_the_replay_follows_the_beer(demo: tuple[dict[str, Any], Path]) -> None:
+def test_truth_is_recorded_and_the_replay_follows_the_beer(
+    demo: tuple[dict[str, Any], Path],
+) -> None:
     trace, _ = demo
     assert trace["world"] == "kejia_home"
     assert trace["truth"][0]["objects"]["beer1"][0] == "cupboard"
@@ -87,7 +89,9 @@ def test_recording_the_truth_changes_nothing_else(demo: tuple[dict[str, Any], Pa
     assert recorded == plain
 
 
-def test_the_server_answers_only_its_own_host_and_never_writes(demo: tuple[dict[str, Any], Path]) -> None:
+def test_the_server_answers_only_its_own_host_and_never_writes(
+    demo: tuple[dict[str, Any], Path],
+) -> None:
     from homebot.viz.viewer.app import allowed_hosts
     from homebot.viz.viewer.sources import TraceSource
 
@@ -104,7 +108,9 @@ def test_the_server_answers_only_its_own_host_and_never_writes(demo: tuple[dict[
     assert c.get("/static/viewer.js").status_code == 200
 
 
-def test_a_bench_folder_lists_rows_and_opens_kept_traces(demo: tuple[dict[str, Any], Path], tmp_path: Path) -> None:
+def test_a_bench_folder_lists_rows_and_opens_kept_traces(
+    demo: tuple[dict[str, Any], Path], tmp_path: Path
+) -> None:
     from homebot.viz.viewer.sources import BenchSource, open_source
 
     trace, _ = demo

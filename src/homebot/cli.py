@@ -271,13 +271,13 @@ def view(
 ) -> None:
     """Replay a run, or browse a bench, in the browser (read-only)."""
     from homebot.viz.viewer.app import serve_viewer
-    from homebot.viz.viewer.sources import open_source
+    from homebot.viz.viewer.sources import BenchSource, open_source
 
     source = open_source(path, _world(world) if world else None)
-    if source.kind == "run":
-        source.document()  # a bad trace is a one-line error here, not a 404 later
+    if isinstance(source, BenchSource):
+        source.rows()  # a bad folder is a one-line error here, not a 404 later
     else:
-        source.rows()
+        source.document()
     sys.stderr.write(f"viewer at http://{host}:{port}/ (Ctrl-C to stop)\n")
     serve_viewer(source, host, port).run()
 

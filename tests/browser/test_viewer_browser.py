@@ -79,7 +79,9 @@ def _shot(page: Any, name: str) -> None:
     page.screenshot(path=str(ARTIFACTS / name), full_page=True)
 
 
-def test_replay_shows_the_failed_findobj_at_the_kitchen_table(demo_trace: Path, browser: Any) -> None:
+def test_replay_shows_the_failed_findobj_at_the_kitchen_table(
+    demo_trace: Path, browser: Any
+) -> None:
     from homebot.viz.viewer.sources import TraceSource
 
     url, server = _serve(TraceSource(demo_trace))

@@ -9,9 +9,9 @@ began), never the wall clock. Topics:
 =====================  ==============================  =============================================
 topic                  type                            what
 =====================  ==============================  =============================================
-``/map``               nav_msgs/OccupancyGrid          the world's grid (the real map when it has one)
+``/map``               nav_msgs/OccupancyGrid          the world's grid (a real map if it has one)
 ``/tf_static``         tf2_msgs/TFMessage              ``map``→``odom`` and the URDF's fixed joints
-``/tf``                tf2_msgs/TFMessage              ``odom``→``base_link`` and every movable joint
+``/tf``                tf2_msgs/TFMessage              ``odom``→``base_link``, every movable joint
 ``/odom``              nav_msgs/Odometry               the robot's pose and speeds at each sample
 ``/joint_states``      sensor_msgs/JointState          every movable URDF joint (wheels integrated)
 ``/scan``              sensor_msgs/LaserScan           recorded scans and those re-cast between them
@@ -215,7 +215,15 @@ _COLOURS = {
 
 
 def _marker(
-    t: float, ns: str, mid: int, kind: int, xyz: Vec, scale: Vec, colour: str, text: str = "", points: Iterable[Vec] = ()
+    t: float,
+    ns: str,
+    mid: int,
+    kind: int,
+    xyz: Vec,
+    scale: Vec,
+    colour: str,
+    text: str = "",
+    points: Iterable[Vec] = (),
 ) -> dict[str, Any]:
     r, g, b, a = _COLOURS[colour]
     return {
@@ -240,30 +248,68 @@ def _marker(
 _CUBE, _SPHERE, _CYLINDER, _LINE_STRIP, _TEXT = 1, 2, 3, 4, 9
 
 
-def _scene_markers(t: float, world: World, state: Mapping[str, Any], pose: Sequence[float] | None) -> dict[str, Any]:
+def _scene_markers(
+    t: float, world: World, state: Mapping[str, Any], pose: Sequence[float] | None
+) -> dict[str, Any]:
     markers = []
     for i, room in enumerate(world.rooms):
         r = room.rect
-        pts = [(r.x1, r.y1, 0.0), (r.x2, r.y1, 0.0), (r.x2, r.y2, 0.0), (r.x1, r.y2, 0.0), (r.x1, r.y1, 0.0)]
-        markers.append(_marker(t, "rooms", i, _LINE_STRIP, (0.0, 0.0, 0.0), (0.03, 0.0, 0.0), "room", points=pts))
+        pts = [
+            (r.x1, r.y1, 0.0),
+            (r.x2, r.y1, 0.0),
+            (r.x2, r.y2, 0.0),
+            (r.x1, r.y2, 0.0),
+            (r.x1, r.y1, 0.0),
+        ]
+        markers.append(
+            _marker(
+                t, "rooms", i, _LINE_STRIP, (0.0, 0.0, 0.0), (0.03, 0.0, 0.0), "room", points=pts
+            )
+        )
         cx, cy = r.center
-        markers.append(_marker(t, "room_names", i, _TEXT, (cx, cy, 0.1), (0.0, 0.0, 0.3), "room", room.name))
+        markers.append(
+            _marker(t, "room_names", i, _TEXT, (cx, cy, 0.1), (0.0, 0.0, 0.3), "room", room.name)
+        )
     for i, loc in enumerate(world.locations):
         r = loc.rect
         cx, cy = r.center
         h = max(loc.height, 0.02)
-        markers.append(_marker(t, "furniture", i, _CUBE, (cx, cy, h / 2), (r.width, r.depth, h), "furniture", loc.name))
+        markers.append(
+            _marker(
+                t,
+                "furniture",
+                i,
+                _CUBE,
+                (cx, cy, h / 2),
+                (r.width, r.depth, h),
+                "furniture",
+                loc.name,
+            )
+        )
     doors = state.get("doors", {})
     for i, d in enumerate(world.doors):
         r = d.rect
         cx, cy = r.center
         st = str(doors.get(d.name, d.state))
-        markers.append(_marker(t, "doors", i, _CUBE, (cx, cy, 1.0), (max(r.width, 0.05), max(r.depth, 0.05), 2.0), st if st in _COLOURS else "closed", d.name))
+        markers.append(
+            _marker(
+                t,
+                "doors",
+                i,
+                _CUBE,
+                (cx, cy, 1.0),
+                (max(r.width, 0.05), max(r.depth, 0.05), 2.0),
+                st if st in _COLOURS else "closed",
+                d.name,
+            )
+        )
     people = state.get("people", {})
     for i, (name, p) in enumerate(sorted(people.items())):
         if p[0] is None:
             continue
-        markers.append(_marker(t, "people", i, _CYLINDER, (p[0], p[1], 0.85), (0.5, 0.5, 1.7), "person", name))
+        markers.append(
+            _marker(t, "people", i, _CYLINDER, (p[0], p[1], 0.85), (0.5, 0.5, 1.7), "person", name)
+        )
     for i, (name, o) in enumerate(sorted(state.get("objects", {}).items())):
         where = str(o[0])
         x, y, z = o[1], o[2], o[3]
@@ -275,7 +321,18 @@ def _scene_markers(t: float, world: World, state: Mapping[str, Any], pose: Seque
                 x, y, z = p[0] + 0.2, p[1], 1.0
         if x is None or y is None:
             continue
-        markers.append(_marker(t, "objects", i, _SPHERE, (x, y, z if z is not None else 0.8), (0.08, 0.08, 0.12), "held" if where.startswith("held:") else "object", name))
+        markers.append(
+            _marker(
+                t,
+                "objects",
+                i,
+                _SPHERE,
+                (x, y, z if z is not None else 0.8),
+                (0.08, 0.08, 0.12),
+                "held" if where.startswith("held:") else "object",
+                name,
+            )
+        )
     return {"markers": markers}
 
 
@@ -358,7 +415,9 @@ def write_mcap(trace: Mapping[str, Any], world: World, path: str | os.PathLike[s
     put(0.0, "/robot_description", {"data": urdf})
     put(0.0, "/map", _grid_msg(world))
     static = [_tf(0.0, "map", "odom", (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))]
-    static += [_tf(0.0, j.parent, j.child, *joint_transform(j, 0.0)) for j in joints if j.kind == "fixed"]
+    static += [
+        _tf(0.0, j.parent, j.child, *joint_transform(j, 0.0)) for j in joints if j.kind == "fixed"
+    ]
     put(0.0, "/tf_static", {"transforms": static})
     # robot poses: /odom and odom→base_link, with wheel angles integrated
     poses = doc["poses"]
@@ -381,12 +440,22 @@ def write_mcap(trace: Mapping[str, Any], world: World, path: str | os.PathLike[s
             v, w = ds / dt, dyaw / dt
             wheels[0] += (ds - dyaw * half) / radius
             wheels[1] += (ds + dyaw * half) / radius
-        put(t, "/odom", {
-            "header": _header(t, "odom"),
-            "child_frame_id": "base_link",
-            "pose": {"pose": _pose(x, y, 0.0, _yaw_q(yaw)), "covariance": [0.0] * 36},
-            "twist": {"twist": {"linear": {"x": v, "y": 0.0, "z": 0.0}, "angular": {"x": 0.0, "y": 0.0, "z": w}}, "covariance": [0.0] * 36},
-        })
+        put(
+            t,
+            "/odom",
+            {
+                "header": _header(t, "odom"),
+                "child_frame_id": "base_link",
+                "pose": {"pose": _pose(x, y, 0.0, _yaw_q(yaw)), "covariance": [0.0] * 36},
+                "twist": {
+                    "twist": {
+                        "linear": {"x": v, "y": 0.0, "z": 0.0},
+                        "angular": {"x": 0.0, "y": 0.0, "z": w},
+                    },
+                    "covariance": [0.0] * 36,
+                },
+            },
+        )
         put(t, "/tf", {"transforms": [_tf(t, "odom", "base_link", (x, y, 0.0), _yaw_q(yaw))]})
         base_samples.append((t, {"left_wheel_joint": wheels[0], "right_wheel_joint": wheels[1]}))
         prev = p
@@ -397,30 +466,48 @@ def write_mcap(trace: Mapping[str, Any], world: World, path: str | os.PathLike[s
     for t, pos in samples:
         joint_pos.update({k: v for k, v in pos.items() if k in joint_pos})
         names = [j.name for j in movable]
-        put(t, "/joint_states", {
-            "header": _header(t, ""),
-            "name": names,
-            "position": [joint_pos[n] for n in names],
-            "velocity": [],
-            "effort": [],
-        })
-        put(t, "/tf", {"transforms": [_tf(t, j.parent, j.child, *joint_transform(j, joint_pos[j.name])) for j in movable]})
+        put(
+            t,
+            "/joint_states",
+            {
+                "header": _header(t, ""),
+                "name": names,
+                "position": [joint_pos[n] for n in names],
+                "velocity": [],
+                "effort": [],
+            },
+        )
+        put(
+            t,
+            "/tf",
+            {
+                "transforms": [
+                    _tf(t, j.parent, j.child, *joint_transform(j, joint_pos[j.name]))
+                    for j in movable
+                ]
+            },
+        )
     # scans
     spec = DEFAULT_SPEC.laser
     for s in doc["scans"]:
         ranges = [float(r) for r in s["ranges"]]
-        put(float(s["t"]), "/scan", {
-            "header": _header(float(s["t"]), "laser_link"),
-            "angle_min": float(s["angle_min"]),
-            "angle_max": float(s["angle_min"]) + float(s["angle_increment"]) * max(len(ranges) - 1, 0),
-            "angle_increment": float(s["angle_increment"]),
-            "time_increment": 0.0,
-            "scan_time": 1.0 / 30.0,
-            "range_min": float(spec.range_min),
-            "range_max": float(s.get("range_max", spec.range_max)),
-            "ranges": ranges,
-            "intensities": [],
-        })
+        put(
+            float(s["t"]),
+            "/scan",
+            {
+                "header": _header(float(s["t"]), "laser_link"),
+                "angle_min": float(s["angle_min"]),
+                "angle_max": float(s["angle_min"])
+                + float(s["angle_increment"]) * max(len(ranges) - 1, 0),
+                "angle_increment": float(s["angle_increment"]),
+                "time_increment": 0.0,
+                "scan_time": 1.0 / 30.0,
+                "range_min": float(spec.range_min),
+                "range_max": float(s.get("range_max", spec.range_max)),
+                "ranges": ranges,
+                "intensities": [],
+            },
+        )
     # the path of every drive, at its start
     for ev in events:
         if ev.get("kind") != "action_end":
@@ -428,10 +515,20 @@ def write_mcap(trace: Mapping[str, Any], world: World, path: str | os.PathLike[s
         traj = (ev.get("details") or {}).get("trajectory")
         if isinstance(traj, list) and traj:
             t0 = float(traj[0][0])
-            put(t0, "/plan", {
-                "header": _header(t0, "map"),
-                "poses": [{"header": _header(float(p[0]), "map"), "pose": _pose(float(p[1]), float(p[2]), 0.0, _yaw_q(float(p[3])))} for p in traj],
-            })
+            put(
+                t0,
+                "/plan",
+                {
+                    "header": _header(t0, "map"),
+                    "poses": [
+                        {
+                            "header": _header(float(p[0]), "map"),
+                            "pose": _pose(float(p[1]), float(p[2]), 0.0, _yaw_q(float(p[3]))),
+                        }
+                        for p in traj
+                    ],
+                },
+            )
     # markers: the scene at t = 0 and after every recorded change of the truth
     state: dict[str, dict[str, Any]] = {"objects": {}, "people": {}, "doors": {}}
     for rec in doc["truth"]:
@@ -451,14 +548,22 @@ def write_mcap(trace: Mapping[str, Any], world: World, path: str | os.PathLike[s
         put(0.0, "/markers", _scene_markers(0.0, world, state, _pose_at(poses, 0.0)))
     # every trace event as JSON
     for ev in events:
-        put(float(ev.get("t", 0.0)), "/homebot/events", {"data": json.dumps(dict(ev), sort_keys=True)})
+        put(
+            float(ev.get("t", 0.0)),
+            "/homebot/events",
+            {"data": json.dumps(dict(ev), sort_keys=True)},
+        )
     msgs.sort(key=lambda m: (m[0], m[1]))
     try:
         writer = Writer(fh)
-        schemas = {topic: writer.register_msgdef(kind, msgdef(kind)) for topic, kind in TOPICS.items()}
+        schemas = {
+            topic: writer.register_msgdef(kind, msgdef(kind)) for topic, kind in TOPICS.items()
+        }
         for i, (t, _, topic, msg) in enumerate(msgs):
-            writer.write_message(topic, schemas[topic], msg, log_time=_ns(t), publish_time=_ns(t), sequence=i)
-        writer.finish()
+            writer.write_message(
+                topic, schemas[topic], msg, log_time=_ns(t), publish_time=_ns(t), sequence=i
+            )
+        writer.finish()  # type: ignore[no-untyped-call]
         fh.flush()
         os.fsync(fh.fileno())
         fh.close()

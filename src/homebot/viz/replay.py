@@ -178,7 +178,9 @@ def _timeline(events: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
         elif kind == "belief":
             added = ", ".join(map(str, ev.get("added") or []))
             removed = ", ".join(map(str, ev.get("removed") or []))
-            text = "; ".join(p for p in (f"+ {added}" if added else "", f"− {removed}" if removed else "") if p)
+            text = "; ".join(
+                p for p in (f"+ {added}" if added else "", f"− {removed}" if removed else "") if p
+            )
         elif kind == "assumption":
             text = f"{ev.get('change', '')} {ev.get('atom', '')}"
             if ev.get("reason"):
@@ -188,7 +190,9 @@ def _timeline(events: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
         elif kind == "replan":
             text = f"replan: {ev.get('cause', '')}"
         elif kind == "task_end":
-            text = f"task {ev.get('status', '')}" + (f": {ev['reason']}" if ev.get("reason") else "")
+            text = f"task {ev.get('status', '')}" + (
+                f": {ev['reason']}" if ev.get("reason") else ""
+            )
         else:
             details = {k: v for k, v in ev.items() if k not in ("t", "kind")}
             text = ", ".join(f"{k}={v}" for k, v in details.items())[:300]
@@ -196,7 +200,9 @@ def _timeline(events: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
     return out
 
 
-def _poses(events: Sequence[Mapping[str, Any]], truth: Sequence[Mapping[str, Any]], world: World) -> list[list[float]]:
+def _poses(
+    events: Sequence[Mapping[str, Any]], truth: Sequence[Mapping[str, Any]], world: World
+) -> list[list[float]]:
     p0 = world.robot_pose
     poses: list[list[float]] = [[0.0, p0.x, p0.y, p0.yaw]]
     for i, ev in enumerate(events):
@@ -206,7 +212,9 @@ def _poses(events: Sequence[Mapping[str, Any]], truth: Sequence[Mapping[str, Any
         if isinstance(traj, list):
             for k, p in enumerate(traj):
                 if not isinstance(p, list | tuple) or len(p) != 4:
-                    raise InputError(f"trace: events[{i}].details.trajectory[{k}]", "expected [t, x, y, yaw]")
+                    raise InputError(
+                        f"trace: events[{i}].details.trajectory[{k}]", "expected [t, x, y, yaw]"
+                    )
                 poses.append([_num(v, f"trace: events[{i}].details.trajectory[{k}]") for v in p])
     if len(poses) > 1:
         return _monotone(poses)
@@ -216,7 +224,11 @@ def _poses(events: Sequence[Mapping[str, Any]], truth: Sequence[Mapping[str, Any
         if isinstance(robot, Mapping) and isinstance(robot.get("pose"), list):
             pose = robot["pose"]
             x, y = float(pose[0]), float(pose[1])
-            yaw = float(pose[2]) if len(pose) > 2 and pose[2] is not None else math.atan2(y - poses[-1][2], x - poses[-1][1])
+            yaw = (
+                float(pose[2])
+                if len(pose) > 2 and pose[2] is not None
+                else math.atan2(y - poses[-1][2], x - poses[-1][1])
+            )
             poses.append([float(rec.get("t", 0.0)), x, y, yaw])
     return _monotone(poses)
 
@@ -289,7 +301,11 @@ def _scans(
             laser = Laser(DEFAULT_SPEC.laser, rasterise(w, 0.05))
             lasers[doors] = laser
         people = np.array(
-            [[float(p[0]), float(p[1]), PERSON_RADIUS] for p in state["people"].values() if p[0] is not None],
+            [
+                [float(p[0]), float(p[1]), PERSON_RADIUS]
+                for p in state["people"].values()
+                if p[0] is not None
+            ],
             dtype=np.float64,
         ).reshape(-1, 3)
         scans.append({**laser.trace_scan(Pose(x, y, yaw), t, people, every=3), "recast": True})
@@ -298,8 +314,13 @@ def _scans(
     return scans
 
 
-def _looks(events: Sequence[Mapping[str, Any]], truth: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
-    seen_at = {(round(float(r.get("t", 0.0)), 3), str(r.get("action", ""))): r.get("seen") or [] for r in truth}
+def _looks(
+    events: Sequence[Mapping[str, Any]], truth: Sequence[Mapping[str, Any]]
+) -> list[dict[str, Any]]:
+    seen_at = {
+        (round(float(r.get("t", 0.0)), 3), str(r.get("action", ""))): r.get("seen") or []
+        for r in truth
+    }
     looks = []
     for ev in events:
         if ev.get("kind") != "action_end":
@@ -321,7 +342,9 @@ def _looks(events: Sequence[Mapping[str, Any]], truth: Sequence[Mapping[str, Any
     return looks
 
 
-def replay_document(trace: Mapping[str, Any], world: World, *, scans: bool = True) -> dict[str, Any]:
+def replay_document(
+    trace: Mapping[str, Any], world: World, *, scans: bool = True
+) -> dict[str, Any]:
     """The viewer's document for one trace in ``world`` (see the module doc).
 
     Raises:
@@ -334,13 +357,17 @@ def replay_document(trace: Mapping[str, Any], world: World, *, scans: bool = Tru
     steps, plans = _steps_and_plans(events)
     poses = _poses(events, truth, world)
     end = max([p[0] for p in poses] + [float(e.get("t", 0.0)) for e in events] + [0.0])
-    outcome = trace.get("outcome") if isinstance(trace.get("outcome"), Mapping) else {}
+    raw = trace.get("outcome")
+    outcome: Mapping[str, Any] = raw if isinstance(raw, Mapping) else {}
     return {
         "command": str(trace.get("command", "")),
         "frames": list(trace.get("frames") or []),
         "goals": list(trace.get("goals") or []),
         "world": str(trace.get("world", world.name)),
-        "outcome": {"status": str(outcome.get("status", "")), "reason": str(outcome.get("reason", ""))},
+        "outcome": {
+            "status": str(outcome.get("status", "")),
+            "reason": str(outcome.get("reason", "")),
+        },
         "metrics": dict(trace.get("metrics") or {}),
         "duration": round(end, 3),
         "scene": scene_json(world),

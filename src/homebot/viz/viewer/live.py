@@ -23,7 +23,9 @@ from homebot.viz.viewer.sources import LiveSource
 __all__ = ["run_live", "start_server"]
 
 
-def start_server(source: Any, host: str, port: int, timeout: float = 10.0) -> tuple[Any, threading.Thread]:
+def start_server(
+    source: Any, host: str, port: int, timeout: float = 10.0
+) -> tuple[Any, threading.Thread]:
     """Start a viewer server for ``source`` in a daemon thread; wait until it listens.
 
     Raises:
@@ -35,7 +37,9 @@ def start_server(source: Any, host: str, port: int, timeout: float = 10.0) -> tu
     deadline = time.monotonic() + timeout
     while not server.started:
         if not thread.is_alive() or time.monotonic() > deadline:
-            raise InputError("--port", f"the viewer could not listen on {host}:{port}", "try another --port")
+            raise InputError(
+                "--port", f"the viewer could not listen on {host}:{port}", "try another --port"
+            )
         time.sleep(0.02)
     return server, thread
 
@@ -61,7 +65,9 @@ def run_live(
     source = LiveSource(episode.world, pace=pace)
     server, _ = start_server(source, host, port)
     url = f"http://{host}:{port}/"
-    (announce or (lambda s: print(s, file=sys.stderr)))(f"viewer at {url} (the run is paced at {pace:g}x)")
+    (announce or (lambda s: print(s, file=sys.stderr)))(
+        f"viewer at {url} (the run is paced at {pace:g}x)"
+    )
     try:
         result, backend = run_episode(episode, pace=pace, follow=source.attach)
     finally:

@@ -67,9 +67,13 @@ def _read_trace(path: Path) -> dict[str, Any]:
     try:
         data = json.loads(text)
     except ValueError as exc:
-        raise InputError(str(path), f"not JSON: {str(exc)[:120]}", "pass a trace written by --json") from None
+        raise InputError(
+            str(path), f"not JSON: {str(exc)[:120]}", "pass a trace written by --json"
+        ) from None
     if not isinstance(data, dict) or not isinstance(data.get("events"), list):
-        raise InputError(str(path), "not a trace (no 'events' list)", "pass a trace written by --json")
+        raise InputError(
+            str(path), "not a trace (no 'events' list)", "pass a trace written by --json"
+        )
     return data
 
 
@@ -94,7 +98,9 @@ class TraceSource:
         """The replay document (built once)."""
         if self._doc is None:
             trace = _read_trace(self.path)
-            world = self.world or resolve_world(str(trace.get("world", "kejia_home")), (self.path.parent,))
+            world = self.world or resolve_world(
+                str(trace.get("world", "kejia_home")), (self.path.parent,)
+            )
             self._doc = replay_document(trace, world)
         return self._doc
 
@@ -118,7 +124,11 @@ class BenchSource:
             try:
                 text = path.read_text(encoding="utf-8")
             except OSError as exc:
-                raise InputError(str(path), f"cannot read the results ({exc.strerror})", "pass a folder written by bench --out") from None
+                raise InputError(
+                    str(path),
+                    f"cannot read the results ({exc.strerror})",
+                    "pass a folder written by bench --out",
+                ) from None
             kept = {p.stem for p in (self.folder / TRACES_DIR).glob("*.json")}
             rows = []
             for rec in csv.DictReader(text.splitlines()):
@@ -149,7 +159,9 @@ class BenchSource:
             if not path.is_file():
                 raise InputError(rid, "its trace was not kept", "rerun the bench with --traces all")
             trace = _read_trace(path)
-            world = self.world or resolve_world(str(trace.get("world", "")), (self.folder, path.parent))
+            world = self.world or resolve_world(
+                str(trace.get("world", "")), (self.folder, path.parent)
+            )
             self._docs[rid] = replay_document(trace, world)
         return self._docs[rid]
 
@@ -192,10 +204,9 @@ class LiveSource:
             trace = self.trace
             done = self.done
         if trace is None:
-            data: Mapping[str, Any] = {"command": "", "events": [], "world": self.world.name}
+            data: dict[str, Any] = {"command": "", "events": [], "world": self.world.name}
         else:
             data = trace.to_json()
-            data["events"] = list(data["events"])
         doc = replay_document(data, self.world, scans=False)
         doc["live"] = not done
         doc["done"] = done
@@ -211,7 +222,11 @@ def open_source(path: str | Path, world: World | None = None) -> TraceSource | B
     p = Path(path)
     if p.is_dir():
         if not (p / "results.csv").is_file():
-            raise InputError(str(p), "a folder without results.csv", "pass a trace JSON or a folder written by bench --out")
+            raise InputError(
+                str(p),
+                "a folder without results.csv",
+                "pass a trace JSON or a folder written by bench --out",
+            )
         return BenchSource(p, world)
     if not p.is_file():
         raise InputError(str(p), "no such file or folder", "pass a trace JSON or a bench folder")
