@@ -20,7 +20,7 @@ from homebot.errors import InputError
 from homebot.viz.viewer.app import serve_viewer
 from homebot.viz.viewer.sources import LiveSource
 
-__all__ = ["run_live", "start_server"]
+__all__ = ["run_live", "open_live", "start_server"]
 
 
 def start_server(
@@ -44,6 +44,30 @@ def start_server(
     return server, thread
 
 
+def open_live(
+    world: Any,
+    *,
+    pace: float,
+    host: str = "127.0.0.1",
+    port: int = 8010,
+    announce: Callable[[str], None] | None = None,
+) -> tuple[LiveSource, Any]:
+    """A live source for a run in ``world`` and its server, listening.
+
+    Pass ``source.attach`` as the session's ``follow`` and call
+    ``source.finish()`` when the run ends.
+    """
+    if not pace > 0:
+        raise InputError("--pace", f"expected a positive speed-up, got {pace}", "e.g. --pace 10")
+    source = LiveSource(world, pace=pace)
+    server, _ = start_server(source, host, port)
+    url = f"http://{host}:{port}/"
+    (announce or (lambda s: print(s, file=sys.stderr)))(
+        f"viewer at {url} (the run is paced at {pace:g}x)"
+    )
+    return source, server
+
+
 def run_live(
     episode: Any,
     *,
@@ -60,14 +84,7 @@ def run_live(
     """
     from homebot.session import run_episode
 
-    if not pace > 0:
-        raise InputError("--pace", f"expected a positive speed-up, got {pace}", "e.g. --pace 10")
-    source = LiveSource(episode.world, pace=pace)
-    server, _ = start_server(source, host, port)
-    url = f"http://{host}:{port}/"
-    (announce or (lambda s: print(s, file=sys.stderr)))(
-        f"viewer at {url} (the run is paced at {pace:g}x)"
-    )
+    source, server = open_live(episode.world, pace=pace, host=host, port=port, announce=announce)
     try:
         result, backend = run_episode(episode, pace=pace, follow=source.attach)
     finally:
