@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import importlib
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any
 
@@ -149,6 +149,8 @@ def run(
     speaker: str | None = None,
     faults: Faults | None = None,
     budget: Budget | None = None,
+    pace: float | None = None,
+    follow: Callable[[Any, Any], None] | None = None,
 ) -> Run:
     """Run one command (or goal) end to end: parse, plan, execute, monitor, replan.
 
@@ -165,6 +167,9 @@ def run(
         speaker: who gives the command (``me`` in it), default the world's.
         faults: seeded faults of the backend.
         budget: limits of the executive.
+        pace: run at most this many times faster than real time (a live viewer).
+        follow: called with the trace and the truth recorder before the first action
+            (:func:`homebot.session.run_episode`; the live viewer reads them).
 
     Raises:
         InputError: anything wrong with the input, before the run starts.
@@ -194,7 +199,7 @@ def run(
             ep = replace(ep, faults=faults)
         if budget is not None:
             ep = replace(ep, budget=budget)
-    result, be = run_episode(ep)
+    result, be = run_episode(ep, pace=pace, follow=follow)
     return Run(ep, result, be)
 
 
