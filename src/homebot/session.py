@@ -10,6 +10,7 @@ import importlib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 from homebot.errors import InputError, UnknownNameError
 from homebot.executive.loop import Budget, Executive, RunResult
@@ -18,7 +19,9 @@ from homebot.knowledge.policies import make_beliefs
 from homebot.planning.domain import load_domain
 from homebot.planning.planner import get_planner
 from homebot.sim.backend import Backend
+from homebot.sim.capability import check_backend_can_run
 from homebot.sim.faults import Faults
+from homebot.sim.recording import TruthRecorder
 from homebot.sim.symbolic import SymbolicBackend
 from homebot.tasks.goals import make_task
 from homebot.world.model import World
@@ -29,6 +32,9 @@ __all__ = [
     "search_budget",
     "backend_names",
     "make_backend",
+    "register_backend",
+    "backend_factory",
+    "check_backend",
     "DEMO_COMMAND",
 ]
 
@@ -42,6 +48,9 @@ def _symbolic(world: World, seed: int, faults: Faults) -> Backend:
 
 
 def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
+    from homebot.sim.compile_note import note_if_cold
+
+    note_if_cold()
     try:
         module = importlib.import_module("homebot.sim.kinematic")
     except ImportError as exc:
@@ -50,21 +59,72 @@ def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
     return backend
 
 
-_BACKENDS: dict[str, BackendFactory] = {"symbolic": _symbolic, "kinematic": _kinematic}
+def _mujoco(world: World, seed: int, faults: Faults) -> Backend:
+    from homebot.sim.mujoco.mj import mujoco_module
+
+    mujoco_module()  # a clear message when MuJoCo is not installed
+    module = importlib.import_module("homebot.sim.mujoco.backend3d")
+    backend: Backend = module.MujocoBackend(world, seed=seed, faults=faults)
+    return backend
 
 
-def backend_names() -> list[str]:
-    """The registered backend names."""
-    return sorted(_BACKENDS)
+_BACKENDS: dict[str, BackendFactory] = {
+    "symbolic": _symbolic,
+    "kinematic": _kinematic,
+    "mujoco": _mujoco,
+}
+
+
+def backend_names(*, plugins: bool = True) -> list[str]:
+    """The registered backend names (and, with ``plugins``, installed plug-ins)."""
+    names = set(_BACKENDS)
+    if plugins:
+        from homebot.plugins import BACKENDS_GROUP, entry_point_names
+
+        names.update(entry_point_names(BACKENDS_GROUP))
+    return sorted(names)
+
+
+def register_backend(name: str, factory: BackendFactory) -> None:
+    """Make ``factory(world, seed, faults)`` available as ``backend=name`` in this process."""
+    if not name or name in _BACKENDS:
+        raise ValueError(f"backend name {name!r} is empty or taken")
+    _BACKENDS[name] = factory
+
+
+def backend_factory(name: str) -> BackendFactory:
+    """The factory of backend ``name``: registered, a plug-in, or ``package.module:Name``.
+
+    A plug-in is called as ``factory(world, seed=..., faults=...)``.
+    """
+    if name in _BACKENDS:
+        return _BACKENDS[name]
+    from homebot.plugins import BACKENDS_GROUP, find_plugin
+
+    found = find_plugin(BACKENDS_GROUP, name, "--backend")
+    if found is None:
+        raise UnknownNameError("--backend", "backend", name, backend_names())
+    if not callable(found):
+        raise InputError("--backend", f"{name!r} is not a backend class or factory")
+
+    def plugin(world: World, seed: int, faults: Faults) -> Backend:
+        backend: Backend = found(world, seed=seed, faults=faults)
+        return backend
+
+    return plugin
+
+
+def check_backend(name: str, where: str = "--backend") -> None:
+    """Raise an :class:`InputError` at ``where`` unless ``name`` is a backend."""
+    try:
+        backend_factory(name)
+    except InputError as exc:
+        raise InputError(where, exc.problem, exc.hint) from None
 
 
 def make_backend(name: str, world: World, seed: int = 0, faults: Faults | None = None) -> Backend:
     """A new backend of the registered kind ``name``."""
-    try:
-        factory = _BACKENDS[name]
-    except KeyError:
-        raise UnknownNameError("--backend", "backend", name, _BACKENDS) from None
-    return factory(world, seed, faults or Faults())
+    return backend_factory(name)(world, seed, faults or Faults())
 
 
 @dataclass(frozen=True)
@@ -81,6 +141,8 @@ class Episode:
     speaker: str | None = None
     faults: Faults = field(default_factory=Faults)
     budget: Budget = field(default_factory=Budget)
+    goal: str | None = None
+    """Goal atoms (``"clean(kitchen_table)"``) to achieve instead of parsing ``command``."""
 
 
 def search_budget(budget: Budget, faults: Faults) -> Budget:
@@ -98,21 +160,48 @@ def search_budget(budget: Budget, faults: Faults) -> Budget:
     return replace(budget, search_rounds=rounds)
 
 
-def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
-    """Parse, make the task, run it; returns the result and the backend (for pictures)."""
-    from homebot.language import parse_command
+def run_episode(
+    ep: Episode,
+    *,
+    pace: float | None = None,
+    follow: Callable[[Trace, TruthRecorder], None] | None = None,
+) -> tuple[RunResult, Backend]:
+    """Parse, make the task, run it; returns the result and the backend (for pictures).
 
-    frames = parse_command(ep.command, ep.world, speaker=ep.speaker)
+    Everything the run needs is checked before it starts: the domain, the
+    planner, the backend, and that the backend can run every action of the
+    domain (:func:`homebot.sim.capability.check_backend_can_run`). The trace
+    records the truth after every action (``trace.truth``, for the viewer and
+    recordings; the executive itself never sees it).
+
+    Args:
+        ep: what to run.
+        pace: run at most this many times faster than real time (a live viewer).
+        follow: called once with the trace and the recorder before the first
+            action, so that a live viewer can read them while the run goes on.
+    """
+    domain = load_domain(ep.domain)
+    planner = get_planner(ep.planner)
     beliefs = make_beliefs(ep.world, ep.beliefs)
-    task, beliefs = make_task(frames, beliefs)
+    if ep.goal is not None:
+        from homebot.planning.problem import goal_from_text
+        from homebot.tasks.goals import goal_task
+
+        frames: list[Any] = []
+        task = goal_task(goal_from_text(ep.goal))
+    else:
+        from homebot.language import parse_command
+
+        frames = list(parse_command(ep.command, ep.world, speaker=ep.speaker))
+        task, beliefs = make_task(frames, beliefs)
     backend = make_backend(ep.backend, ep.world, ep.seed, ep.faults)
-    trace = Trace(command=ep.command, frames=[str(f) for f in frames])
-    executive = Executive(
-        load_domain(ep.domain),
-        get_planner(ep.planner),
-        backend,
-        search_budget(ep.budget, ep.faults),
-    )
+    check_backend_can_run(backend, domain)
+    recorder = TruthRecorder(backend, pace=pace)
+    trace = Trace(command=ep.command, frames=[str(f) for f in frames], world=ep.world.name)
+    trace.truth = recorder.records
+    executive = Executive(domain, planner, recorder, search_budget(ep.budget, ep.faults))
+    if follow is not None:
+        follow(trace, recorder)
     result = executive.run(task, beliefs, trace)
     result.trace.metrics["backend"] = ep.backend
     result.trace.metrics["seed"] = ep.seed

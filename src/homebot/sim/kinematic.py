@@ -44,6 +44,7 @@ from homebot.knowledge.observations import (
 from homebot.nav.result import NavResult
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
+from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.backend import ActionContext
 from homebot.sim.body import KinematicBody, NavConfig
@@ -122,6 +123,10 @@ class KinematicBackend(SymbolicBackend):
             if (pose := self.object_pose(name)) is not None
         }
         return snap
+
+    def can_execute(self, name: str) -> bool:
+        """True when this body has a skill for action ``name`` (checked before a run)."""
+        return callable(getattr(self, f"_do_{name}", None))
 
     def execute(self, action: GroundAction, context: ActionContext) -> Outcome:
         """Run one action; navigation advances the clock tick by tick, others by their time."""
@@ -278,7 +283,7 @@ class KinematicBackend(SymbolicBackend):
             return Outcome(Status.EXECUTION_FAILED, f"door {door} is locked", obs, dt)
         self._world = self._world.with_door_state(door, DoorState.OPEN)
         self.body.set_door(door, DoorState.OPEN)
-        self.body.doors_seen[door] = DoorState.OPEN
+        self.body.door_opened(door)
         return Outcome(Status.SUCCESS, "", (DoorObserved(self._t(dt), door, DoorState.OPEN),), dt)
 
     # ---- the Rig the skills drive ------------------------------------------------------
@@ -292,8 +297,11 @@ class KinematicBackend(SymbolicBackend):
         """The camera's miss probability (from the faults)."""
         return self.faults.miss_prob
 
-    def advance_to(self, t: float) -> None:
-        """Run the body's clock up to ``t`` (a timed joint motion), with due door events."""
+    def advance_to(self, t: float, trajectory: JointTrajectory | None = None) -> None:
+        """Run the body's clock up to ``t`` (a timed joint motion), with due door events.
+
+        A kinematic body needs only the time: ``trajectory`` is not read.
+        """
         if t > self.body.t:
             self.body.clock.advance(t - self.body.t)
             self.body.run_due_events()
