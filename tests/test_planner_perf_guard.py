@@ -77,7 +77,7 @@ def test_decode_expands_a_route_from_its_recorded_source(kejia_domain: Domain, h
 
 @pytest.mark.parametrize("n_goals", [1, 2])
 def test_route_plans_are_as_short_as_plain_plans(kejia_domain: Domain, n_goals: int) -> None:
-    world = generate_home(6, 30, 5)
+    world = generate_home(6, 30, 8)  # a 17-step far task (feasible homes redrew seed 5's)
     problem = _far_problem(world, n_goals)
     fast = ClingoPlanner().plan(kejia_domain, problem)
     plain = ClingoPlanner(compress_routes=False).plan(kejia_domain, problem)
