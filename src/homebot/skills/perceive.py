@@ -14,11 +14,9 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
 from homebot.knowledge.observations import LocationSearched, ObjectSeen, PersonSeen
 from homebot.robot.joints import NECK_PAN, NECK_TILT
-from homebot.sim.camera import camera_pose, in_view, look_at, surface_point
+from homebot.sim.camera import look_at, surface_point
 from homebot.skills.geometry import Vec3
 from homebot.skills.motion import Motion
 from homebot.skills.rig import Rig, camera_of
@@ -78,9 +76,8 @@ def look_at_location(
 
     The first look aims at the top's centre. With ``until`` and ``looks`` > 1 the
     camera then sweeps the top (:func:`sweep_points`: a wide top does not fit in
-    one view from its standoff), skipping the points an earlier look had in its
-    view, until ``until(seen so far)`` holds; what every look saw is merged, and
-    the search counts when any look saw the top.
+    one view from its standoff) until ``until(seen so far)`` holds; what every
+    look saw is merged, and the search counts when any look saw the top.
     """
     world = rig.world_now()
     loc = world.location(location)
@@ -88,10 +85,7 @@ def look_at_location(
     merged: dict[str, ObjectSeen] = {}
     searched: LocationSearched | None = None
     done = 0
-    covered = [False] * len(points)
-    for k, point in enumerate(points):
-        if covered[k]:  # an earlier look had this part of the top in view
-            continue
+    for point in points:
         done += 1
         pan, tilt = aim(rig, motion, point)
         motion.wait("observe", LOOK_TIME)
@@ -113,9 +107,6 @@ def look_at_location(
         searched = found or searched
         if until is None or until(list(merged.values())):
             break
-        cam = camera_pose(rig.pose, pan, tilt, elevator=motion.body.elevator, spec=rig.spec)
-        seen_now = in_view(cam, np.asarray(points, dtype=np.float64), rig.spec)
-        covered = [c or bool(v) for c, v in zip(covered, seen_now, strict=True)]
     objects = tuple(merged.values())
     if searched is not None and done > 1:
         searched = LocationSearched(motion.t, location, tuple(o.obj for o in objects), looked_for)
