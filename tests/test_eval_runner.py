@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-import homebot.eval.episode as episode_mod
+import homebot.pipeline as pipeline_mod
 from homebot.errors import InputError
 from homebot.eval.bench import bench, episodes_of
 from homebot.eval.episode import EpisodeSpec, Row, run_one
@@ -66,7 +66,7 @@ class _Deaf(Planner):
 def _fake_planners(monkeypatch: pytest.MonkeyPatch) -> None:
     fakes = {"crash": _Crash, "slow": _Slow, "deaf": _Deaf}
     monkeypatch.setattr(
-        episode_mod,
+        pipeline_mod,  # the one episode path makes every episode's planner
         "get_planner",
         lambda name: fakes[name]() if name in fakes else get_planner(name),
     )

@@ -123,7 +123,9 @@ def test_success_is_checked_against_the_truth() -> None:
     ],
 )
 def test_each_uncertainty_gives_a_named_failure(u: Uncertainty, status: str) -> None:
-    row = run_one(EpisodeSpec(_demo(u), "asp", 0))
+    # a blind camera makes the robot search every place 5 rounds (as `homebot run`
+    # does): more replans than the default bound, so the bound is raised here
+    row = run_one(EpisodeSpec(_demo(u, limits=Limits(max_replans=40)), "asp", 0))
     assert row.status == status, row.reason
     assert row.reason
 

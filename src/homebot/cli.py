@@ -46,9 +46,18 @@ class _Exit(Exception):
 
 
 def _world(name: str) -> Any:
+    from homebot.world.bundled import UnknownWorldError
     from homebot.world.io import load_world
 
-    return load_world(name)
+    try:
+        return load_world(name)
+    except UnknownWorldError:
+        from homebot.eval.scenario import home_by_name
+
+        home = home_by_name(name)  # a generated home's name: home_6r_12o_s42
+        if home is None:
+            raise
+        return home
 
 
 # ---- run / demo -------------------------------------------------------------------
@@ -182,19 +191,84 @@ def demo(
 
 @app.command()
 def run(
-    command: Annotated[str, typer.Argument(help="the command in English")],
-    world: WorldOpt = "kejia_home",
-    backend: BackendOpt = "symbolic",
+    command: Annotated[str | None, typer.Argument(help="the command in English")] = None,
+    world: Annotated[
+        str | None, typer.Option("--world", "-w", help="bundled world name or YAML path")
+    ] = None,
+    backend: Annotated[str | None, typer.Option("--backend", help="symbolic or kinematic")] = None,
     planner: PlannerOpt = "asp",
-    beliefs: BeliefOpt = "map_and_people",
-    seed: Annotated[int, typer.Option(help="random seed")] = 0,
+    beliefs: Annotated[str | None, typer.Option("--beliefs", help="belief policy")] = None,
+    seed: Annotated[int, typer.Option(help="random seed (with --scenario: the run seed)")] = 0,
+    scenario: Annotated[
+        Path | None, typer.Option(help="run a scenario file as a bench row (no COMMAND)")
+    ] = None,
     as_json: JsonOpt = False,
     timeline: PathOpt = None,
     render: PathOpt = None,
     animate: PathOpt = None,
 ) -> None:
-    """Run one command in a world: parse, plan, execute, monitor, replan."""
-    _run(command, world, backend, planner, beliefs, seed, as_json, timeline, render, animate)
+    """Run one command in a world: parse, plan, execute, monitor, replan.
+
+    With --scenario FILE the scenario's world, command, uncertainty and budgets
+    are run with --planner and --seed exactly as a bench row.
+    """
+    if scenario is not None:
+        given: dict[str, object] = {"COMMAND": command, "--world": world, "--backend": backend}
+        given["--beliefs"] = beliefs
+        given.update({"--render": render, "--animate": animate})
+        for opt, value in given.items():
+            if value is not None:
+                raise InputError(opt, "the scenario file gives this", f"leave {opt} out")
+        _run_scenario(scenario, planner, seed, as_json, timeline)
+        return
+    if command is None:
+        raise InputError("COMMAND", "missing", "give a command, or --scenario FILE")
+    _run(
+        command,
+        world or "kejia_home",
+        backend or "symbolic",
+        planner,
+        beliefs or "map_and_people",
+        seed,
+        as_json,
+        timeline,
+        render,
+        animate,
+    )
+
+
+def _run_scenario(
+    path: Path, planner: str, seed: int, as_json: bool, timeline: Path | None
+) -> None:
+    from homebot.eval.episode import EpisodeSpec, run_scenario, trace_json
+    from homebot.eval.scenario import load_scenario
+    from homebot.planning.planner import planner_names
+
+    if planner not in planner_names():
+        from homebot.errors import UnknownNameError
+
+        raise UnknownNameError("--planner", "planner", planner, planner_names())
+    row, trace = run_scenario(EpisodeSpec(load_scenario(path), planner, seed))
+    data = trace_json(row, trace)
+    if timeline is not None:
+        from homebot.viz.timeline import save_timeline
+
+        save_timeline(data, timeline)
+    if as_json:
+        sys.stdout.write(json.dumps(data, indent=2) + "\n")
+    else:
+        _print_run(data)
+        _print_row(row)
+    if not row.success:
+        raise _Exit(1)
+
+
+def _print_row(row: Any) -> None:
+    out.print(
+        f"[bold]row[/bold] {row.scenario}/{row.planner}/{row.seed}: {row.status}"
+        + (f" ({row.reason})" if row.reason else "")
+        + f", {row.plans} plans, {row.actions} actions, sim {row.sim_time:g} s"
+    )
 
 
 @app.command()
@@ -390,8 +464,16 @@ def bench(
     level: Annotated[str | None, typer.Option(help="run every scenario at this level")] = None,
     backend: Annotated[str | None, typer.Option(help="run every scenario on this backend")] = None,
     limit: Annotated[int | None, typer.Option(help="only the first N episodes")] = None,
+    traces: Annotated[
+        str, typer.Option(help="with --out, keep the traces of: failed, all or none episodes")
+    ] = "failed",
 ) -> None:
-    """Run every scenario × planner × seed of a suite and summarise."""
+    """Run every scenario × planner × seed of a suite and summarise.
+
+    With --out DIR the folder gets results.csv, summary.json, run.json, the
+    traces of failed episodes (traces/) and every generated home (worlds/);
+    'homebot replay DIR ROW' runs any row again.
+    """
     from homebot.eval.bench import bench as run_bench
 
     res = run_bench(
@@ -405,6 +487,7 @@ def bench(
         backend=backend,
         limit=limit,
         progress=True,
+        traces=traces,
     )
     s = res.summary
     t = Table(
@@ -436,6 +519,41 @@ def bench(
     out.print(t)
     if res.out is not None:
         out.print(f"results in {res.out}")
+
+
+@app.command()
+def replay(
+    directory: Annotated[Path, typer.Argument(help="a folder written by homebot bench --out")],
+    row: Annotated[str, typer.Argument(help="scenario/planner/seed, or the row's number")],
+    as_json: JsonOpt = False,
+    trace_out: Annotated[Path | None, typer.Option("--out", help="write the new trace")] = None,
+) -> None:
+    """Run one row of a bench folder again; exit 0 when row and trace are reproduced."""
+    from homebot.eval.replay import replay as run_replay
+    from homebot.fileio import atomic_write_text
+
+    r = run_replay(directory, row)
+    if trace_out is not None:
+        atomic_write_text(trace_out, json.dumps(r.trace, indent=1) + "\n")
+    if as_json:
+        doc = {
+            "id": r.id,
+            "row": r.row.as_dict(),
+            "same_row": r.same_row,
+            "same_trace": r.same_trace,
+            "identical": r.identical,
+            "differences": r.differences(),
+            "trace": r.trace,
+        }
+        sys.stdout.write(json.dumps(doc, indent=2) + "\n")
+    else:
+        _print_row(r.row)
+        said = {True: "identical", False: "DIFFERENT", None: "not recorded"}
+        out.print(f"recorded row: {said[r.same_row]}; kept trace: {said[r.same_trace]}")
+        for line in r.differences():
+            out.print(f"  {line}")
+    if not r.identical:
+        raise _Exit(1)
 
 
 @app.command()

@@ -1,26 +1,22 @@
 """One episode, end to end: command → frames → task → executive on a backend.
 
 This is the library entry point behind ``homebot run`` and ``homebot demo``
-(the CLI only parses options and prints), and what the evaluator calls.
+(the CLI only parses options and prints). It runs through the one episode
+path, :func:`homebot.pipeline.execute`, as the evaluator's rows do.
 """
 
 from __future__ import annotations
 
 import importlib
-import math
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 from homebot.errors import InputError, UnknownNameError
-from homebot.executive.loop import Budget, Executive, RunResult
-from homebot.executive.trace import Trace
-from homebot.knowledge.policies import make_beliefs
-from homebot.planning.domain import load_domain
-from homebot.planning.planner import get_planner
+from homebot.executive.loop import Budget, RunResult
+from homebot.pipeline import EpisodeInputs, episode_budget, execute
 from homebot.sim.backend import Backend
 from homebot.sim.faults import Faults
 from homebot.sim.symbolic import SymbolicBackend
-from homebot.tasks.goals import make_task
 from homebot.world.model import World
 
 __all__ = [
@@ -86,34 +82,30 @@ class Episode:
 def search_budget(budget: Budget, faults: Faults) -> Budget:
     """The budget with enough search rounds for the robot's own detector.
 
-    The robot knows how reliable its camera is (its miss probability ``p``), so
-    it searches every plausible place until a miss in all rounds is below 1 %:
-    ``ceil(log 0.01 / log p)`` rounds, at most 5. With a perfect detector one
-    round is enough and a search that finds nothing is final.
+    The same function every episode runs with (:func:`homebot.pipeline.episode_budget`).
     """
-    p = faults.miss_prob
-    if p <= 0.0 or budget.search_rounds > 1:
-        return budget
-    rounds = min(5, max(1, math.ceil(math.log(0.01) / math.log(p)))) if p < 1.0 else 5
-    return replace(budget, search_rounds=rounds)
+    return episode_budget(budget, faults)
 
 
 def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
-    """Parse, make the task, run it; returns the result and the backend (for pictures)."""
-    from homebot.language import parse_command
+    """Parse, make the task, run it; returns the result and the backend (for pictures).
 
-    frames = parse_command(ep.command, ep.world, speaker=ep.speaker)
-    beliefs = make_beliefs(ep.world, ep.beliefs)
-    task, beliefs = make_task(frames, beliefs)
-    backend = make_backend(ep.backend, ep.world, ep.seed, ep.faults)
-    trace = Trace(command=ep.command, frames=[str(f) for f in frames])
-    executive = Executive(
-        load_domain(ep.domain),
-        get_planner(ep.planner),
-        backend,
-        search_budget(ep.budget, ep.faults),
+    The world is both the declared one and the truth (the faults say what
+    goes wrong); the backend's seed is ``ep.seed``.
+    """
+    inputs = EpisodeInputs(
+        declared=ep.world,
+        truth=ep.world,
+        command=ep.command,
+        backend=ep.backend,
+        backend_seed=ep.seed,
+        faults=ep.faults,
+        planner=ep.planner,
+        domain=ep.domain,
+        beliefs=ep.beliefs,
+        speaker=ep.speaker,
+        budget=ep.budget,
     )
-    result = executive.run(task, beliefs, trace)
-    result.trace.metrics["backend"] = ep.backend
+    result, backend = execute(inputs)
     result.trace.metrics["seed"] = ep.seed
     return result, backend

@@ -16,6 +16,14 @@ from typing import Any
 
 from homebot.errors import InputError, UnknownNameError
 from homebot.eval.episode import EpisodeSpec, Row
+from homebot.eval.folder import (
+    TRACES_DIR,
+    RunRecord,
+    check_traces,
+    suite_ref,
+    write_run,
+    write_worlds,
+)
 from homebot.eval.metrics import by_level, by_planner, summarise
 from homebot.eval.results import write_rows
 from homebot.eval.runner import Progress, run_local
@@ -75,6 +83,42 @@ def episodes_of(
     return s, eps
 
 
+def _prepare_folder(
+    folder: Path,
+    suite_arg: Suite | str,
+    s: Suite,
+    eps: list[EpisodeSpec],
+    planners: Sequence[str],
+    traces: str,
+    seeds: int | Sequence[int] | None,
+    level: str | None,
+    backend: str | None,
+    limit: int | None,
+) -> list[EpisodeSpec]:
+    """Make the folder (run record, generated worlds); episodes that keep their traces there."""
+    folder.mkdir(parents=True, exist_ok=True)
+    if isinstance(suite_arg, str):  # a Suite value has no file to find again: no replay
+        ref, sha = suite_ref(suite_arg)
+        seed_list = tuple(range(seeds)) if isinstance(seeds, int) else seeds
+        record = RunRecord(
+            suite=ref,
+            suite_sha256=sha,
+            planners=tuple(planners) or s.planners,
+            seeds=None if seed_list is None else tuple(seed_list),
+            level=level,
+            backend=backend,
+            limit=limit,
+            traces=traces,
+        )
+        write_run(folder, record)
+    write_worlds(folder, eps)
+    if traces == "none":
+        return eps
+    trace_dir = folder / TRACES_DIR
+    trace_dir.mkdir(parents=True, exist_ok=True)
+    return [replace(e, trace_dir=str(trace_dir), traces=traces) for e in eps]
+
+
 class _Bar:
     """A tqdm bar: episodes done, successes and ETA (stderr)."""
 
@@ -106,6 +150,7 @@ def bench(
     backend: str | None = None,
     limit: int | None = None,
     progress: bool | Progress = False,
+    traces: str = "failed",
 ) -> BenchResult:
     """Run every scenario × planner × seed of ``suite``.
 
@@ -114,12 +159,16 @@ def bench(
         planners: planner names (default: the suite's).
         workers: local worker processes (``0``: one per CPU); ignored with ``ray_address``.
         ray_address: run on the Ray cluster at this address instead of locally.
-        out: a folder for ``results.csv`` and ``summary.json`` (nothing written when ``None``).
+        out: a folder for ``results.csv``, ``summary.json``, the kept traces, the
+            generated worlds and ``run.json`` (:mod:`homebot.eval.folder`; nothing
+            written when ``None``).
         seeds: number of run seeds (0..N-1) or the seeds themselves (default: the suite's).
         level: run every scenario at this named uncertainty level (e.g. ``all``).
         backend: run every scenario on this backend (e.g. ``kinematic``).
         limit: run only the first ``limit`` episodes.
         progress: ``True`` for a progress bar on stderr, or a callable per finished row.
+        traces: with ``out``, which episodes' traces to keep in ``out/traces``:
+            ``failed`` (the default), ``all`` or ``none``.
 
     Returns:
         The rows (sorted), the output folder and the summary.
@@ -128,6 +177,13 @@ def bench(
         InputError: a bad suite, planner, level, backend or seed count (before anything runs).
     """
     s, eps = episodes_of(suite, planners, seeds=seeds, level=level, backend=backend, limit=limit)
+    check_traces(traces)
+    out_dir: Path | None = None
+    if out is not None:
+        out_dir = Path(out)
+        eps = _prepare_folder(
+            out_dir, suite, s, eps, planners, traces, seeds, level, backend, limit
+        )
     bar = _Bar(len(eps), s.name) if progress is True else None
     callback: Progress | None = bar if bar is not None else (progress or None)  # type: ignore[assignment]
     t0 = time.perf_counter()
@@ -156,10 +212,7 @@ def bench(
         "by_planner": {k: v.as_dict() for k, v in by_planner(rows).items()},
         "by_level": {f"{p}/{lv}": v.as_dict() for (p, lv), v in by_level(rows).items()},
     }
-    out_dir: Path | None = None
-    if out is not None:
-        out_dir = Path(out)
-        out_dir.mkdir(parents=True, exist_ok=True)
+    if out_dir is not None:
         write_rows(rows, out_dir)
         atomic_write_text(out_dir / SUMMARY_FILE, json.dumps(summary, indent=2) + "\n")
     return BenchResult(tuple(rows), out_dir, summary)

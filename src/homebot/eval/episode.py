@@ -12,10 +12,21 @@ truth disagrees (a false detection handed over the wrong thing) gives
 Seeds: one :class:`numpy.random.SeedSequence` of ``(scenario seed, run
 seed)`` is split into a stream that realises the uncertainty and a stream
 for the backend, so one (scenario, seed) pair always gives one trace.
+
+The episode itself runs through the one episode path,
+:func:`homebot.pipeline.execute` (what ``homebot run`` runs too); this
+module only derives its inputs from the scenario and the run seed
+(:func:`inputs_for`) and turns the result into a row. :func:`run_scenario`
+gives the row and the trace (``homebot run --scenario``, ``homebot
+replay``); with ``EpisodeSpec.trace_dir`` set, :func:`run_one` writes the
+trace of a failed episode (of every one with ``traces="all"``) there as
+``<row id>.json``, from the process that ran it.
 """
 
 from __future__ import annotations
 
+import json
+import re
 import signal
 import threading
 import time
@@ -23,6 +34,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass, fields
 from functools import lru_cache
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -30,32 +42,62 @@ import numpy as np
 from homebot.errors import InputError
 from homebot.eval.expect import check_expects
 from homebot.eval.scenario import HomeSpec, Scenario, _world_cached, world_of
-from homebot.executive.loop import Budget, Executive
 from homebot.executive.trace import Trace
-from homebot.knowledge.policies import make_beliefs
+from homebot.fileio import atomic_write_text
 from homebot.language.frames import Frame
+from homebot.pipeline import EpisodeInputs, execute
 from homebot.planning.domain import load_domain
 from homebot.planning.lang.ast import Domain
-from homebot.planning.planner import Limits as PlanLimits
-from homebot.planning.planner import get_planner
 from homebot.sim.faults import realise
-from homebot.tasks.goals import make_task
 
-__all__ = ["EpisodeSpec", "Row", "ROW_FIELDS", "TIMING_FIELDS", "run_one", "seeds_for"]
+__all__ = [
+    "EpisodeSpec",
+    "Row",
+    "ROW_FIELDS",
+    "TIMING_FIELDS",
+    "TRACE_POLICIES",
+    "run_one",
+    "run_scenario",
+    "inputs_for",
+    "row_id",
+    "trace_file",
+    "seeds_for",
+]
+
+#: Which traces ``run_one`` keeps in ``EpisodeSpec.trace_dir``.
+TRACE_POLICIES = ("failed", "all", "none")
+
+
+def row_id(scenario: str, planner: str, seed: int) -> str:
+    """The name of a row: ``scenario/planner/seed`` (how ``homebot replay`` finds it)."""
+    return f"{scenario}/{planner}/{seed}"
+
+
+def trace_file(scenario: str, planner: str, seed: int) -> str:
+    """The file name of a row's kept trace (``scenario__planner__seed.json``, file-safe)."""
+    safe = re.sub(r"[^A-Za-z0-9_.-]", "-", f"{scenario}__{planner}__{seed}")
+    return f"{safe}.json"
 
 
 @dataclass(frozen=True)
 class EpisodeSpec:
-    """What one episode runs."""
+    """What one episode runs (and where its trace goes, if anywhere)."""
 
     scenario: Scenario
     planner: str
     seed: int
+    trace_dir: str | None = None
+    traces: str = "failed"
 
     @property
     def key(self) -> tuple[str, str, int]:
         """The sort key of its row."""
         return (self.scenario.name, self.planner, self.seed)
+
+    @property
+    def id(self) -> str:
+        """The row's name (:func:`row_id`)."""
+        return row_id(self.scenario.name, self.planner, self.seed)
 
 
 @dataclass(frozen=True)
@@ -141,11 +183,12 @@ def _parsed(world: str | HomeSpec, command: str, speaker: str | None) -> tuple[F
     return tuple(parse_command(command, _world_cached(world), speaker=speaker))
 
 
-def _frames(s: Scenario) -> list[Frame]:
+def _frames(s: Scenario) -> tuple[Frame, ...]:
     if s.goal:
-        return list(s.goal)
-    assert s.command is not None
-    return list(_parsed(s.world, s.command, s.speaker))
+        return s.goal
+    if s.command is None:  # scenario_from_fields refuses this; a hand-built value may not
+        raise InputError(f"scenario {s.name!r}", "has neither a command nor a goal")
+    return _parsed(s.world, s.command, s.speaker)
 
 
 def _row(spec: EpisodeSpec, status: str, reason: str, **kw: Any) -> Row:
@@ -177,32 +220,46 @@ def _row(spec: EpisodeSpec, status: str, reason: str, **kw: Any) -> Row:
     )
 
 
-def _run(spec: EpisodeSpec) -> Row:
+def inputs_for(spec: EpisodeSpec) -> EpisodeInputs:
+    """The episode path's inputs for a scenario and a run seed.
+
+    The uncertainty is realised into the truth and the faults from one seed
+    stream, the backend gets the other; the frames are parsed in the
+    declared world (once per process and command).
+
+    Raises:
+        InputError: the command cannot be understood (the row is ``rejected``).
+    """
     s = spec.scenario
     world = world_of(s)
     real_ss, backend_ss = np.random.SeedSequence([s.seed, spec.seed]).spawn(2)
     truth, faults = realise(world, s.uncertainty, np.random.default_rng(real_ss))
-    backend_seed = int(backend_ss.generate_state(1)[0])
-    try:
-        frames = _frames(s)
-        beliefs = make_beliefs(world, s.beliefs)
-        task, beliefs = make_task(frames, beliefs)
-    except InputError as exc:
-        return _row(spec, "rejected", str(exc))
-    from homebot.session import make_backend
+    return EpisodeInputs(
+        declared=world,
+        truth=truth,
+        command=s.command or "",
+        frames=_frames(s),
+        backend=s.backend,
+        backend_seed=int(backend_ss.generate_state(1)[0]),
+        faults=faults,
+        planner=spec.planner,
+        domain="kejia",
+        beliefs=s.beliefs,
+        speaker=s.speaker,
+        budget=s.limits.budget(),
+    )
 
-    backend = make_backend(s.backend, truth, backend_seed, faults)
+
+def _run(spec: EpisodeSpec, trace: Trace) -> Row:
+    s = spec.scenario
     lim = s.limits
-    budget = Budget(
-        max_replans=lim.max_replans,
-        max_consecutive_failures=lim.max_consecutive_failures,
-        max_sim_time=lim.max_sim_time,
-        planning=PlanLimits(timeout=lim.planning_timeout),
-    )
-    trace = Trace(command=s.command or "", frames=[str(f) for f in frames])
-    result = Executive(_domain("kejia"), get_planner(spec.planner), backend, budget).run(
-        task, beliefs, trace
-    )
+    try:
+        inputs = inputs_for(spec)
+        result, backend = execute(inputs, trace)
+    except InputError as exc:
+        if trace.events:  # raised while running: not a rejected command
+            raise
+        return _row(spec, "rejected", str(exc))
     m = result.trace.metrics
     plans = result.trace.plans
     sim_time = round(float(m.get("sim_time", 0.0)), 3)
@@ -222,21 +279,57 @@ def _run(spec: EpisodeSpec) -> Row:
         )
     if str(result.status) != "success":
         return _row(spec, str(result.status), result.reason, **figures)
-    ok, why = check_expects(s.expect, backend.truth, backend.snapshot(), truth)
+    ok, why = check_expects(s.expect, backend.truth, backend.snapshot(), inputs.truth)
     if not ok:
         return _row(spec, "goal_not_met", why, **figures)
     return _row(spec, "success", "", success=True, **figures)
 
 
-def run_one(spec: EpisodeSpec) -> Row:
-    """Run one episode in isolation; every failure is a row, never an exception."""
+def run_scenario(spec: EpisodeSpec) -> tuple[Row, Trace]:
+    """Run one episode in isolation: its row and its trace; never raises for the episode.
+
+    The trace is the executive's, with ``metrics`` naming the row
+    (``scenario``, ``planner``, ``seed``) and, when the row's status is not
+    the executive's (``rejected``, ``crashed``, ``hang``, ``timeout``,
+    ``goal_not_met``), ``outcome`` ``row_status`` and ``row_reason``.
+    """
     t0 = time.perf_counter()
+    trace = Trace(command=spec.scenario.command or "")
     try:
         with _wall_guard(spec.scenario.limits.wall_time):
-            row = _run(spec)
+            row = _run(spec, trace)
     except _WallClock:
         row = _row(spec, "hang", f"wall-clock guard of {spec.scenario.limits.wall_time:g} s hit")
     except Exception as exc:  # noqa: BLE001 - isolation: any crash is this episode's failure
         row = _row(spec, "crashed", f"{type(exc).__name__}: {exc}")
     wall = round(time.perf_counter() - t0, 6)
-    return Row(**{**row.as_dict(), "wall_time": wall})
+    row = Row(**{**row.as_dict(), "wall_time": wall})
+    trace.metrics.update(
+        {"scenario": spec.scenario.name, "planner": spec.planner, "seed": spec.seed}
+    )
+    return row, trace
+
+
+def trace_json(row: Row, trace: Trace) -> dict[str, Any]:
+    """The trace as JSON (the trace contract), with the row's verdict beside the executive's."""
+    data = trace.to_json()
+    if row.status != trace.status:
+        data["outcome"] = {**data["outcome"], "row_status": row.status, "row_reason": row.reason}
+    return data
+
+
+def run_one(spec: EpisodeSpec) -> Row:
+    """Run one episode in isolation; every failure is a row, never an exception.
+
+    With ``spec.trace_dir`` set, the trace is written there (atomically) when
+    the row failed, or always with ``spec.traces == "all"``.
+    """
+    row, trace = run_scenario(spec)
+    keep = spec.traces == "all" or (spec.traces == "failed" and not row.success)
+    if spec.trace_dir is not None and keep:
+        path = Path(spec.trace_dir) / trace_file(spec.scenario.name, spec.planner, spec.seed)
+        try:
+            atomic_write_text(path, json.dumps(trace_json(row, trace), indent=1) + "\n")
+        except OSError as exc:  # the row stands; say why its trace is missing
+            row = Row(**{**row.as_dict(), "reason": f"{row.reason} (trace not written: {exc})"})
+    return row

@@ -13,7 +13,7 @@ the world, and any problem is an :class:`~homebot.errors.InputError` naming
     seed: 0
     level: medium                     # a label for reports (uncertainty level)
     kind: bring                       # a label for reports (command kind)
-    budget: {max_sim_time: 900, max_replans: 8, wall_time: 60}
+    budget: {max_sim_time: 900, max_replans: 8, max_conflicts: 200000, wall_time: 60}
     uncertainty:
       misplaced: [{object: beer1, locations: {kitchen_table: 0.5}}]
       stale: 0.1
@@ -39,8 +39,10 @@ from pathlib import Path
 from homebot.errors import InputError, UnknownNameError
 from homebot.eval.expect import Expect, parse_expect
 from homebot.eval.fields import Fields
+from homebot.executive.loop import Budget
 from homebot.knowledge.policies import policy_names
 from homebot.language.frames import Frame, FrameAction
+from homebot.planning.planner import Limits as PlanLimits
 from homebot.sim.faults import FAULT_ACTIONS, DoorEvent, Misplacement, Uncertainty
 from homebot.world.io import load_world, parse_yaml
 from homebot.world.model import DoorState, World
@@ -57,6 +59,7 @@ __all__ = [
     "uncertainty_from_fields",
     "limits_from_fields",
     "world_of",
+    "home_by_name",
     "parse_goal",
     "check_scenario",
 ]
@@ -69,8 +72,8 @@ UNCERTAINTY_KEYS = (
     "misplaced", "stale", "doors_closed", "doors_locked", "door_closing", "door_events",
     "people_move", "window", "action_failure", "miss", "false_detection",
 )  # fmt: skip
-BUDGET_KEYS = ("max_sim_time", "max_replans", "max_consecutive_failures", "planning_timeout",
-               "wall_time")  # fmt: skip
+BUDGET_KEYS = ("max_sim_time", "max_replans", "max_consecutive_failures", "max_horizon",
+               "max_conflicts", "planning_timeout", "wall_time")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -87,13 +90,36 @@ class HomeSpec:
 
 @dataclass(frozen=True)
 class Limits:
-    """The budgets of one episode (sim time, replans, failures, planning and wall time)."""
+    """The budgets of one episode.
+
+    Every budget that decides an outcome is in units that do not depend on
+    the machine: sim time, replans, consecutive failures, the planner's
+    horizon and search budget (:class:`homebot.planning.planner.Limits`).
+    Two are wall-clock and apply only as asked: ``planning_timeout`` (none
+    unless a scenario sets it) and ``wall_time``, the guard against a hung
+    episode (a bug), whose rows say ``hang``.
+    """
 
     max_sim_time: float = 1800.0
     max_replans: int = 12
     max_consecutive_failures: int = 4
-    planning_timeout: float = 10.0
+    max_horizon: int = PlanLimits.max_horizon
+    max_conflicts: int | None = PlanLimits.max_conflicts
+    planning_timeout: float | None = None
     wall_time: float = 120.0
+
+    def budget(self) -> Budget:
+        """The executive's base budget (search rounds are added by the episode path)."""
+        return Budget(
+            max_replans=self.max_replans,
+            max_consecutive_failures=self.max_consecutive_failures,
+            max_sim_time=self.max_sim_time,
+            planning=PlanLimits(
+                max_horizon=self.max_horizon,
+                max_conflicts=self.max_conflicts,
+                timeout=self.planning_timeout,
+            ),
+        )
 
 
 @dataclass(frozen=True)
@@ -127,6 +153,26 @@ def _world_cached(world: str | HomeSpec) -> World:
 def world_of(s: Scenario) -> World:
     """The declared world of ``s`` (loaded or generated once per process)."""
     return _world_cached(s.world)
+
+
+_HOME_NAME = re.compile(r"^home_(\d+)r_(\d+)o_s(\d+)$")
+
+
+def home_by_name(name: str) -> World | None:
+    """The generated home a name like ``home_6r_12o_s42`` stands for (``None``: not such a name).
+
+    Rows and reports name generated homes so; this makes the name usable as
+    ``--world`` (the bench folder also keeps each as ``worlds/<name>.yaml``).
+    """
+    m = _HOME_NAME.match(name)
+    if m is None:
+        return None
+    from homebot.eval.homes import MAX_ROOMS, MIN_ROOMS
+
+    rooms, objects, seed = (int(g) for g in m.groups())
+    if not MIN_ROOMS <= rooms <= MAX_ROOMS:
+        raise InputError("--world", f"{name}: {rooms} rooms lies outside {MIN_ROOMS}..{MAX_ROOMS}")
+    return _world_cached(HomeSpec(rooms, objects, seed))
 
 
 _FRAME = re.compile(r"^action\(\s*robot\s*,([^)]*)\)(?:\s*,\s*number\(\s*(\d+)\s*,[^)]*\))?\s*$")
@@ -219,13 +265,21 @@ def limits_from_fields(f: Fields, base: Limits) -> Limits:
     """The ``budget`` mapping under ``f`` over ``base``."""
     b = f.sub("budget")
     b.only(BUDGET_KEYS)
+    conflicts = base.max_conflicts
+    if b.has("max_conflicts"):
+        conflicts = None if b.raw("max_conflicts") is None else b.integer("max_conflicts", low=1)
+    timeout = base.planning_timeout
+    if b.has("planning_timeout"):
+        timeout = b.number("planning_timeout", low=0.01)
     return Limits(
         max_sim_time=b.number("max_sim_time", base.max_sim_time, low=1.0),
         max_replans=b.integer("max_replans", base.max_replans, low=0),
         max_consecutive_failures=b.integer(
             "max_consecutive_failures", base.max_consecutive_failures, low=1
         ),
-        planning_timeout=b.number("planning_timeout", base.planning_timeout, low=0.01),
+        max_horizon=b.integer("max_horizon", base.max_horizon, low=1),
+        max_conflicts=conflicts,
+        planning_timeout=timeout,
         wall_time=b.number("wall_time", base.wall_time, low=0.1),
     )
 

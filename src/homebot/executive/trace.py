@@ -12,7 +12,7 @@ import json
 from dataclasses import dataclass, field
 from typing import Any
 
-__all__ = ["Event", "Trace", "TIMING_KEYS"]
+__all__ = ["Event", "Trace", "TIMING_KEYS", "comparable"]
 
 TIMING_KEYS = ("wall_time", "planning_time", "planning_times")
 
@@ -65,9 +65,18 @@ class Trace:
 
     def comparable(self) -> dict[str, Any]:
         """The trace without wall-clock figures (for determinism checks)."""
-        d = self.to_json()
-        d["metrics"] = {k: v for k, v in d["metrics"].items() if k not in TIMING_KEYS}
-        for e in d["events"]:
-            for k in TIMING_KEYS:
-                e.pop(k, None)
-        return d
+        return comparable(self.to_json())
+
+
+def comparable(data: dict[str, Any]) -> dict[str, Any]:
+    """A trace's JSON (``Trace.to_json()`` or a trace file) without wall-clock figures.
+
+    Numbers are compared as JSON gives them back, so a trace compared with
+    its own file is equal.
+    """
+    d: dict[str, Any] = json.loads(json.dumps(data))
+    d["metrics"] = {k: v for k, v in d.get("metrics", {}).items() if k not in TIMING_KEYS}
+    for e in d.get("events", []):
+        for k in TIMING_KEYS:
+            e.pop(k, None)
+    return d

@@ -7,10 +7,13 @@ goal at one horizon. Solving starts at the first step whose ground program
 contains every goal fluent (the grounder derives only what the delete
 relaxation can reach, so no plan is shorter: an admissible bound for free)
 and grows one step at a time, so the first horizon with a model is the
-fewest solver steps. Every solve runs in the calling thread and a timer
-interrupts it at the deadline (``NoPlan`` ``timeout``); ``max_horizon``
-gives ``horizon``. Goals of several atoms are solved with SAT
-preprocessing (``MULTI_GOAL_OPTIONS``).
+fewest solver steps. The budget does not depend on the machine: a solve of
+one horizon may use ``Limits.max_conflicts`` conflicts (clingo's
+``--solve-limit``; past it ``NoPlan`` ``search_limit``) and ``max_horizon``
+gives ``horizon``, so one problem gets one answer however busy the machine
+is. Only when a caller asks for a wall-clock ``Limits.timeout`` does a
+timer interrupt the solve at the deadline (``NoPlan`` ``timeout``). Goals
+of several atoms are solved with SAT preprocessing (``MULTI_GOAL_OPTIONS``).
 
 Route compression (the default). A chain of ``moveIn`` steps is one solver
 step to any room the door graph joins to the robot's room (routes are
@@ -191,7 +194,7 @@ class ClingoPlanner(Planner):
     def _plan(
         self, domain: Domain, problem: Problem, limits: Limits
     ) -> tuple[GroundAction, ...] | NoPlan:
-        deadline = time.perf_counter() + limits.timeout
+        deadline = None if limits.timeout is None else time.perf_counter() + limits.timeout
         # the routes read doors only; the whole problem's model is the one the replay shares
         model = model_for(domain, problem.statics)
         if self.prune:
@@ -201,10 +204,14 @@ class ClingoPlanner(Planner):
             rooms = relevant_rooms(domain, problem) if self.prune_rooms else None
             routes = route_tables(domain, model, problem.init, places=rooms)
             solver_problem = problem if rooms is None else restrict_to_rooms(problem, rooms)
-            res = _solve(domain, solver_problem, limits.max_horizon, deadline, routes)
-            if not isinstance(res, NoPlan) or res.reason is NoPlanReason.TIMEOUT:
+            res = _solve(domain, solver_problem, limits, deadline, routes)
+            if not isinstance(res, NoPlan) or res.reason in _FINAL:
                 return res
-        return _solve(domain, problem, limits.max_horizon, deadline, None)
+        return _solve(domain, problem, limits, deadline, None)
+
+
+#: No-plan reasons after which the plain encoding is not tried (a budget is spent).
+_FINAL = frozenset({NoPlanReason.TIMEOUT, NoPlanReason.SEARCH_LIMIT})
 
 
 #: Steps grounded by the first ground call, and by each later one. One call
@@ -224,8 +231,8 @@ MULTI_GOAL_OPTIONS: tuple[str, ...] = ("--sat-prepro=2",)
 def _solve(
     domain: Domain,
     problem: Problem,
-    max_horizon: int,
-    deadline: float,
+    limits: Limits,
+    deadline: float | None,
     routes: dict[str, RouteTable] | None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     _, statements = _program(domain, routes is not None)
@@ -234,15 +241,19 @@ def _solve(
     args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore", *SOLVER_OPTIONS]
     if len(problem.goal) + len(problem.goal_not) > 1:
         args += MULTI_GOAL_OPTIONS
+    if limits.max_conflicts is not None:
+        args.append(f"--solve-limit={max(1, limits.max_conflicts)}")  # per solve call
     ctl = clingo.Control(args)
     with clingo.ast.ProgramBuilder(ctl) as builder:
         for stm in statements:
             builder.add(stm)
     ctl.add("base", [], facts_to_asp(problem, reach))
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+    if deadline is None:
+        return _search(ctl, problem, limits, None, routes)
     watchdog = _Watchdog(ctl, deadline)
     try:
-        return _search(ctl, problem, max_horizon, deadline, routes)
+        return _search(ctl, problem, limits, deadline, routes)
     finally:
         watchdog.cancel()
 
@@ -250,11 +261,12 @@ def _solve(
 def _search(
     ctl: clingo.Control,
     problem: Problem,
-    max_horizon: int,
-    deadline: float,
+    limits: Limits,
+    deadline: float | None,
     routes: dict[str, RouteTable] | None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     """Grow the horizon from the grounder's bound until a horizon has a plan."""
+    max_horizon = limits.max_horizon
     goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
     horizons = _Horizons(ctl, goal)
     h = 0
@@ -272,8 +284,20 @@ def _search(
             continue
         horizons.select(h)
         found = _solve_once(ctl, deadline)
-        if found is None:
-            return NoPlan(NoPlanReason.TIMEOUT, f"planning timed out at horizon {h}", "asp", 0.0)
+        if isinstance(found, NoPlanReason) and found is NoPlanReason.TIMEOUT:
+            return NoPlan(
+                NoPlanReason.TIMEOUT,
+                f"planning timed out at horizon {h} (wall-clock limit of {limits.timeout:g} s)",
+                "asp",
+                0.0,
+            )
+        if isinstance(found, NoPlanReason):  # the conflict budget
+            return NoPlan(
+                NoPlanReason.SEARCH_LIMIT,
+                f"search budget of {limits.max_conflicts} conflicts spent at horizon {h}",
+                "asp",
+                0.0,
+            )
         sat, atoms = found
         if sat:
             return decode_answer(atoms, routes)
@@ -325,16 +349,18 @@ class _Horizons:
 
 
 def _solve_once(
-    ctl: clingo.Control, deadline: float
-) -> tuple[bool, Sequence[clingo.Symbol]] | None:
-    """(satisfiable, the best model's shown atoms), or ``None`` on timeout.
+    ctl: clingo.Control, deadline: float | None
+) -> tuple[bool, Sequence[clingo.Symbol]] | NoPlanReason:
+    """(satisfiable, the best model's shown atoms), or the limit that stopped it.
 
-    Solving runs in this thread (an asynchronous solve hands over to a solver
-    thread and back at every call, which on a loaded machine waits for the
-    scheduler); :class:`_Watchdog` interrupts it at the deadline.
+    ``SEARCH_LIMIT`` when the solve spent its conflict budget before it knew;
+    ``TIMEOUT`` only under a wall-clock deadline. Solving runs in this thread
+    (an asynchronous solve hands over to a solver thread and back at every
+    call, which on a loaded machine waits for the scheduler);
+    :class:`_Watchdog` interrupts it at the deadline.
     """
-    if deadline - time.perf_counter() <= 0:
-        return None
+    if deadline is not None and deadline - time.perf_counter() <= 0:
+        return NoPlanReason.TIMEOUT
     best: list[clingo.Symbol] = []
 
     def on_model(m: clingo.Model) -> None:
@@ -342,7 +368,9 @@ def _solve_once(
 
     result = ctl.solve(on_model=on_model)
     if result.interrupted:
-        return None
+        return NoPlanReason.TIMEOUT
+    if result.unknown:
+        return NoPlanReason.SEARCH_LIMIT
     return bool(result.satisfiable), best
 
 

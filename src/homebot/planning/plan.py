@@ -68,9 +68,10 @@ class Plan:
 class NoPlanReason(StrEnum):
     """Which limit ended planning without a plan."""
 
-    TIMEOUT = "timeout"
+    TIMEOUT = "timeout"  # a wall-clock limit the user asked for
     HORIZON = "horizon"
     UNSATISFIABLE = "unsatisfiable"
+    SEARCH_LIMIT = "search_limit"  # a machine-independent search budget (conflicts, memory)
 
 
 @dataclass(frozen=True)

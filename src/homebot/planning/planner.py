@@ -24,6 +24,8 @@ from homebot.planning.semantics import model_for
 
 __all__ = [
     "Limits",
+    "DEFAULT_MAX_CONFLICTS",
+    "DEFAULT_MAX_MEMORY_MB",
     "Planner",
     "PlannerBug",
     "register_planner",
@@ -32,12 +34,36 @@ __all__ = [
 ]
 
 
+#: The ASP planner's default search budget: clingo conflicts per solved horizon.
+#: The hardest first plans of the ``standard`` suite need far fewer (see
+#: docs/benchmarks.md, "Budgets that do not depend on the machine").
+DEFAULT_MAX_CONFLICTS = 200_000
+#: Fast Downward's default memory limit (MiB) for its translator and its search.
+DEFAULT_MAX_MEMORY_MB = 2048
+
+
 @dataclass(frozen=True)
 class Limits:
-    """Budgets of one planning call."""
+    """Budgets of one planning call, in units that do not depend on the machine.
 
-    timeout: float = 10.0
+    The outcome of a planning call is a function of the problem and these
+    numbers, never of how busy the machine is: a search that needs more than
+    its budget gives ``NoPlan(search_limit)`` on every machine.
+
+    Attributes:
+        max_horizon: the longest plan looked for (steps).
+        max_conflicts: the ASP planner's budget: clingo conflicts a solve of one
+            horizon may use (``--solve-limit``); ``None`` for no limit.
+        max_memory_mb: Fast Downward's memory limit (translator and search), MiB.
+        timeout: a wall-clock limit in seconds, only when a user asks for one
+            (``None``, the default, means none). With it, the outcome depends on
+            the machine's speed and load.
+    """
+
     max_horizon: int = 40
+    max_conflicts: int | None = DEFAULT_MAX_CONFLICTS
+    max_memory_mb: int = DEFAULT_MAX_MEMORY_MB
+    timeout: float | None = None
 
 
 class PlannerBug(HomebotError):

@@ -27,9 +27,14 @@ has no depth bound, so a dead end is *proven* (``unsatisfiable``, where the
 ASP planner can only say ``horizon``); an optimal plan longer than
 ``Limits.max_horizon`` gives ``horizon``. A search string may still carry
 ``{bound}`` (replaced by ``max_horizon + 1``, Fast Downward's exclusive cost
-bound); then "none within the bound" is ``horizon`` too. ``Limits.timeout``
-is a wall-clock limit on the whole call (the planner process is killed) and
-gives ``timeout``.
+bound); then "none within the bound" is ``horizon`` too.
+
+Budgets that do not depend on the machine: ``fd`` runs the translator and
+the search under ``Limits.max_memory_mb`` (Fast Downward's own memory
+limits; running out gives ``search_limit``), and the search space is finite,
+so every call ends with the same answer on every machine. Only when the
+caller sets a wall-clock ``Limits.timeout`` is the planner process killed
+at it (``timeout``); by default there is none.
 
 Open-world goals need nothing special: ``assume_*`` predicates are
 ordinary PDDL predicates, and :meth:`~homebot.planning.planner.Planner.plan`
@@ -103,8 +108,11 @@ _FD_NO_PLAN = {
     11: NoPlanReason.UNSATISFIABLE,  # search proved it unsolvable
     12: NoPlanReason.UNSATISFIABLE,  # an incomplete search gave up
     13: NoPlanReason.HORIZON,  # unsolvable within the cost bound
+    20: NoPlanReason.SEARCH_LIMIT,  # the translator ran out of memory
     21: NoPlanReason.TIMEOUT,
+    22: NoPlanReason.SEARCH_LIMIT,  # the search ran out of memory
     23: NoPlanReason.TIMEOUT,
+    24: NoPlanReason.SEARCH_LIMIT,  # out of memory (and time)
 }
 
 
@@ -152,6 +160,10 @@ class FastDownwardPlanner(Planner):
                 str(plan_file),
                 "--log-level",
                 "warning",
+                "--translate-memory-limit",
+                f"{limits.max_memory_mb}M",
+                "--search-memory-limit",
+                f"{limits.max_memory_mb}M",
                 str(dom),
                 str(prob),
                 "--search",
@@ -161,7 +173,7 @@ class FastDownwardPlanner(Planner):
             if code is None:
                 return NoPlan(
                     NoPlanReason.TIMEOUT,
-                    f"Fast Downward ran out of time ({limits.timeout:g} s)",
+                    f"Fast Downward ran out of time ({limits.timeout or 0:g} s)",
                     self.name,
                     0.0,
                 )
@@ -187,8 +199,12 @@ def _folder(keep: str | Path | None, call: int) -> Iterator[str]:
     yield str(folder)
 
 
-def _run(cmd: list[str], cwd: str, timeout: float) -> tuple[int | None, str]:
-    """Run ``cmd`` in its own process group; ``(None, log)`` when it was killed at ``timeout``."""
+def _run(cmd: list[str], cwd: str, timeout: float | None) -> tuple[int | None, str]:
+    """Run ``cmd`` in its own process group; ``(None, log)`` when it was killed at ``timeout``.
+
+    ``timeout=None`` waits for the process however long it takes (its own
+    memory limits and the finite search space end it).
+    """
     proc = subprocess.Popen(
         cmd,
         cwd=cwd,
@@ -198,7 +214,7 @@ def _run(cmd: list[str], cwd: str, timeout: float) -> tuple[int | None, str]:
         start_new_session=True,
     )
     try:
-        out, _ = proc.communicate(timeout=max(timeout, 0.0))
+        out, _ = proc.communicate(timeout=None if timeout is None else max(timeout, 0.0))
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         out, _ = proc.communicate()
@@ -224,7 +240,9 @@ def _message(reason: NoPlanReason, limits: Limits, who: str) -> str:
     if reason is NoPlanReason.HORIZON:
         return f"{who}: no plan of at most {limits.max_horizon} steps"
     if reason is NoPlanReason.TIMEOUT:
-        return f"{who} ran out of time ({limits.timeout:g} s)"
+        return f"{who} ran out of time ({limits.timeout or 0:g} s)"
+    if reason is NoPlanReason.SEARCH_LIMIT:
+        return f"{who} ran out of memory ({limits.max_memory_mb} MiB)"
     return f"{who}: the goal cannot be reached from the beliefs"
 
 
@@ -287,7 +305,7 @@ class UnifiedPlanner(Planner):
         from unified_planning.io import PDDLReader
         from unified_planning.shortcuts import OneshotPlanner
 
-        deadline = time.perf_counter() + limits.timeout
+        deadline = None if limits.timeout is None else time.perf_counter() + limits.timeout
         problem = _prune(domain, problem, self.prune)
         self.calls += 1
         if self.pddl_dir is not None:
@@ -309,7 +327,7 @@ class UnifiedPlanner(Planner):
                         f"the engine cannot handle this domain ({_kind_gap(engine, up_problem)})",
                         "use the default engine fast-downward",
                     )
-                left = max(deadline - time.perf_counter(), 0.01)
+                left = None if deadline is None else max(deadline - time.perf_counter(), 0.01)
                 with warnings.catch_warnings():
                     # pyperplan ignores timeouts and says so on every call
                     warnings.filterwarnings("ignore", "(?i).*does not support timeout")

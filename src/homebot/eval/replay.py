@@ -1,0 +1,149 @@
+"""``homebot replay DIR ROW``: run one row of a bench folder again and compare.
+
+The folder's ``run.json`` names the suite and the batch's arguments; the
+suite is expanded again (generation is seeded, so it gives the same
+episodes), the row's episode is found by its id (``scenario/planner/seed``)
+or its 1-based position in ``results.csv``, and run through the same
+function the batch ran (:func:`homebot.eval.episode.run_scenario`). The
+new row is compared with the recorded one and the new trace with the kept
+trace file, both without wall-clock figures.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from homebot.errors import InputError, UnknownNameError
+from homebot.eval.episode import EpisodeSpec, Row, row_id, run_scenario, trace_file, trace_json
+from homebot.eval.folder import TRACES_DIR, read_run, suite_ref
+from homebot.eval.results import read_rows
+from homebot.executive.trace import comparable
+
+__all__ = ["Replay", "replay", "find_episode", "read_trace"]
+
+
+@dataclass(frozen=True)
+class Replay:
+    """A row run again, beside what the folder recorded for it.
+
+    Attributes:
+        id: the row's id.
+        row: the new row.
+        trace: the new trace (JSON, as a trace file holds it).
+        recorded_row: the row in ``results.csv`` (``None`` when the folder has none).
+        recorded_trace: the kept trace file's content (``None`` when none was kept).
+    """
+
+    id: str
+    row: Row
+    trace: dict[str, Any]
+    recorded_row: Row | None
+    recorded_trace: dict[str, Any] | None
+
+    @property
+    def same_row(self) -> bool | None:
+        """The new row equals the recorded one without wall-clock figures (``None``: none)."""
+        if self.recorded_row is None:
+            return None
+        return self.row.comparable() == self.recorded_row.comparable()
+
+    @property
+    def same_trace(self) -> bool | None:
+        """The new trace equals the kept one without wall-clock figures (``None``: none kept)."""
+        if self.recorded_trace is None:
+            return None
+        return comparable(self.trace) == comparable(self.recorded_trace)
+
+    @property
+    def identical(self) -> bool:
+        """Every recorded part was reproduced."""
+        return self.same_row is not False and self.same_trace is not False
+
+    def differences(self) -> list[str]:
+        """What differs, one line each (row columns; the first differing trace part)."""
+        out: list[str] = []
+        if self.recorded_row is not None:
+            new, old = self.row.comparable(), self.recorded_row.comparable()
+            out += [
+                f"row {k}: recorded {old[k]!r}, now {new[k]!r}" for k in new if new[k] != old[k]
+            ]
+        if self.recorded_trace is not None and not self.same_trace:
+            new_t, old_t = comparable(self.trace), comparable(self.recorded_trace)
+            for key in new_t.keys() | old_t.keys():
+                if new_t.get(key) != old_t.get(key):
+                    out.append(f"trace {key} differs")
+        return out
+
+
+def read_trace(path: Path) -> dict[str, Any]:
+    """A trace file's JSON."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise InputError(str(path), f"cannot read the trace ({exc.strerror})") from None
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{path}:{exc.lineno}", f"not JSON: {exc.msg}") from None
+    if not isinstance(data, dict):
+        raise InputError(str(path), "a trace is a JSON object")
+    return data
+
+
+def find_episode(folder: Path, row: str) -> tuple[EpisodeSpec, Row | None]:
+    """The episode of ``row`` (an id or a 1-based position) and its recorded row."""
+    from homebot.eval.bench import episodes_of
+
+    rec = read_run(folder)
+    ref, sha = suite_ref(rec.suite)
+    if sha != rec.suite_sha256:
+        raise InputError(
+            f"{folder / 'run.json'}: suite",
+            f"the suite {ref} changed since the batch ran (its SHA-256 differs)",
+            "restore the suite file the batch ran, or run the batch again",
+        )
+    rows = read_rows(folder) if (folder / "results.csv").exists() else []
+    wanted = row
+    if row.isdigit():
+        n = int(row)
+        if not 1 <= n <= len(rows):
+            raise InputError(
+                "ROW", f"row {n} is not in {folder / 'results.csv'} ({len(rows)} rows)"
+            )
+        r = rows[n - 1]
+        wanted = row_id(r.scenario, r.planner, r.seed)
+    _, eps = episodes_of(
+        rec.suite, rec.planners, seeds=rec.seeds, level=rec.level, backend=rec.backend,
+        limit=rec.limit,
+    )  # fmt: skip
+    by_id = {e.id: e for e in eps}
+    if wanted not in by_id:
+        raise UnknownNameError("ROW", "row", wanted, by_id)
+    recorded = {row_id(r.scenario, r.planner, r.seed): r for r in rows}
+    return by_id[wanted], recorded.get(wanted)
+
+
+def replay(directory: str | os.PathLike[str], row: str) -> Replay:
+    """Run ``row`` of the bench folder ``directory`` again.
+
+    Args:
+        directory: a folder written by ``homebot bench SUITE --out DIR``.
+        row: ``scenario/planner/seed`` (as the trace files and the report name
+            rows) or the row's 1-based position in ``results.csv``.
+
+    Raises:
+        InputError: no run record, a changed suite, an unknown row.
+    """
+    folder = Path(directory)
+    spec, recorded = find_episode(folder, row)
+    new_row, trace = run_scenario(spec)
+    kept = folder / TRACES_DIR / trace_file(spec.scenario.name, spec.planner, spec.seed)
+    return Replay(
+        id=spec.id,
+        row=new_row,
+        trace=trace_json(new_row, trace),
+        recorded_row=recorded,
+        recorded_trace=read_trace(kept) if kept.exists() else None,
+    )
