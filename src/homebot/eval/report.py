@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import io
 import os
-from collections import Counter
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 from homebot.eval.episode import Row
 from homebot.eval.metrics import by_level, by_planner, group, summarise
+from homebot.eval.reasons import group_reasons
 from homebot.eval.results import read_rows
 from homebot.fileio import atomic_write_bytes
 from homebot.world.io import atomic_write_text
@@ -149,20 +149,31 @@ def render_markdown(rows: Sequence[Row], images: Sequence[tuple[str, str]] = ())
     lines += ["", "## Outcomes", "", "| status | episodes |", "|---|---:|"]
     for status, n in total.statuses.items():
         lines.append(f"| {status} | {n} |")
-    reasons = Counter(_reason_kind(r.reason) for r in rows if not r.success)
-    if reasons:
-        lines += ["", "Most common failure reasons:", ""]
-        lines += [f"* {n} × {why}" for why, n in reasons.most_common(8)]
+    groups = group_reasons(rows)
+    if groups:
+        lines += [
+            "",
+            "## Failure reasons",
+            "",
+            "Failed rows grouped by status and reason template, with one example each "
+            "(`homebot replay DIR ROW` runs it again; its trace is in `traces/`).",
+            "",
+            "| status | reason | episodes | example row | example reason |",
+            "|---|---|---:|---|---|",
+        ]
+        for g in groups:
+            lines.append(
+                f"| {g.status} | {_cell(g.template)} | {g.count} | `{g.example_id}` "
+                f"| {_cell(g.example)} |"
+            )
     for title, name in images:
         lines += ["", f"## {title}", "", f"![{title}]({name})"]
     return "\n".join(lines) + "\n"
 
 
-def _reason_kind(reason: str) -> str:
-    """A reason with the names taken out, so like failures count together."""
-    words = reason.split()
-    keep = [w for w in words if not any(ch.isdigit() or ch == "_" for ch in w)]
-    return " ".join(keep[:10]) or "(no reason)"
+def _cell(text: str) -> str:
+    """Text safe inside a Markdown table cell."""
+    return text.replace("|", "\\|")
 
 
 def report(directory: str | os.PathLike[str]) -> Path:

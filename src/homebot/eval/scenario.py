@@ -196,6 +196,25 @@ def parse_goal(text: str, where: str) -> Frame:
             where, "frame action", act or "", [a.value for a in FrameAction]
         ) from None
     number = int(m.group(2)) if m.group(2) else 1
+    example = "write action(robot, get, beer, kitchen, jamie)"
+    if action in (FrameAction.GET, FrameAction.PUT, FrameAction.FIND) and obj is None:
+        raise InputError(
+            where, f"a '{action.value}' frame needs an object (its second role)", example
+        )
+    if action is FrameAction.PUT and goal is None:
+        raise InputError(
+            where,
+            "a 'put' frame needs a place (its last role)",
+            "write action(robot, put, cup, none, tea_table)",
+        )
+    if action is FrameAction.GO and obj is None and goal is None:
+        raise InputError(
+            where,
+            "a 'go' frame needs where to go (its last role)",
+            "write action(robot, go, none, none, study)",
+        )
+    if number < 1:
+        raise InputError(where, f"number({number}, ...) asks for nothing", "count 1 or more")
     return Frame(action, obj, src, goal, number)
 
 
@@ -341,6 +360,10 @@ def check_scenario(s: Scenario, f: Fields) -> None:
         if ev.door not in doors:
             raise UnknownNameError(u.items("door_events")[i].where("door"), "door", ev.door, doors)
     known = set(world.names) | set(world.categories.names)
+    for i, frame in enumerate(s.goal):
+        for name in (frame.object, frame.source, frame.goal):
+            if name is not None and name not in known:
+                raise UnknownNameError(f.where("goal", i), "name", name, known)
     for i, e in enumerate(s.expect):
         for name in e.names():
             if name not in known:

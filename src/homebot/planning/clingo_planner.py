@@ -151,7 +151,8 @@ def decode_answer(
         if atom.pred != "occ" or len(atom.args) != 2:
             continue
         act, step = atom.args
-        assert isinstance(step, str)
+        if not isinstance(step, str) or not step.isdigit():
+            raise ValueError(f"{atom}: the step of an occ/2 atom must be a number")
         timed.append((int(step), act if isinstance(act, Atom) else Atom(act)))
     timed.sort(key=lambda x: x[0])
     by_route = {route_term(name): (name, table) for name, table in (routes or {}).items()}

@@ -224,7 +224,10 @@ class _Writer:
             preds.append(f"    ({enc.preds[p.name]}{_sig(p.arg_types, enc)})")
         for n in self.d.assumable:
             decl = self.d.predicate(n)
-            assert decl is not None  # the checker makes sure
+            if decl is None:  # the checker refuses this; an unchecked domain may not
+                raise InputError(
+                    f"{self.d.source}: assumable {n}", "is not a declared predicate", "declare it"
+                )
             preds.append(f"    ({ASSUME}_{n}{_sig(decl.arg_types, enc)})")
         for tested in sorted(enc.tested):
             preds.append(f"    ({enc.test_pred(tested)} ?x - {enc.param_type(tested)})")
@@ -405,9 +408,15 @@ def problem_to_pddl(domain: Domain, problem: Problem, name: str = "homebot_probl
         if n.lower() in _RESERVED:
             raise InputError(f"problem: name {n!r}", "is a PDDL keyword", "rename it")
     _unique_ci(sorted(names | set(consts)), "problem: names", "object")
+    used = _types_by_use(
+        domain, list(problem.statics | problem.init | problem.goal | problem.goal_not)
+    )
     objects: dict[str, str] = {}
     for n in sorted(names - set(consts)):
-        objects[n] = _most_specific(domain, n, typed.get(n, []))
+        # a name the beliefs give no type (an object only the goal names) is
+        # typed by the predicates it appears in: every object is declared with
+        # a type of the domain (PDDL readers refuse an undeclared one)
+        objects[n] = _most_specific(domain, n, typed.get(n, [])) or _lowest(domain, used.get(n, []))
     member = dict(objects) | consts
     init: list[str] = []
     for t in sorted(enc.tested):
@@ -430,7 +439,9 @@ def problem_to_pddl(domain: Domain, problem: Problem, name: str = "homebot_probl
             )
         text = atom_to_pddl(domain, enc, g)
         goal.append(text if positive else f"(not {text})")
-    obj_lines = [f"    {n} - {enc.pddl[t] if t else ROOT}" for n, t in sorted(objects.items())]
+    obj_lines = [
+        f"    {n} - {enc.pddl[t]}" if t else f"    {n}" for n, t in sorted(objects.items())
+    ]
     return (
         f"(define (problem {name})\n"
         f"  (:domain {domain.name})\n"
@@ -439,6 +450,29 @@ def problem_to_pddl(domain: Domain, problem: Problem, name: str = "homebot_probl
         f"  (:goal (and {' '.join(goal)}))\n"
         ")\n"
     )
+
+
+def _types_by_use(domain: Domain, atoms: list[Atom]) -> dict[str, list[str]]:
+    """Every name → the declared argument types of the places it fills in ``atoms``."""
+    out: dict[str, list[str]] = {}
+    for a in atoms:
+        if a.pred == ASSUME and len(a.args) == 1 and isinstance(a.args[0], Atom):
+            a = a.args[0]
+        decl = domain.predicate(a.pred)
+        if decl is None or len(decl.arg_types) != len(a.args):
+            continue
+        for arg, typ in zip(a.args, decl.arg_types, strict=True):
+            if isinstance(arg, str) and typ in domain.type_names:
+                out.setdefault(arg, []).append(typ)
+    return out
+
+
+def _lowest(domain: Domain, types: list[str]) -> str:
+    """The most specific of ``types`` that every other one contains (``""``: none such)."""
+    for t in sorted(set(types)):
+        if all(domain.is_subtype(t, o) for o in types):
+            return t
+    return ""
 
 
 def _most_specific(domain: Domain, name: str, types: list[str]) -> str:

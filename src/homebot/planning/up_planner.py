@@ -151,7 +151,8 @@ class FastDownwardPlanner(Planner):
         self.calls += 1
         with _folder(self.pddl_dir, self.calls) as tmp:
             dom, prob = write_pddl(domain, problem, tmp)
-            assert prob is not None
+            if prob is None:  # write_pddl writes a problem whenever it is given one
+                raise ClassicalPlannerError("no problem file was written")
             plan_file = Path(tmp) / "sas_plan"
             cmd = [
                 sys.executable,
@@ -181,6 +182,8 @@ class FastDownwardPlanner(Planner):
                 steps = decoder.lines(plan_file.read_text(encoding="utf-8"))
                 return _within(steps, limits, self.name, "Fast Downward")
         reason = _FD_NO_PLAN.get(code)
+        if reason is None and code in (30, 31) and "MemoryError" in log:
+            reason = NoPlanReason.SEARCH_LIMIT  # the translator died of the memory limit
         if reason is None:
             tail = "\n".join(log.strip().splitlines()[-8:])
             raise ClassicalPlannerError(f"Fast Downward failed (exit code {code}):\n{tail}")

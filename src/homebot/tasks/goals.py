@@ -112,7 +112,10 @@ class _Builder:
     # ---- objects -----------------------------------------------------------
     def _things(self, f: Frame) -> list[str]:
         """Objects for the frame: known matching ones at the source, else hypotheses."""
-        assert f.object is not None
+        if f.object is None:
+            raise InputError(
+                "command", f"'{f.action.value}' needs an object", "say what to bring, put or find"
+            )
         b = self.beliefs
         cats = b.static.categories
         if f.object not in cats:  # an instance name
@@ -221,7 +224,8 @@ class _Builder:
         raise InputError("command", f"unsupported frame action {f.action}")  # pragma: no cover
 
     def _person(self, f: Frame, person: str | None) -> SubGoal:
-        assert person is not None
+        if person is None:
+            raise InputError("command", f"'{f.action.value}' needs a person", "name who to find")
         room = f.source if f.source in self.beliefs.static.rooms else None
         if room is not None and not self.beliefs.holds(Atom("inRoom", (person, room))):
             old = [a for a in self.beliefs.fluents if a.pred == "inRoom" and a.args[0] == person]

@@ -1,0 +1,134 @@
+"""Budgets that do not depend on the machine (issue 12).
+
+A planning call's outcome is a function of the problem and its budget in
+machine-independent units (horizon, clingo conflicts, Fast Downward memory);
+wall time is measured and decides nothing unless a wall limit is asked for.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from dataclasses import replace
+
+import pytest
+
+from homebot.eval.bench import episodes_of
+from homebot.eval.episode import EpisodeSpec, run_scenario
+from homebot.eval.homes import generate_home
+from homebot.eval.scenario import loads_scenario
+from homebot.knowledge.policies import make_beliefs
+from homebot.planning.atoms import Atom
+from homebot.planning.domain import load_domain
+from homebot.planning.plan import NoPlan, NoPlanReason, Plan
+from homebot.planning.planner import Limits, get_planner
+
+
+@pytest.fixture(scope="module")
+def sample() -> list[EpisodeSpec]:
+    _, eps = episodes_of("smoke", limit=8)
+    return [eps[i] for i in (0, 1, 3, 7)]
+
+
+def _outcomes(eps: list[EpisodeSpec]) -> list[tuple[dict[str, object], dict[str, object]]]:
+    """Rows and traces without wall-clock figures."""
+    out = []
+    for e in eps:
+        row, trace = run_scenario(e)
+        out.append((row.comparable(), trace.comparable()))
+    return out
+
+
+@pytest.fixture
+def cpu_hog() -> Iterator[None]:
+    """Two busy processes (the machine has two cores) for the length of a test."""
+    hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        time.sleep(0.2)
+        yield
+    finally:
+        for h in hogs:
+            h.kill()
+            h.wait()
+
+
+Outcomes = list[tuple[dict[str, object], dict[str, object]]]
+
+
+@pytest.fixture(scope="module")
+def alone(sample: list[EpisodeSpec]) -> Outcomes:
+    """The sample's rows and traces on the machine as it is (module scope: before any hog)."""
+    return _outcomes(sample)
+
+
+def test_rows_beside_a_cpu_hog_are_identical(
+    sample: list[EpisodeSpec], alone: Outcomes, cpu_hog: None
+) -> None:
+    busy = _outcomes(sample)
+    assert any(row["plans"] for row, _ in busy)
+    assert busy == alone
+
+
+def test_a_clock_a_thousand_times_slower_changes_no_row(
+    sample: list[EpisodeSpec], alone: Outcomes, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # every reading of the clock says 30 s passed: any wall-clock limit (the old 10 s
+    # planning timeout) would end planning; the machine-independent budget does not
+    real = time.perf_counter
+    ticks = [0]
+
+    def slow() -> float:
+        ticks[0] += 1
+        return real() + 30.0 * ticks[0]
+
+    monkeypatch.setattr(time, "perf_counter", slow)
+    assert _outcomes(sample) == alone
+
+
+def _two_goal_problem():  # type: ignore[no-untyped-def]
+    w = generate_home(12, 30, 5)
+    objs = [o.name for o in w.objects]
+    goal = [
+        Atom("isHeld", (objs[0], w.people[0].name)),
+        Atom("isPlaced", (objs[1], w.objects[2].location)),
+    ]
+    return load_domain("kejia"), make_beliefs(w, "omniscient").problem(goal)
+
+
+def test_the_conflict_budget_ends_a_search_the_same_way_every_time() -> None:
+    domain, problem = _two_goal_problem()
+    planner = get_planner("asp")
+    small = [planner.plan(domain, problem, Limits(max_conflicts=1)) for _ in range(3)]
+    for r in small:
+        assert isinstance(r, NoPlan) and r.reason is NoPlanReason.SEARCH_LIMIT
+        assert r.message == small[0].message and "1 conflicts" in r.message
+    full = planner.plan(domain, problem, Limits())
+    assert isinstance(full, Plan) and len(full.steps) == 7
+    assert Limits().timeout is None  # no wall-clock limit unless asked for
+
+
+def test_a_wall_limit_applies_only_when_asked_for() -> None:
+    domain, problem = _two_goal_problem()
+    r = get_planner("asp").plan(domain, problem, Limits(timeout=0.0))
+    assert isinstance(r, NoPlan) and r.reason is NoPlanReason.TIMEOUT and "wall-clock" in r.message
+
+
+def test_a_scenario_declares_its_search_budget() -> None:
+    text = (
+        "name: tight\nworld: {rooms: 12, objects: 30, seed: 5}\n"
+        "command: bring me a cup\nbudget: {max_conflicts: 1, max_horizon: 30}\n"
+    )
+    s = loads_scenario(text)
+    assert s.limits.max_conflicts == 1 and s.limits.planning_timeout is None
+    budget = s.limits.budget()
+    assert budget.planning == Limits(max_horizon=30, max_conflicts=1, timeout=None)
+    assert (
+        loads_scenario(text.replace("max_conflicts: 1", "max_conflicts: null")).limits.max_conflicts
+        is None
+    )
+    row, _ = run_scenario(EpisodeSpec(s, "asp", 0))
+    again, _ = run_scenario(EpisodeSpec(replace(s), "asp", 0))
+    assert row.comparable() == again.comparable()
+    assert row.status == "unreachable" and "search budget of 1 conflicts" in row.reason
