@@ -46,6 +46,8 @@ class EpisodeInputs:
         command: the command text (kept in the trace; parsed when ``frames`` is empty).
         frames: the command's action frames, when the caller has them already
             (a scenario's ``goal``, or frames parsed once for many episodes).
+        goal: goal atoms (``"clean(kitchen_table)"``) to achieve instead of a
+            command (a user's own domain, whose verbs the language does not know).
         backend: the backend's registry name.
         backend_seed: the seed of the backend's generator.
         faults: what goes wrong while the backend runs.
@@ -60,6 +62,7 @@ class EpisodeInputs:
     truth: World
     command: str
     frames: tuple[Frame, ...] = ()
+    goal: str | None = None
     backend: str = "symbolic"
     backend_seed: int = 0
     faults: Faults = field(default_factory=Faults)
@@ -101,7 +104,11 @@ def frames_of(inputs: EpisodeInputs) -> tuple[Frame, ...]:
 
 
 def execute(inputs: EpisodeInputs, trace: Trace | None = None) -> tuple[RunResult, Backend]:
-    """Run one episode: frames → task → executive on a new backend.
+    """Run one episode: frames (or goal atoms) → task → executive on a new backend.
+
+    Everything the run needs is checked before it starts: the domain, the
+    planner, the backend, and that the backend can run every action of the
+    domain (:func:`homebot.sim.capability.check_backend_can_run`).
 
     Args:
         inputs: what to run.
@@ -117,14 +124,22 @@ def execute(inputs: EpisodeInputs, trace: Trace | None = None) -> tuple[RunResul
             unknown backend, planner, domain or belief policy.
     """
     from homebot.session import make_backend
-    from homebot.tasks.goals import make_task
+    from homebot.sim.capability import check_backend_can_run
+    from homebot.tasks.goals import goal_task, make_task
 
-    frames = frames_of(inputs)
-    beliefs = make_beliefs(inputs.declared, inputs.beliefs)
-    task, beliefs = make_task(frames, beliefs)
     domain = load_domain(inputs.domain)
     planner = get_planner(inputs.planner)
+    beliefs = make_beliefs(inputs.declared, inputs.beliefs)
+    if inputs.goal is not None:
+        from homebot.planning.problem import goal_from_text
+
+        frames: tuple[Frame, ...] = ()
+        task = goal_task(goal_from_text(inputs.goal))
+    else:
+        frames = frames_of(inputs)
+        task, beliefs = make_task(frames, beliefs)
     backend = make_backend(inputs.backend, inputs.truth, inputs.backend_seed, inputs.faults)
+    check_backend_can_run(backend, domain)
     if trace is None:
         trace = Trace()
     trace.command = inputs.command

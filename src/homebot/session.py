@@ -25,6 +25,9 @@ __all__ = [
     "search_budget",
     "backend_names",
     "make_backend",
+    "register_backend",
+    "backend_factory",
+    "check_backend",
     "DEMO_COMMAND",
 ]
 
@@ -38,6 +41,9 @@ def _symbolic(world: World, seed: int, faults: Faults) -> Backend:
 
 
 def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
+    from homebot.sim.compile_note import note_if_cold
+
+    note_if_cold()
     try:
         module = importlib.import_module("homebot.sim.kinematic")
     except ImportError as exc:
@@ -49,18 +55,56 @@ def _kinematic(world: World, seed: int, faults: Faults) -> Backend:
 _BACKENDS: dict[str, BackendFactory] = {"symbolic": _symbolic, "kinematic": _kinematic}
 
 
-def backend_names() -> list[str]:
-    """The registered backend names."""
-    return sorted(_BACKENDS)
+def backend_names(*, plugins: bool = True) -> list[str]:
+    """The registered backend names (and, with ``plugins``, installed plug-ins)."""
+    names = set(_BACKENDS)
+    if plugins:
+        from homebot.plugins import BACKENDS_GROUP, entry_point_names
+
+        names.update(entry_point_names(BACKENDS_GROUP))
+    return sorted(names)
+
+
+def register_backend(name: str, factory: BackendFactory) -> None:
+    """Make ``factory(world, seed, faults)`` available as ``backend=name`` in this process."""
+    if not name or name in _BACKENDS:
+        raise ValueError(f"backend name {name!r} is empty or taken")
+    _BACKENDS[name] = factory
+
+
+def backend_factory(name: str) -> BackendFactory:
+    """The factory of backend ``name``: registered, a plug-in, or ``package.module:Name``.
+
+    A plug-in is called as ``factory(world, seed=..., faults=...)``.
+    """
+    if name in _BACKENDS:
+        return _BACKENDS[name]
+    from homebot.plugins import BACKENDS_GROUP, find_plugin
+
+    found = find_plugin(BACKENDS_GROUP, name, "--backend")
+    if found is None:
+        raise UnknownNameError("--backend", "backend", name, backend_names())
+    if not callable(found):
+        raise InputError("--backend", f"{name!r} is not a backend class or factory")
+
+    def plugin(world: World, seed: int, faults: Faults) -> Backend:
+        backend: Backend = found(world, seed=seed, faults=faults)
+        return backend
+
+    return plugin
+
+
+def check_backend(name: str, where: str = "--backend") -> None:
+    """Raise an :class:`InputError` at ``where`` unless ``name`` is a backend."""
+    try:
+        backend_factory(name)
+    except InputError as exc:
+        raise InputError(where, exc.problem, exc.hint) from None
 
 
 def make_backend(name: str, world: World, seed: int = 0, faults: Faults | None = None) -> Backend:
     """A new backend of the registered kind ``name``."""
-    try:
-        factory = _BACKENDS[name]
-    except KeyError:
-        raise UnknownNameError("--backend", "backend", name, _BACKENDS) from None
-    return factory(world, seed, faults or Faults())
+    return backend_factory(name)(world, seed, faults or Faults())
 
 
 @dataclass(frozen=True)
@@ -77,6 +121,8 @@ class Episode:
     speaker: str | None = None
     faults: Faults = field(default_factory=Faults)
     budget: Budget = field(default_factory=Budget)
+    goal: str | None = None
+    """Goal atoms (``"clean(kitchen_table)"``) to achieve instead of parsing ``command``."""
 
 
 def search_budget(budget: Budget, faults: Faults) -> Budget:
@@ -91,12 +137,16 @@ def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
     """Parse, make the task, run it; returns the result and the backend (for pictures).
 
     The world is both the declared one and the truth (the faults say what
-    goes wrong); the backend's seed is ``ep.seed``.
+    goes wrong); the backend's seed is ``ep.seed``. Everything the run needs
+    is checked before it starts: the domain, the planner, the backend, and
+    that the backend can run every action of the domain
+    (:func:`homebot.sim.capability.check_backend_can_run`).
     """
     inputs = EpisodeInputs(
         declared=ep.world,
         truth=ep.world,
         command=ep.command,
+        goal=ep.goal,
         backend=ep.backend,
         backend_seed=ep.seed,
         faults=ep.faults,

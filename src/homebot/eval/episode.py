@@ -243,7 +243,7 @@ def inputs_for(spec: EpisodeSpec) -> EpisodeInputs:
         backend_seed=int(backend_ss.generate_state(1)[0]),
         faults=faults,
         planner=spec.planner,
-        domain="kejia",
+        domain=s.domain,
         beliefs=s.beliefs,
         speaker=s.speaker,
         budget=s.limits.budget(),

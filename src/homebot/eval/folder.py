@@ -54,6 +54,7 @@ class RunRecord:
     backend: str | None
     limit: int | None
     traces: str
+    domain: str | None = None
 
     def to_json(self) -> dict[str, Any]:
         """The record as JSON."""
@@ -66,6 +67,7 @@ class RunRecord:
             "backend": self.backend,
             "limit": self.limit,
             "traces": self.traces,
+            "domain": self.domain,
         }
 
 
@@ -141,6 +143,7 @@ def read_run(folder: Path) -> RunRecord:
             backend=data["backend"],
             limit=data["limit"],
             traces=str(data["traces"]),
+            domain=data.get("domain"),
         )
     except (KeyError, TypeError, ValueError) as exc:
         raise InputError(str(path), f"not a run record ({type(exc).__name__}: {exc})") from None

@@ -27,15 +27,18 @@ __all__ = ["KNOWN", "ReasonGroup", "reason_template", "group_reasons"]
 
 #: (pattern, template) of the messages whose shape homebot knows, tried in order.
 KNOWN: tuple[tuple[str, str], ...] = (
-    (r"no \S+ found in \S+ after searching .+", "no {category} found in {room} after searching {places}"),
+    (r"no \S+ found in \S+ after searching .+",
+     "no {category} found in {room} after searching {places}"),
     (r"no \S+ found after searching .+", "no {category} found after searching {places}"),
     (r"\d+ consecutive action failures", "{n} consecutive action failures"),
     (r"gave up after \d+ replans", "gave up after {n} replans"),
     (r"sim time budget of [\d.e+]+ s (used|overrun)", "sim time budget of {n} s overrun"),
     (r"wall-clock guard of [\d.e+]+ s hit", "wall-clock guard of {n} s hit"),
     (r"no result within [\d.e+]+ s wall clock.*", "no result within {n} s wall clock"),
-    (r"planning timed out at horizon \d+.*", "planning timed out at horizon {n} (wall-clock limit)"),
-    (r"search budget of \d+ conflicts spent at horizon \d+", "search budget of {n} conflicts spent"),
+    (r"planning timed out at horizon \d+.*",
+     "planning timed out at horizon {n} (wall-clock limit)"),
+    (r"search budget of \d+ conflicts spent at horizon \d+",
+     "search budget of {n} conflicts spent"),
     (r"no plan of at most \d+ steps.*", "no plan of at most {n} steps"),
     (r"the worker process died", "the worker process died"),
 )  # fmt: skip

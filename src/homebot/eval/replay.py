@@ -116,7 +116,7 @@ def find_episode(folder: Path, row: str) -> tuple[EpisodeSpec, Row | None]:
         wanted = row_id(r.scenario, r.planner, r.seed)
     _, eps = episodes_of(
         rec.suite, rec.planners, seeds=rec.seeds, level=rec.level, backend=rec.backend,
-        limit=rec.limit,
+        limit=rec.limit, domain=rec.domain,
     )  # fmt: skip
     by_id = {e.id: e for e in eps}
     if wanted not in by_id:
