@@ -18,6 +18,7 @@ give the same trace.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 from homebot.executive.loop import Budget, Executive, RunResult
@@ -28,6 +29,7 @@ from homebot.planning.domain import load_domain
 from homebot.planning.planner import get_planner
 from homebot.sim.backend import Backend
 from homebot.sim.faults import Faults
+from homebot.sim.recording import TruthRecorder
 from homebot.world.model import World
 
 __all__ = ["EpisodeInputs", "episode_budget", "execute", "frames_of", "MAX_SEARCH_ROUNDS"]
@@ -103,7 +105,13 @@ def frames_of(inputs: EpisodeInputs) -> tuple[Frame, ...]:
     return tuple(parse_command(inputs.command, inputs.declared, speaker=inputs.speaker))
 
 
-def execute(inputs: EpisodeInputs, trace: Trace | None = None) -> tuple[RunResult, Backend]:
+def execute(
+    inputs: EpisodeInputs,
+    trace: Trace | None = None,
+    *,
+    pace: float | None = None,
+    follow: Callable[[Trace, TruthRecorder], None] | None = None,
+) -> tuple[RunResult, Backend]:
     """Run one episode: frames (or goal atoms) → task → executive on a new backend.
 
     Everything the run needs is checked before it starts: the domain, the
@@ -114,10 +122,16 @@ def execute(inputs: EpisodeInputs, trace: Trace | None = None) -> tuple[RunResul
         inputs: what to run.
         trace: the trace to fill (pass one to keep what was recorded when the
             episode is interrupted); a new one by default.
+        pace: run at most this many times faster than real time (a live viewer;
+            it waits, and changes nothing in the run).
+        follow: called once with the trace and the truth recorder before the
+            first action (a live viewer reads them while the run goes on).
 
     Returns:
         The executive's result (its trace has ``metrics`` ``backend`` and
-        ``backend_seed``) and the backend (its truth, for checks and pictures).
+        ``backend_seed``, the world's name and, under ``truth``, what truly
+        changed after every action: :class:`~homebot.sim.recording.TruthRecorder`)
+        and the backend (its truth, for checks and pictures).
 
     Raises:
         InputError: a command, frame or name the task layer cannot use, an
@@ -140,11 +154,17 @@ def execute(inputs: EpisodeInputs, trace: Trace | None = None) -> tuple[RunResul
         task, beliefs = make_task(frames, beliefs)
     backend = make_backend(inputs.backend, inputs.truth, inputs.backend_seed, inputs.faults)
     check_backend_can_run(backend, domain)
+    recorder = TruthRecorder(backend, pace=pace)
     if trace is None:
         trace = Trace()
     trace.command = inputs.command
     trace.frames = [str(f) for f in frames]
-    executive = Executive(domain, planner, backend, episode_budget(inputs.budget, inputs.faults))
+    trace.world = inputs.declared.name
+    trace.truth = recorder.records
+    budget = episode_budget(inputs.budget, inputs.faults)
+    executive = Executive(domain, planner, recorder, budget)
+    if follow is not None:
+        follow(trace, recorder)
     result = executive.run(task, beliefs, trace)
     result.trace.metrics["backend"] = inputs.backend
     result.trace.metrics["backend_seed"] = inputs.backend_seed

@@ -13,9 +13,11 @@ from dataclasses import dataclass, field
 
 from homebot.errors import InputError, UnknownNameError
 from homebot.executive.loop import Budget, RunResult
+from homebot.executive.trace import Trace
 from homebot.pipeline import EpisodeInputs, episode_budget, execute
 from homebot.sim.backend import Backend
 from homebot.sim.faults import Faults
+from homebot.sim.recording import TruthRecorder
 from homebot.sim.symbolic import SymbolicBackend
 from homebot.world.model import World
 
@@ -133,14 +135,27 @@ def search_budget(budget: Budget, faults: Faults) -> Budget:
     return episode_budget(budget, faults)
 
 
-def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
+def run_episode(
+    ep: Episode,
+    *,
+    pace: float | None = None,
+    follow: Callable[[Trace, TruthRecorder], None] | None = None,
+) -> tuple[RunResult, Backend]:
     """Parse, make the task, run it; returns the result and the backend (for pictures).
 
     The world is both the declared one and the truth (the faults say what
     goes wrong); the backend's seed is ``ep.seed``. Everything the run needs
     is checked before it starts: the domain, the planner, the backend, and
     that the backend can run every action of the domain
-    (:func:`homebot.sim.capability.check_backend_can_run`).
+    (:func:`homebot.sim.capability.check_backend_can_run`). The trace
+    records the truth after every action (``trace.truth``, for the viewer and
+    recordings; the executive itself never sees it).
+
+    Args:
+        ep: what to run.
+        pace: run at most this many times faster than real time (a live viewer).
+        follow: called once with the trace and the recorder before the first
+            action, so that a live viewer can read them while the run goes on.
     """
     inputs = EpisodeInputs(
         declared=ep.world,
@@ -156,6 +171,6 @@ def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
         speaker=ep.speaker,
         budget=ep.budget,
     )
-    result, backend = execute(inputs)
+    result, backend = execute(inputs, pace=pace, follow=follow)
     result.trace.metrics["seed"] = ep.seed
     return result, backend
