@@ -155,3 +155,16 @@ def test_a_door_closed_during_a_drive_blocks_it(kejia_home: World) -> None:
     assert b.truth.room_at(b.body.pose.x, b.body.pose.y) == "study"
     assert abs(b.plant.door_angle("study_corridor1")) < 0.05
     assert b.plant.robot_contacts() == []  # seen and stopped short, not bumped
+
+
+def test_a_grasp_that_does_not_hold_fails_the_pickup(kejia_home: World) -> None:
+    # contact-only grasping: no weld, the fingers' friction alone must lift the beer;
+    # whatever physics makes of it, the outcome says what really happened
+    b = _at_cupboard(kejia_home, grasp="contact")
+    out = b.execute(GroundAction("pickup", ("beer1", "cupboard", "gripper")), ActionContext())
+    in_hand = math.dist(b.plant.object_position("beer1"), b.plant.gripper_point()) < 0.08
+    assert (out.status is Status.SUCCESS) == in_hand
+    if not in_hand:
+        assert "not in the gripper" in out.reason
+        assert b.truth.object("beer1").location == b.resting_on("beer1") == "cupboard"
+        assert "beer1" not in b.holders

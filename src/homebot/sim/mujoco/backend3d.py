@@ -33,8 +33,8 @@ from typing import Any
 
 import numpy as np
 
-from homebot.knowledge.observations import Observation
-from homebot.outcome import Outcome
+from homebot.knowledge.observations import ObjectHeld, Observation
+from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
 from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
@@ -58,6 +58,10 @@ GRASPS = ("weld", "contact")
 
 _IN_HAND = 0.06
 """A grasp welds the object only when its centre is this close (m) to the gripper centre."""
+_HELD = 0.08
+"""After a pickup the object must be this close (m) to the gripper centre, or it slipped."""
+_SQUEEZE = 0.02
+"""A contact grasp drives the fingers this far (m, in all) past the object's width."""
 
 
 class MujocoBackend(KinematicBackend):
@@ -184,6 +188,33 @@ class MujocoBackend(KinematicBackend):
         self._motion_open = m
         return m
 
+    def _do_pickup(self, obj: str, loc: str, gripper: str, *, context: ActionContext) -> Outcome:
+        """The pickup skill, then the physics' verdict: is the object really in the hand?"""
+        out = super()._do_pickup(obj, loc, gripper, context=context)
+        real = context.resolve(obj)
+        if out.status is not Status.SUCCESS:
+            return out
+        self.body.catch_up()
+        if math.dist(self.plant.object_position(real), self.plant.gripper_point()) <= _HELD:
+            return out
+        # it slipped (or the fingers closed beside it): it stays where physics left it
+        self.plant.release(real)
+        self.plant.squeeze = 0.0
+        o = self._held_objects.pop(real)
+        del self.holders[real]
+        x, y, _ = self.plant.object_position(real)
+        where = self.resting_on(real) or o.location
+        cx, cy = self._world.location(where).rect.center
+        back = replace(o, location=where, offset=(x - cx, y - cy))
+        self._world = replace(self._world, objects=self._world.objects + (back,))
+        return Outcome(
+            Status.EXECUTION_FAILED,
+            f"grasp failed: {real} is not in the gripper after the pickup",
+            tuple(o2 for o2 in out.observations if not isinstance(o2, ObjectHeld)),
+            out.duration,
+            out.details,
+        )
+
     # ---- the Rig -------------------------------------------------------------------------
     def advance_to(self, t: float, trajectory: JointTrajectory | None = None) -> None:
         """Run clock and physics up to ``t``, the joints following ``trajectory``."""
@@ -289,6 +320,9 @@ class MujocoBackend(KinematicBackend):
             self.missed_grasps.append(name)  # the fingers closed beside it: nothing holds it
         elif self.grasp == "weld":
             self.plant.weld(name, "robot")
+        else:  # contact only: the fingers squeeze it and friction must hold it
+            self.plant.squeeze = _SQUEEZE
+            self.plant.set_joints({"gripper": self.upper.gripper.opening})
 
     def place(self, name: str, location: str, offset: tuple[float, float]) -> None:
         """Let go of ``name`` over ``location``: the weld is undone where the hand is, and
@@ -296,6 +330,7 @@ class MujocoBackend(KinematicBackend):
         retracts)."""
         self.body.catch_up()
         self.plant.release(name)
+        self.plant.squeeze = 0.0
         x, y, _ = self.plant.object_position(name)
         loc = self._world.location(location)
         cx, cy = loc.rect.center
@@ -306,6 +341,7 @@ class MujocoBackend(KinematicBackend):
         self.body.catch_up()
         super().hand_to(name, person)
         self.plant.weld(name, person)
+        self.plant.squeeze = 0.0
 
     def object_pose(self, name: str) -> tuple[float, float, float] | None:
         """Where object ``name`` is in the simulation (``None`` for an unknown name)."""

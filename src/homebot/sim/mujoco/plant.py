@@ -66,6 +66,8 @@ class Plant:
         """Physics steps taken."""
         self.step_seconds = 0.0
         """Process time spent stepping (for the benchmark)."""
+        self.squeeze = 0.0
+        """Metres the fingers are driven past a gripper opening (a contact grasp's grip)."""
         self.record_every = 0.25
         """Keep the state every this many seconds (for a video; 0: never)."""
         self.recorded: list[tuple[float, np.ndarray, np.ndarray, np.ndarray]] = []
@@ -208,7 +210,7 @@ class Plant:
         """
         for name, value in targets.items():
             if name == "gripper":
-                half = max(0.0, float(value)) / 2.0
+                half = max(0.0, float(value) - self.squeeze) / 2.0
                 for j in FINGER_JOINTS:
                     self.data.ctrl[self._pos_a[j]] = half
                     if snap:
