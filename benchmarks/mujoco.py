@@ -74,7 +74,8 @@ def main(argv: list[str] | None = None) -> int:
         print(
             f"run {k}: {r['status']}, sim {r['sim']:.1f} s, cpu {r['cpu']:.2f} s, "
             f"RTF {r['rtf']:.1f}x; physics {r['steps']} steps, {r['step_us']:.1f} us/step "
-            f"({r['physics_per_sim_s_ms']:.1f} ms per sim s, {100 * r['physics_share']:.0f}% of cpu); "
+            f"({r['physics_per_sim_s_ms']:.1f} ms per sim s, "
+            f"{100 * r['physics_share']:.0f}% of cpu); "
             f"laser {r['scans']} scans, {r['scan_ms']:.3f} ms/scan "
             f"({100 * r['laser_share']:.0f}%); camera {r['frames']} frames, "
             f"{r['render_ms']:.1f} ms/frame ({100 * r['render_share']:.0f}%)"
@@ -85,7 +86,8 @@ def main(argv: list[str] | None = None) -> int:
     met = "met" if rtf >= TARGET_RTF else "NOT met"
     print(
         f"median: RTF {rtf:.1f}x (target >= {TARGET_RTF:.0f}x: {met}), "
-        f"physics {step:.1f} us/step, render {render:.1f} ms/frame (depth + segmentation; RGB only for pictures)"
+        f"physics {step:.1f} us/step, render {render:.1f} ms/frame "
+        "(depth + segmentation; RGB only for pictures)"
     )
     return 0
 
