@@ -168,3 +168,47 @@ def test_a_grasp_that_does_not_hold_fails_the_pickup(kejia_home: World) -> None:
         assert "not in the gripper" in out.reason
         assert b.truth.object("beer1").location == b.resting_on("beer1") == "cupboard"
         assert "beer1" not in b.holders
+
+
+def test_people_are_seen_in_the_rendered_frame_where_they_stand(kejia_home: World) -> None:
+    b = MujocoBackend(kejia_home)
+    jamie = kejia_home.person("jamie").pose
+    p = b.body.pose
+    pan = math.atan2(jamie.y - p.y, jamie.x - p.x) - p.yaw
+    seen = b.camera.people_seen(b.world_now(), p, pan, 0.1, rng=np.random.default_rng(0))
+    hit = [s for s in seen if s.person == "jamie"]
+    assert hit and hit[0].room == "study"
+    assert hit[0].pose is not None
+    assert math.dist(hit[0].pose, (jamie.x, jamie.y)) < 0.15  # measured from the pixels
+    # looking the other way: nobody
+    away = b.camera.people_seen(b.world_now(), p, pan + math.pi, 0.1, rng=np.random.default_rng(0))
+    assert not [s for s in away if s.person == "jamie"]
+
+
+def test_odometry_integrates_the_wheels_and_the_views_are_drawn(
+    kejia_home: World, tmp_path: object
+) -> None:
+    from pathlib import Path
+
+    b = MujocoBackend(kejia_home)
+    out = b.execute(
+        GroundAction("moveIn", ("corridor1", "study", "study_corridor1")), ActionContext()
+    )
+    assert out.status is Status.SUCCESS
+    snap = b.snapshot()
+    ox, oy, _ = snap["odometry_pose"]
+    p = b.body.pose
+    assert b.body.odometer > 2.0
+    # dead reckoning from the wheel joints drifts (the wheels skid in turns), the truth
+    # (which the laser sees) does not
+    drift = math.hypot(ox - p.x, oy - p.y)
+    assert 0.0 < drift < 0.3 * b.body.odometer
+    folder = Path(str(tmp_path))
+    b.render_views(folder / "view.png")
+    from PIL import Image
+
+    img = Image.open(folder / "view.png")
+    assert img.size == (2 * b.spec.camera.width, b.spec.camera.height)
+    b.plant.recorded[:] = b.plant.recorded[::8]  # a short video is enough here
+    b.render_video(folder / "run.mp4")
+    assert (folder / "run.mp4").stat().st_size > 1000

@@ -38,6 +38,9 @@ from homebot.world.model import DoorState, Pose, World
 
 __all__ = ["MujocoBody", "PhysicalDriveLoop", "JOINT_TICK"]
 
+_RAMP = 4
+"""Sub-steps of a control tick over which the wheel command ramps to the new one."""
+
 JOINT_TICK = 0.02
 """Seconds between joint targets sent to the position actuators (50 Hz, as ros_control)."""
 
@@ -163,8 +166,14 @@ class PhysicalDriveLoop(DriveLoop):
         """Command the wheels, run the physics for one tick, read the pose back."""
         b = self.b
         p = b.plant
-        p.drive(v, w)
-        p.step(p.steps_for(dt))
+        # the wheels' controller ramps to the new command within the tick (a velocity
+        # smoother: a step in wheel speed would make the base skid)
+        n = p.steps_for(dt)
+        v0, w0 = b.v, b.w
+        for k in range(1, _RAMP + 1):
+            f = k / _RAMP
+            p.drive(v0 + f * (v - v0), w0 + f * (w - w0))
+            p.step(n * k // _RAMP - n * (k - 1) // _RAMP)
         b.clock.tick()
         b.read_physics()
         # the controller's state is the command it sent (as move_base's velocity smoother

@@ -315,7 +315,7 @@ class Camera3D:
             base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
         )
         f = self.frame(cam)
-        counts, _ = self._visible(f)
+        counts, ok = self._visible(f)
         out: list[PersonSeen] = []
         for person in world.people:
             g = self._person_geom.get(person.name)
@@ -323,13 +323,11 @@ class Camera3D:
                 continue
             if miss_prob > 0.0 and rng.random() < miss_prob:
                 continue
-            px, py = person.pose.x, person.pose.y
-            near = [
-                (_distance_to_rect(loc, px, py), loc.name)
-                for loc in world.locations_in(person.room)
-            ]
+            # where the person stands, from the pixels (the axis behind the seen surface)
+            mx, my, _ = self._measure(f, g, ok)
+            px, py = round(mx, 3), round(my, 3)
+            room = world.room_at(px, py) or person.room
+            near = [(_distance_to_rect(loc, px, py), loc.name) for loc in world.locations_in(room)]
             near = [(dd, n) for dd, n in near if dd <= near_radius]
-            out.append(
-                PersonSeen(t, person.name, person.room, min(near)[1] if near else "", (px, py))
-            )
+            out.append(PersonSeen(t, person.name, room, min(near)[1] if near else "", (px, py)))
         return out
