@@ -212,3 +212,14 @@ def test_odometry_integrates_the_wheels_and_the_views_are_drawn(
     b.plant.recorded[:] = b.plant.recorded[::8]  # a short video is enough here
     b.render_video(folder / "run.mp4")
     assert (folder / "run.mp4").stat().st_size > 1000
+
+
+def test_video_needs_the_mujoco_backend(
+    tmp_path: object, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from homebot.cli import main
+
+    code = main(["demo", "--backend", "kinematic", "--video", f"{tmp_path}/run.mp4"])
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--video" in err[0] and "mujoco" in err[0]
