@@ -40,7 +40,8 @@ def smoke_all(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, BenchResu
 @pytest.fixture(scope="module")
 def smoke12(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, BenchResult]:
     folder = tmp_path_factory.mktemp("smoke12")
-    return folder, bench("smoke", workers=2, out=folder, limit=12)  # traces of failed rows
+    # traces of failed rows: the first 18 of smoke hold one (g001_1_deliver_medium)
+    return folder, bench("smoke", workers=2, out=folder, limit=18)
 
 
 def _json_of(capsys: pytest.CaptureFixture[str], argv: list[str]) -> tuple[int, Any]:
@@ -180,7 +181,7 @@ def test_bench_keeps_failed_traces_and_every_generated_home(
     failed = {trace_file(r.scenario, r.planner, r.seed) for r in result.rows if not r.success}
     assert failed, "the sample has a failure to keep"
     assert {p.name for p in (tmp_path / "traces").iterdir()} == failed
-    _, eps = episodes_of("smoke", limit=12)
+    _, eps = episodes_of("smoke", limit=18)
     homes = {str(e.scenario.world) for e in eps if not isinstance(e.scenario.world, str)}
     assert {p.stem for p in (tmp_path / "worlds").iterdir()} == homes
     for home in homes:  # each is a world file --world takes, and the same home

@@ -236,13 +236,11 @@ def _people_problems(world: World, costmap: Costmap) -> Iterator[Problem]:
         if person.room not in {r.name for r in world.rooms}:
             continue
         room = world.room(person.room).rect
-        pose = person_standoff(
-            costmap,
-            p,
-            radius=PERSON_RADIUS,
-            room=room,
-            clear=lambda sx, sy, x=p.x, y=p.y: clear_line(world, (sx, sy), (x, y)),
-        )
+
+        def clear(sx: float, sy: float, x: float = p.x, y: float = p.y) -> bool:
+            return clear_line(world, (sx, sy), (x, y))
+
+        pose = person_standoff(costmap, p, radius=PERSON_RADIUS, room=room, clear=clear)
         if pose is None:
             yield Problem(
                 f"person {person.name}",
