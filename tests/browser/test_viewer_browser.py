@@ -105,11 +105,15 @@ def test_replay_shows_the_failed_findobj_at_the_kitchen_table(
         now = page.locator("#timeline div.now").all_inner_texts()
         assert any("dropped assume(isPlaced(o_a3_1,kitchen_table))" in t for t in now), now
         assert "saw bottle1, bowl1, cup1" in page.locator("#camera").inner_text()
+        # the kitchen-table assumption is gone, the cupboard one made in its place
+        held = page.locator("#assumptions").inner_text()
+        assert "assume(isPlaced(o_a3_1,cupboard))" in held and "kitchen_table" not in held
         _shot(page, "viewer_failed_findobj.png")
         # a moment earlier the step is still running and nothing was dropped yet
         page.evaluate(f"viewer.seek({t_fail} - 0.3)")
         now = page.locator("#timeline div.now").all_inner_texts()
         assert not any("dropped" in t for t in now)
+        assert "assume(isPlaced(o_a3_1,kitchen_table))" in page.locator("#assumptions").inner_text()
         # play moves time forward
         page.evaluate("viewer.seek(0)")
         page.click("#play")

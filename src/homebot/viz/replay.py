@@ -196,7 +196,11 @@ def _timeline(events: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
         else:
             details = {k: v for k, v in ev.items() if k not in ("t", "kind")}
             text = ", ".join(f"{k}={v}" for k, v in details.items())[:300]
-        out.append({"t": t, "kind": kind, "text": text})
+        entry: dict[str, Any] = {"t": t, "kind": kind, "text": text}
+        if kind == "assumption":
+            entry["change"] = str(ev.get("change", ""))
+            entry["atom"] = str(ev.get("atom", ""))
+        out.append(entry)
     return out
 
 

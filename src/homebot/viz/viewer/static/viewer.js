@@ -151,7 +151,7 @@ function setDoc(doc, reset) {
   buildMarks(doc);
   if (reset) V.t = 0;
   V.t = Math.min(V.t, doc.duration || 0);
-  V.lastIdx = -2; V.lastStep = -2; V.lastLook = -2;
+  V.lastIdx = -2; V.lastStep = -2; V.lastLook = -2; V.lastAssume = -2;
   render();
 }
 
@@ -395,6 +395,19 @@ function updateCamera(t) {
     `<li class="past">${l.t.toFixed(1)} s ${esc(l.action)}: ${l.seen.length ? "saw " + esc(l.seen.join(", ")) : "saw nothing"}${l.status !== "success" ? " (" + esc(l.status) + ")" : ""}</li>`).join("") || "<li>no look yet</li>";
 }
 
+function updateAssumptions(t) {
+  const idx = bsearch(V.evT, t);
+  if (idx === V.lastAssume) return;
+  V.lastAssume = idx;
+  const held = new Map();
+  for (let i = 0; i <= idx; i++) {
+    const e = V.doc.timeline[i];
+    if (e.kind !== "assumption") continue;
+    if (e.change === "made") held.set(e.atom, e.t); else held.delete(e.atom);
+  }
+  $("assumptions").innerHTML = [...held].map(([a, at]) => `<li>${esc(a)} <small>(since ${at.toFixed(1)} s)</small></li>`).join("") || "<li>none</li>";
+}
+
 function updateRobot(t, pose, state) {
   if (!pose) { $("robot-info").textContent = "no poses in this trace"; return; }
   const [x, y, yaw] = pose;
@@ -416,6 +429,7 @@ function render() {
   updatePlan(t);
   updateTimeline(t);
   updateCamera(t);
+  updateAssumptions(t);
   $("clock").textContent = `${t.toFixed(1)} / ${(V.doc.duration || 0).toFixed(1)} s`;
   $("slider").value = String(t);
   V.stats.renders++;
