@@ -75,7 +75,7 @@ def _table(title: str) -> Any:
 
 
 # Allowed values, listed in --help (a test keeps them equal to the registries).
-BACKENDS_HELP = "symbolic | kinematic"
+BACKENDS_HELP = "symbolic | mujoco | kinematic"
 PLANNERS_HELP = "asp | fd | up"
 BELIEFS_HELP = "map_and_people | map_only | omniscient"
 SUITES_HELP = "smoke | standard"
@@ -91,8 +91,17 @@ class _Exit(Exception):
 
 def _world(name: str) -> Any:
     from homebot.api import load_world
+    from homebot.world.bundled import UnknownWorldError
 
-    return load_world(name)
+    try:
+        return load_world(name)
+    except UnknownWorldError:
+        from homebot.eval.scenario import home_by_name
+
+        home = home_by_name(name)  # a generated home's name: home_6r_12o_s42
+        if home is None:
+            raise
+        return home
 
 
 # ---- run / demo -------------------------------------------------------------------
@@ -114,6 +123,7 @@ def _run(
     pace: float | None = None,
     record: Path | None = None,
     port: int = 8010,
+    video: Path | None = None,
 ) -> None:
     from homebot.api import run as api_run
 
@@ -121,6 +131,9 @@ def _run(
     output_file("--timeline", timeline, PICTURE_SUFFIXES)
     output_file("--render", render, (".png",))
     output_file("--animate", animate, ANIMATION_SUFFIXES)
+    output_file("--video", video, (".mp4",))
+    if video is not None and backend != "mujoco":
+        raise InputError("--video", f"videos are rendered by the mujoco backend, not {backend}")
     output_file("--record", record, (".mcap",))
     w = _world(world)
     server = live = None
@@ -156,6 +169,8 @@ def _run(
         save_timeline(data, timeline)
     if render is not None or animate is not None:
         _pictures(r.episode.world, r.backend, data, render, animate)
+    if video is not None:
+        r.backend.render_video(video)  # type: ignore[attr-defined]
     if as_json:
         sys.stdout.write(json.dumps(data, indent=2) + "\n")
     else:
@@ -187,7 +202,9 @@ def _pictures(
     fn = getattr(viz_render, "render_trace", None)
     if fn is None:
         raise InputError("--render", "this build cannot draw runs yet")
-    if render is not None:
+    if render is not None and hasattr(backend, "render_views"):
+        backend.render_views(render)  # a 3D backend draws the scene itself
+    elif render is not None:
         fn(world, data, render)
     if animate is not None:
         viz_animate = importlib.import_module("homebot.viz.animate")
@@ -248,6 +265,9 @@ TimelineOpt = Annotated[
 ]
 RenderOpt = Annotated[Path | None, typer.Option("--render", help="draw the run's map (.png)")]
 AnimateOpt = Annotated[Path | None, typer.Option("--animate", help="animate the run (.gif)")]
+VideoOpt = Annotated[
+    Path | None, typer.Option("--video", help="a video of the run (.mp4; --backend mujoco)")
+]
 ViewOpt = Annotated[bool, typer.Option("--view", help="watch the run live in the browser viewer")]
 PaceOpt = Annotated[
     float | None,
@@ -275,6 +295,7 @@ def demo(
     pace: PaceOpt = None,
     record: RecordOpt = None,
     view_port: ViewPortOpt = 8010,
+    video: VideoOpt = None,
 ) -> None:
     """The paper's serving-drink task: "Bring a beer from the kitchen for me"."""
     from homebot.session import DEMO_COMMAND
@@ -295,6 +316,7 @@ def demo(
         pace=pace,
         record=record,
         port=view_port,
+        video=video,
     )
 
 
@@ -303,11 +325,22 @@ def run(
     command: Annotated[
         str | None, typer.Argument(help="the command in English (or give --goal)")
     ] = None,
-    world: WorldOpt = "kejia_home",
-    backend: BackendOpt = "symbolic",
+    world: Annotated[
+        str | None, typer.Option("--world", "-w", help="bundled world name or YAML path")
+    ] = None,
+    backend: Annotated[
+        str | None, typer.Option("--backend", help=f"{BACKENDS_HELP}{_PLUGIN}")
+    ] = None,
     planner: PlannerOpt = "asp",
-    beliefs: BeliefOpt = "map_and_people",
-    seed: SeedOpt = 0,
+    beliefs: Annotated[
+        str | None, typer.Option("--beliefs", help=f"belief policy: {BELIEFS_HELP}")
+    ] = None,
+    seed: Annotated[
+        int, typer.Option("--seed", min=0, help="random seed (with --scenario: the run seed)")
+    ] = 0,
+    scenario: Annotated[
+        Path | None, typer.Option(help="run a scenario file as a bench row (no COMMAND)")
+    ] = None,
     as_json: JsonOpt = False,
     timeline: TimelineOpt = None,
     render: RenderOpt = None,
@@ -321,16 +354,32 @@ def run(
         str | None,
         typer.Option("--goal", help="goal atoms instead of a command, e.g. 'clean(kitchen_table)'"),
     ] = None,
+    video: VideoOpt = None,
 ) -> None:
-    """Run one command in a world: parse, plan, execute, monitor, replan."""
+    """Run one command in a world: parse, plan, execute, monitor, replan.
+
+    With --scenario FILE the scenario's world, command, uncertainty and budgets
+    are run with --planner and --seed exactly as a bench row.
+    """
+    if scenario is not None:
+        given: dict[str, object] = {"COMMAND": command, "--world": world, "--backend": backend}
+        given.update({"--beliefs": beliefs, "--goal": goal})
+        given.update({"--render": render, "--animate": animate})
+        for opt, value in given.items():
+            if value is not None:
+                raise InputError(opt, "the scenario file gives this", f"leave {opt} out")
+        if domain != "kejia":
+            raise InputError("--domain", "the scenario file gives this", "leave --domain out")
+        _run_scenario(scenario, planner, seed, as_json, timeline)
+        return
     if (command is None) == (goal is None):
-        raise InputError("run", "give a command or --goal (exactly one)")
+        raise InputError("run", "give a command or --goal (exactly one), or --scenario FILE")
     _run(
         command,
-        world,
-        backend,
+        world or "kejia_home",
+        backend or "symbolic",
         planner,
-        beliefs,
+        beliefs or "map_and_people",
         seed,
         as_json,
         timeline,
@@ -342,6 +391,41 @@ def run(
         pace=pace,
         record=record,
         port=view_port,
+        video=video,
+    )
+
+
+def _run_scenario(
+    path: Path, planner: str, seed: int, as_json: bool, timeline: Path | None
+) -> None:
+    from homebot.eval.episode import EpisodeSpec, run_scenario, trace_json
+    from homebot.eval.scenario import load_scenario
+    from homebot.planning.planner import planner_names
+
+    if planner not in planner_names():
+        from homebot.errors import UnknownNameError
+
+        raise UnknownNameError("--planner", "planner", planner, planner_names())
+    row, trace = run_scenario(EpisodeSpec(load_scenario(path), planner, seed))
+    data = trace_json(row, trace)
+    if timeline is not None:
+        from homebot.viz.timeline import save_timeline
+
+        save_timeline(data, timeline)
+    if as_json:
+        sys.stdout.write(json.dumps(data, indent=2) + "\n")
+    else:
+        _print_run(data)
+        _print_row(row)
+    if not row.success:
+        raise _Exit(1)
+
+
+def _print_row(row: Any) -> None:
+    out.print(
+        f"[bold]row[/bold] {row.scenario}/{row.planner}/{row.seed}: {row.status}"
+        + (f" ({row.reason})" if row.reason else "")
+        + f", {row.plans} plans, {row.actions} actions, sim {row.sim_time:g} s"
     )
 
 
@@ -594,8 +678,16 @@ def bench(
     limit: Annotated[
         int | None, typer.Option(min=1, help="only the first N episodes (1 or more)")
     ] = None,
+    traces: Annotated[
+        str, typer.Option(help="with --out, keep the traces of: failed, all or none episodes")
+    ] = "failed",
 ) -> None:
-    """Run every scenario × planner × seed of a suite and summarise."""
+    """Run every scenario × planner × seed of a suite and summarise.
+
+    With --out DIR the folder gets results.csv, summary.json, run.json, the
+    traces of failed episodes (traces/) and every generated home (worlds/);
+    'homebot replay DIR ROW' runs any row again.
+    """
     from homebot.api import bench as run_bench
 
     output_dir("--out", out_dir)
@@ -611,6 +703,7 @@ def bench(
         domain=domain,
         limit=limit,
         progress=True,
+        traces=traces,
     )
     s = res.summary
     t = _table(
@@ -642,6 +735,41 @@ def bench(
     out.print(t)
     if res.out is not None:
         out.print(f"results in {res.out}")
+
+
+@app.command()
+def replay(
+    directory: Annotated[Path, typer.Argument(help="a folder written by homebot bench --out")],
+    row: Annotated[str, typer.Argument(help="scenario/planner/seed, or the row's number")],
+    as_json: JsonOpt = False,
+    trace_out: Annotated[Path | None, typer.Option("--out", help="write the new trace")] = None,
+) -> None:
+    """Run one row of a bench folder again; exit 0 when row and trace are reproduced."""
+    from homebot.eval.replay import replay as run_replay
+    from homebot.fileio import atomic_write_text
+
+    r = run_replay(directory, row)
+    if trace_out is not None:
+        atomic_write_text(trace_out, json.dumps(r.trace, indent=1) + "\n")
+    if as_json:
+        doc = {
+            "id": r.id,
+            "row": r.row.as_dict(),
+            "same_row": r.same_row,
+            "same_trace": r.same_trace,
+            "identical": r.identical,
+            "differences": r.differences(),
+            "trace": r.trace,
+        }
+        sys.stdout.write(json.dumps(doc, indent=2) + "\n")
+    else:
+        _print_row(r.row)
+        said = {True: "identical", False: "DIFFERENT", None: "not recorded"}
+        out.print(f"recorded row: {said[r.same_row]}; kept trace: {said[r.same_trace]}")
+        for line in r.differences():
+            out.print(f"  {line}")
+    if not r.identical:
+        raise _Exit(1)
 
 
 @app.command()
