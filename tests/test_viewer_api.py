@@ -156,3 +156,18 @@ def test_the_viewer_assets_ship_with_the_package() -> None:
     assert {"viz/viewer/static/index.html", "viz/viewer/static/viewer.js"} <= set(files)
     for f in files:
         assert any(fnmatch(f, g) for g in globs), f"{f} is not shipped (package-data)"
+
+
+def test_bench_keeps_recordings_beside_failed_traces(tmp_path: Path) -> None:
+    from homebot.eval.bench import bench
+    from homebot.viz.viewer.sources import BenchSource
+
+    result = bench("smoke", out=tmp_path, limit=30, record=True)
+    failed = [r for r in result.rows if r.status != "success"]
+    assert failed
+    kept = sorted(p.stem for p in (tmp_path / "traces").glob("*.json"))
+    recorded = sorted(p.stem for p in (tmp_path / "traces").glob("*.mcap"))
+    assert kept == recorded and len(kept) == len(failed)
+    rows = BenchSource(tmp_path).rows()
+    assert sum(r["has_trace"] for r in rows) == len(failed)
+    assert all(r["status"] != "success" for r in rows if r["has_trace"])

@@ -224,6 +224,7 @@ def bench(
     limit: int | None = None,
     progress: bool = False,
     traces: str = "failed",
+    record: bool = False,
 ) -> Any:
     """Run every scenario × planner × seed of a suite; see :func:`homebot.eval.bench.bench`.
 
@@ -245,6 +246,7 @@ def bench(
         progress=progress,
         domain=domain,
         traces=traces,
+        record=record,
     )
 
 

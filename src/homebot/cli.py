@@ -681,6 +681,9 @@ def bench(
     traces: Annotated[
         str, typer.Option(help="with --out, keep the traces of: failed, all or none episodes")
     ] = "failed",
+    record: Annotated[
+        bool, typer.Option("--record", help="with --out, also write kept traces as .mcap")
+    ] = False,
 ) -> None:
     """Run every scenario × planner × seed of a suite and summarise.
 
@@ -704,6 +707,7 @@ def bench(
         limit=limit,
         progress=True,
         traces=traces,
+        record=record,
     )
     s = res.summary
     t = _table(

@@ -158,6 +158,7 @@ def bench(
     progress: bool | Progress = False,
     traces: str = "failed",
     domain: str | None = None,
+    record: bool = False,
 ) -> BenchResult:
     """Run every scenario × planner × seed of ``suite``.
 
@@ -177,6 +178,8 @@ def bench(
         traces: with ``out``, which episodes' traces to keep in ``out/traces``:
             ``failed`` (the default), ``all`` or ``none``.
         domain: run every scenario with this domain (a bundled name or a ``.hbd`` path).
+        record: with ``out``, also write every kept trace as a ROS 2 recording
+            (``traces/<row>.mcap``, :mod:`homebot.viz.mcap_record`).
 
     Returns:
         The rows (sorted), the output folder and the summary.
@@ -194,6 +197,8 @@ def bench(
         eps = _prepare_folder(
             out_dir, suite, s, eps, planners, traces, seeds, level, backend, limit, domain
         )
+        if record:
+            eps = [replace(e, record=True) for e in eps]
     bar = _Bar(len(eps), s.name) if progress is True else None
     callback: Progress | None = bar if bar is not None else (progress or None)  # type: ignore[assignment]
     t0 = time.perf_counter()

@@ -88,6 +88,8 @@ class EpisodeSpec:
     seed: int
     trace_dir: str | None = None
     traces: str = "failed"
+    record: bool = False
+    """Also write each kept trace as a ROS 2 recording (``<trace>.mcap``)."""
 
     @property
     def key(self) -> tuple[str, str, int]:
@@ -322,14 +324,20 @@ def run_one(spec: EpisodeSpec) -> Row:
     """Run one episode in isolation; every failure is a row, never an exception.
 
     With ``spec.trace_dir`` set, the trace is written there (atomically) when
-    the row failed, or always with ``spec.traces == "all"``.
+    the row failed, or always with ``spec.traces == "all"``; with ``spec.record``
+    also as an MCAP recording beside it.
     """
     row, trace = run_scenario(spec)
     keep = spec.traces == "all" or (spec.traces == "failed" and not row.success)
     if spec.trace_dir is not None and keep:
         path = Path(spec.trace_dir) / trace_file(spec.scenario.name, spec.planner, spec.seed)
+        data = trace_json(row, trace)
         try:
-            atomic_write_text(path, json.dumps(trace_json(row, trace), indent=1) + "\n")
-        except OSError as exc:  # the row stands; say why its trace is missing
+            atomic_write_text(path, json.dumps(data, indent=1) + "\n")
+            if spec.record:
+                from homebot.viz.mcap_record import write_mcap
+
+                write_mcap(data, world_of(spec.scenario), path.with_suffix(".mcap"))
+        except (OSError, InputError) as exc:  # the row stands; say why its trace is missing
             row = Row(**{**row.as_dict(), "reason": f"{row.reason} (trace not written: {exc})"})
     return row

@@ -7,8 +7,8 @@ changes them.
 
 Bench folders are what ``homebot bench --out DIR`` writes: ``results.csv``
 (one row per episode), ``summary.json``, and the kept traces under
-``traces/`` (see :func:`homebot.eval.trace_files.trace_path`); worlds the
-bench generated may be kept under ``worlds/``.
+``traces/`` (:func:`homebot.eval.episode.trace_file`), and the worlds the
+bench generated under ``worlds/`` (:mod:`homebot.eval.folder`).
 """
 
 from __future__ import annotations
@@ -21,7 +21,9 @@ from pathlib import Path
 from typing import Any
 
 from homebot.errors import InputError
-from homebot.eval.trace_files import TRACES_DIR, WORLDS_DIR, row_id
+from homebot.eval.episode import row_id as replay_id
+from homebot.eval.episode import trace_file
+from homebot.eval.folder import TRACES_DIR, WORLDS_DIR
 from homebot.viz.replay import replay_document
 from homebot.world.model import World
 
@@ -131,8 +133,11 @@ class BenchSource:
             kept = {p.stem for p in (self.folder / TRACES_DIR).glob("*.json")}
             rows = []
             for rec in csv.DictReader(text.splitlines()):
-                rid = row_id(rec.get("scenario", ""), rec.get("planner", ""), rec.get("seed", ""))
-                rows.append({**rec, "id": rid, "has_trace": rid in kept})
+                key = (rec.get("scenario", ""), rec.get("planner", ""), rec.get("seed", ""))
+                rid = trace_file(*key)[: -len(".json")]  # type: ignore[arg-type]
+                rows.append(
+                    {**rec, "id": rid, "replay": replay_id(*key), "has_trace": rid in kept}  # type: ignore[arg-type]
+                )
             self._rows = rows
         return self._rows
 
