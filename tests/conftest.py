@@ -2,7 +2,14 @@
 
 from __future__ import annotations
 
+import os
+
 import pytest
+
+# MuJoCo picks its OpenGL platform when it is first imported (the 3D tests'
+# importorskip comes before homebot's own default): render offscreen by EGL
+# unless the caller chose otherwise, as homebot.sim.mujoco does.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 from homebot.planning.domain import load_domain
 from homebot.planning.lang.ast import Domain
