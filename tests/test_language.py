@@ -36,8 +36,9 @@ def frames(text: str, world: World, **kw: str) -> list[str]:
     return [str(f) for f in parse_command(text, world, **kw)]
 
 
-def get(obj: str, src: str, goal: str, n: int = 1) -> str:
-    return f"action(robot, get, {obj}, {src}, {goal}), number({n}, {obj})"
+def get(obj: str, src: str, goal: str, n: int = 1, room: str | None = None) -> str:
+    out = f"action(robot, get, {obj}, {src}, {goal}), number({n}, {obj})"
+    return out + (f", person_room({goal}, {room})" if room else "")
 
 
 def put(obj: str, src: str, goal: str, n: int = 1) -> str:
@@ -86,7 +87,7 @@ TABLE: list[tuple[str, list[str]]] = [
     ("Bring me 3 apples", [get("apple", "none", "jamie", 3)]),
     ("Get me three apples from the dining table", [get("apple", "dining_table", "jamie", 3)]),
     ("Bring a couple of cokes for me", [get("coke", "none", "jamie", 2)]),
-    ("Bring two beers to alex in the bedroom", [get("beer", "none", "alex", 2)]),
+    ("Bring two beers to alex in the bedroom", [get("beer", "none", "alex", 2, "bedroom")]),
     ("Bring me the oranges", [get("orange", "none", "jamie", 2)]),
     ("Bring me some apples", [get("apple", "none", "jamie", 2)]),
     ("Bring me the biscuits", [get("biscuit", "none", "jamie", 2)]),
@@ -102,7 +103,7 @@ TABLE: list[tuple[str, list[str]]] = [
     # --- take X from S and give/deliver/bring it to NAME / me
     (
         "Take the cup from the kitchen table and give it to alex in the bedroom",
-        [get("cup", "kitchen_table", "alex")],
+        [get("cup", "kitchen_table", "alex", room="bedroom")],
     ),
     (
         "Take the cup from the kitchen table and bring it to me",
@@ -110,7 +111,7 @@ TABLE: list[tuple[str, list[str]]] = [
     ),
     (
         "Take the plate from the dining table and deliver it to alex in the bedroom",
-        [get("plate", "dining_table", "alex")],
+        [get("plate", "dining_table", "alex", room="bedroom")],
     ),
     (
         "Grab the chips from the tea table and give them to jamie",
@@ -221,8 +222,11 @@ TABLE: list[tuple[str, list[str]]] = [
         "Go to the kitchen, take a coke from the cupboard and bring it to me",
         [go("kitchen"), get("coke", "cupboard", "jamie")],
     ),
-    ("Head to the living room and then find alex", [go("living_room"), find_person("alex")]),
-    ("Go to the study and find jamie", [go("study"), find_person("jamie")]),
+    (
+        "Head to the living room and then find alex",
+        [go("living_room"), find_person("alex", "living_room")],
+    ),
+    ("Go to the study and find jamie", [go("study"), find_person("jamie", "study")]),
     ("Bring me a coke. Then go to the kitchen.", [get("coke", "none", "jamie"), go("kitchen")]),
     (
         "Go to the kitchen and take the cup from the table",
@@ -238,15 +242,15 @@ TABLE: list[tuple[str, list[str]]] = [
     ),
     (
         "Go to the kitchen. After that, bring me a coke",
-        [go("kitchen"), get("coke", "none", "jamie")],
+        [go("kitchen"), get("coke", "kitchen", "jamie")],
     ),
     (
         "First go to the kitchen, then bring me a coke",
-        [go("kitchen"), get("coke", "none", "jamie")],
+        [go("kitchen"), get("coke", "kitchen", "jamie")],
     ),
     (
         "Go to the bedroom and find alex, then give him a juice",
-        [go("bedroom"), find_person("alex"), get("juice", "none", "alex")],
+        [go("bedroom"), find_person("alex", "bedroom"), get("juice", "none", "alex")],
     ),
     # --- places described by other places
     ("Put the cup on the nightstand next to the bed", [put("cup", "none", "nightstand")]),
@@ -378,10 +382,10 @@ def test_mis_tagged_imperative_still_parses(world: World) -> None:
     ("command", "word", "suggestion"),
     [
         ("Bring me a bear", "bear", "beer"),
-        ("Go to the bedrom", "bedrom", "bedroom"),
-        ("Bring me a cup from the kitchen tabel", "tabel", "kitchen_table"),
-        ("Bring me a cup from the dinning table", "dinning", "dining_table"),
-        ("Find the bananna", "bananna", "banana"),
+        ("Go to the bdrm", "bdrm", "bedroom"),
+        ("Bring me a cup from the kitchen tbl", "tbl", "kitchen_table"),
+        ("Bring me a cup from the dinnning tabble", "dinnning", "dining_table"),
+        ("Find the bnanaa", "bnanaa", "banana"),
         ("Give the cup to alexa", "alexa", "alex"),
     ],
 )

@@ -23,12 +23,14 @@ Unknown content words in an argument slot raise
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
 
 from homebot.errors import InputError, UnknownNameError
 from homebot.language.lexicon import Entry, EntryKind, Lexicon
 from homebot.language.nlp import Token
+from homebot.language.verbs import NEEDS_PARTICLE
 from homebot.language.vocab import (
     BOUNDARY,
     CLAUSE_LEAD,
@@ -41,6 +43,8 @@ from homebot.language.vocab import (
     PERSON_PRONOUNS,
     PLACE_PREPS,
     PREPOSITIONS,
+    RELATIVE_FILLERS,
+    RELATIVE_WORDS,
     SOURCE_PREPS,
     SPEAKER_WORDS,
     VERBS,
@@ -112,12 +116,15 @@ class Clause:
         verb_class: what kind of command it is.
         lemma: the verb's lemma (``bring``).
         mentions: the mentions between this verb and the next, in order.
+        fronted: for the first clause, the mentions before its verb ("*from
+            the fridge* bring me a juice", "*the cup on the desk*, bring it").
     """
 
     verb: Token
     verb_class: VerbClass
     lemma: str
     mentions: tuple[Mention, ...] = field(default=())
+    fronted: tuple[Mention, ...] = field(default=())
 
 
 @dataclass(frozen=True)
@@ -139,21 +146,54 @@ def split_clauses(tokens: Sequence[Token], lexicon: Lexicon, where: Where) -> li
         UnknownNameError: an unknown word in an argument slot.
     """
     mentions = _find_mentions(tokens, lexicon)
-    covered = {i for m in mentions for i in range(m.start, m.end)}
+    relative = _relative_spans(tokens, mentions)
+    mentions = [m for m in mentions if m.start not in relative]
+    covered = {i for m in mentions for i in range(m.start, m.end)} | relative
     verbs = _find_verbs(tokens, covered)
     if not verbs:
         raise _no_verb(tokens, where)
     particles = _particles(tokens, verbs)
+    tokens = [
+        replace(t, dep="prt", pos="PART") if t.i in particles or t.i in relative else t
+        for t in tokens
+    ]
     _check_unknown(tokens, covered | set(verbs) | particles, verbs, mentions, lexicon, where)
+    fronted = [m for m in mentions if m.start < verbs[0] and m.entity_kind is not EntryKind.PERSON]
     clauses: list[Clause] = []
     for k, vi in enumerate(verbs):
         end = verbs[k + 1] if k + 1 < len(verbs) else len(tokens)
         inside = [m for m in mentions if vi < m.start < end]
-        inside = _attach(tokens, inside, vi)
+        inside = _attach(tokens, inside, vi, relative)
         verb = tokens[vi]
         lemma = _verb_lemma(verb)
-        clauses.append(Clause(verb, VERBS[lemma], lemma, tuple(inside)))
+        front = tuple(_attach(tokens, fronted, -1, relative)) if k == 0 else ()
+        clauses.append(Clause(verb, VERBS[lemma], lemma, tuple(inside), front))
     return clauses
+
+
+_PARTICIPLES = frozenset({"located", "lying", "sitting", "standing", "placed", "kept", "stored"})
+
+
+def _relative_spans(tokens: Sequence[Token], mentions: Sequence[Mention]) -> set[int]:
+    """Tokens of relative clauses and participles between a mention and its place.
+
+    "the apple *that is* on the counter", "jules *who is* in the office",
+    "the cola *which you will find* on the bar", "the peach *lying* on the
+    table": the words up to the preposition say nothing a role needs, and a
+    verb among them ("find") is no command.
+    """
+    n = len(tokens)
+    out: set[int] = set()
+    for end in sorted({m.end for m in mentions}):
+        j = end + 1 if end < n and tokens[end].lower == "," else end
+        if j >= n or not (tokens[j].lower in RELATIVE_WORDS or tokens[j].lower in _PARTICIPLES):
+            continue
+        k = j + 1
+        while k < n and tokens[k].lower in RELATIVE_FILLERS:
+            k += 1
+        if k < n and tokens[k].lower in PLACE_PREPS:
+            out.update(range(end, k))
+    return out
 
 
 # ---- mentions ---------------------------------------------------------------
@@ -261,7 +301,8 @@ def _find_verbs(tokens: Sequence[Token], covered: set[int]) -> list[int]:
             "ROOT", "conj", "dep", "xcomp", "ccomp", "advcl", "parataxis"
         )  # fmt: skip
         if tagged or _at_clause_start(tokens, t.i):
-            if t.lower == "look" and not _followed_by(tokens, t.i, "for"):
+            need = NEEDS_PARTICLE.get(_verb_lemma(t))
+            if need is not None and not any(_followed_by(tokens, t.i, w) for w in need):
                 continue  # "look at ..." is no command
             out.append(t.i)
     return out
@@ -276,7 +317,16 @@ def _particles(tokens: Sequence[Token], verbs: Sequence[int]) -> set[int]:
     out: set[int] = set()
     for vi in verbs:
         for t in tokens[vi + 1 : vi + 4]:
-            if t.lower in PARTICLE_VERBS and (t.dep == "prt" or t.head == vi):
+            if t.lower not in PARTICLE_VERBS:
+                continue
+            if t.lower in PREPOSITIONS:
+                # "drop off the cup", "take out the milk" - not "take the cup off the
+                # table" nor "out of the fridge": only right after the verb (or "it")
+                after_it = t.i == vi + 2 and tokens[vi + 1].lower in OBJECT_PRONOUNS
+                nxt = tokens[t.i + 1].lower if t.i + 1 < len(tokens) else ""
+                if (t.i == vi + 1 or after_it) and nxt != "of":
+                    out.add(t.i)
+            elif t.dep == "prt" or t.head == vi or t.i == vi + 1:
                 out.add(t.i)
     return out
 
@@ -297,7 +347,12 @@ def _no_verb(tokens: Sequence[Token], where: Where) -> InputError:
 
 
 # ---- prepositions and attachment -------------------------------------------
-def _attach(tokens: Sequence[Token], mentions: list[Mention], verb: int) -> list[Mention]:
+def _attach(
+    tokens: Sequence[Token],
+    mentions: list[Mention],
+    verb: int,
+    relative: AbstractSet[int] = frozenset(),
+) -> list[Mention]:
     """Set each mention's governing preposition and the mention it modifies."""
     out: list[Mention] = []
     for m in mentions:
@@ -315,7 +370,9 @@ def _attach(tokens: Sequence[Token], mentions: list[Mention], verb: int) -> list
         head = tokens[p].head
         for k, other in enumerate(out):
             if other.start <= head < other.end or (
-                other.end == start and word in PLACE_PREPS and _modifiable(other, m, word)
+                _adjacent(other.end, start, relative)
+                and word in PLACE_PREPS
+                and _modifiable(other, m, word, other.end != start)
             ):
                 modifies = k
         out.append(replace(m, prep=word, modifies=modifies))
@@ -330,10 +387,17 @@ def _after_conjunction(tokens: Sequence[Token], start: int, verb: int) -> bool:
     return i > verb and tokens[i].lower in ("and", ",")
 
 
-def _modifiable(head: Mention, m: Mention, word: str) -> bool:
+def _adjacent(end: int, start: int, relative: AbstractSet[int]) -> bool:
+    """Whether only a relative clause's words stand between a mention's end and a phrase."""
+    return all(i in relative for i in range(end, start))
+
+
+def _modifiable(head: Mention, m: Mention, word: str, relative: bool = False) -> bool:
     """Whether "HEAD in M" reads as M modifying HEAD when the parse says nothing."""
     if head.entity_kind is EntryKind.PERSON:
         return True  # "alex in the bedroom"
+    if relative:
+        return False  # "the apple that is on the counter": where the thing is
     if word in NEAR_PREPS and head.entity_kind is not None and head.entity_kind.is_place:
         return True  # "the nightstand next to the bed"
     return (
@@ -362,8 +426,10 @@ def _governing_prep(tokens: Sequence[Token], m: Mention, verb: int) -> int | Non
 def _is_role_prep(tokens: Sequence[Token], i: int) -> bool:
     """A preposition that opens a role; ``of`` only in ``out of``, never in ``a couple of``."""
     word = tokens[i].lower
+    if tokens[i].dep == "prt" and tokens[i].pos == "PART" and word in PREPOSITIONS:
+        return False  # a particle marked by split_clauses ("drop *off* the cup")
     if word == "of":
-        return i > 0 and tokens[i - 1].lower == "out"
+        return i > 0 and tokens[i - 1].lower == "out" and tokens[i - 1].pos != "PART"
     return word in PREPOSITIONS
 
 

@@ -53,6 +53,10 @@ class Frame:
         actor: who does it; always ``"robot"`` today.
         object_is_person: ``True`` when ``object`` names a person (then there
             is no ``number`` modifier).
+        person_room: for ``get``, the room the command says the person is in
+            ("... to alex *in the bedroom*"); printed as the modifier
+            ``person_room(alex, bedroom)`` and read by the task, which looks
+            for the person there.
 
     >>> f = Frame(FrameAction.GET, "beer", "kitchen", "jamie")
     >>> str(f)
@@ -68,6 +72,7 @@ class Frame:
     number: int = 1
     actor: str = "robot"
     object_is_person: bool = False
+    person_room: str | None = None
 
     @property
     def action_atom(self) -> str:
@@ -77,10 +82,13 @@ class Frame:
 
     @property
     def modifiers(self) -> tuple[str, ...]:
-        """The modifier atoms: ``number(N, object)`` when the object is a thing."""
-        if self.object is None or self.object_is_person:
-            return ()
-        return (f"number({self.number}, {self.object})",)
+        """The modifiers: ``number(N, object)`` for a thing, then ``person_room(P, R)``."""
+        out: tuple[str, ...] = ()
+        if self.object is not None and not self.object_is_person:
+            out = (f"number({self.number}, {self.object})",)
+        if self.person_room is not None and self.goal is not None:
+            out = (*out, f"person_room({self.goal}, {self.person_room})")
+        return out
 
     @property
     def atoms(self) -> tuple[str, ...]:
@@ -91,12 +99,12 @@ class Frame:
         return ", ".join(self.atoms)
 
     def to_json(self) -> dict[str, str | int | None]:
-        """A JSON-able dict with keys actor, action, object, source, goal, number.
+        """A JSON-able dict: actor, action, object, source, goal, number (and person_room).
 
         >>> Frame(FrameAction.PUT, "cup", None, "desk", 2).to_json()["number"]
         2
         """
-        return {
+        out: dict[str, str | int | None] = {
             "actor": self.actor,
             "action": str(self.action),
             "object": self.object,
@@ -104,6 +112,9 @@ class Frame:
             "goal": self.goal,
             "number": self.number,
         }
+        if self.person_room is not None:
+            out["person_room"] = self.person_room
+        return out
 
 
 def frames_to_json(frames: Iterable[Frame]) -> list[dict[str, str | int | None]]:

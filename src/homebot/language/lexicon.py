@@ -101,6 +101,21 @@ ALIASES: Mapping[str, str] = {
     "thing": "object",
     "something": "object",
     "anything": "object",
+    "an object": "object",
+    # vague objects: what a person means by them is a category of the home
+    "something to drink": "drink",
+    "anything to drink": "drink",
+    "something to eat": "food",
+    "anything to eat": "food",
+    "something to snack": "snack",
+    "beverage": "drink",
+    "refreshment": "drink",
+    "snack": "food",
+    "piece of fruit": "fruit",
+    "toiletry": "cleaning_supply",
+    "cutlery": "dish",
+    "tableware": "dish",
+    "utensil": "dish",
 }
 """Everyday words for world names; used only when the target name exists."""
 
@@ -155,11 +170,13 @@ class Lexicon:
         forms: surface form (tuple of words) → entry.
         by_kind: every canonical name, by kind.
         location_rooms: the room each location stands in (to tell tables apart).
+        no_placement: locations nothing can be put on (an armchair, a wardrobe).
     """
 
     forms: Mapping[tuple[str, ...], Entry]
     by_kind: Mapping[EntryKind, tuple[str, ...]]
     location_rooms: Mapping[str, str] = field(default_factory=dict)
+    no_placement: frozenset[str] = frozenset()
     _longest: int = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -196,7 +213,8 @@ class Lexicon:
         forms.update(aliases)
         forms.update(exact)
         rooms = {loc.name: loc.room for loc in world.locations}
-        return cls(forms=forms, by_kind=by_kind, location_rooms=rooms)
+        bare = frozenset(loc.name for loc in world.locations if not loc.placement)
+        return cls(forms=forms, by_kind=by_kind, location_rooms=rooms, no_placement=bare)
 
     # ---- look-ups -------------------------------------------------------
     def lookup(self, phrase: str | Sequence[str]) -> Entry | None:

@@ -10,6 +10,7 @@ only :class:`Token` values, which also makes it testable without a model.
 from __future__ import annotations
 
 import functools
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -80,13 +81,15 @@ def load_model() -> Any:
         ) from exc
 
 
-def analyse(text: str, offset: int = 0) -> tuple[Token, ...]:
+def analyse(text: str, offset: int = 0, cols: Sequence[int] | None = None) -> tuple[Token, ...]:
     """Tokenise, tag and dependency-parse ``text``.
 
     Args:
         text: the command (already stripped of its polite wrapper).
         offset: added to every token's character offset, so that offsets
             refer to the original command.
+        cols: instead of ``offset``, the original column of every character
+            of ``text`` (from :func:`homebot.language.normalise.normalise`).
 
     Returns:
         The tokens in order; whitespace-only tokens are dropped.
@@ -103,7 +106,7 @@ def analyse(text: str, offset: int = 0) -> tuple[Token, ...]:
             tag=t.tag_,
             dep=t.dep_,
             head=index.get(t.head.i, k),
-            idx=t.idx + offset,
+            idx=cols[t.idx] if cols is not None else t.idx + offset,
         )
         for k, t in enumerate(tokens)
     )

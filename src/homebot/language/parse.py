@@ -3,7 +3,8 @@
 The pipeline follows the paper's NLP module (parse → semantic analysis);
 goal generation is :mod:`homebot.tasks`' job:
 
-1. strip the polite wrapper ("could you please", "I want you to");
+1. mend crowd text (typos of the home's names, spaces, punctuation;
+   :mod:`.normalise`) and strip the polite wrapper ("could you please");
 2. tokenise, tag and dependency-parse with spaCy (:mod:`.nlp`);
 3. find the world's names with the lexicon's phrase matcher and split the
    command into clauses at its verbs (:mod:`.clauses`);
@@ -22,13 +23,17 @@ from homebot.language.clauses import Where, split_clauses
 from homebot.language.frames import Frame
 from homebot.language.lexicon import EntryKind, Lexicon
 from homebot.language.nlp import analyse
+from homebot.language.normalise import corrector_words, normalise
 from homebot.language.semantics import build_frames
-from homebot.language.vocab import strip_wrapper
+from homebot.language.vocab import CLOSED_WORDS, strip_wrapper
 from homebot.world.model import World
 
 __all__ = ["parse_command", "lexicon_for"]
 
 _LEXICONS: weakref.WeakKeyDictionary[World, Lexicon] = weakref.WeakKeyDictionary()
+_CORRECTORS: weakref.WeakKeyDictionary[World, tuple[frozenset[str], dict[str, str]]] = (
+    weakref.WeakKeyDictionary()
+)
 
 
 def lexicon_for(world: World) -> Lexicon:
@@ -70,13 +75,31 @@ def parse_command(text: str, world: World, *, speaker: str | None = None) -> lis
     who = _speaker(speaker, world, lexicon)
     if not text.strip():
         raise InputError(where.at(0), "empty command", "say e.g. 'bring me a coke'")
-    offset = strip_wrapper(text)
-    body = text[offset:]
+    known, targets = _corrector(world, lexicon)
+    norm = normalise(text, 0, lexicon, known, targets)
+    offset = strip_wrapper(norm.text)
+    body = norm.text[offset:]
     if not body.strip():
-        raise InputError(where.at(offset), "no command after the polite words", "add a verb")
-    tokens = analyse(body, offset)
+        raise InputError(
+            where.at(norm.cols[offset]), "no command after the polite words", "add a verb"
+        )
+    tokens = analyse(body, cols=norm.cols[offset:])
     clauses = split_clauses(tokens, lexicon, where)
     return build_frames(clauses, lexicon, who, where)
+
+
+def _corrector(world: World, lexicon: Lexicon) -> tuple[frozenset[str], dict[str, str]]:
+    """The typo corrector's vocabulary of ``world``, built once per world object."""
+    try:
+        return _CORRECTORS[world]
+    except (KeyError, TypeError):
+        pass
+    vocab = corrector_words(lexicon, CLOSED_WORDS)
+    try:
+        _CORRECTORS[world] = vocab
+    except TypeError:  # pragma: no cover - an unhashable world
+        pass
+    return vocab
 
 
 def _speaker(speaker: str | None, world: World, lexicon: Lexicon) -> str | None:

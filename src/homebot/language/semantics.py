@@ -53,6 +53,7 @@ class _State:
     last_thing: _Thing | None = None
     last_person: str | None = None
     last_room: str | None = None
+    go_place: str | None = None  # where a go took the robot: the source of what follows
     pending: list[_Thing] = field(default_factory=list)
     frames: list[Frame] = field(default_factory=list)
 
@@ -68,10 +69,45 @@ def build_frames(
     """
     st = _State(speaker)
     for clause in clauses:
+        clause = _resolve_move(_take_fronted(clause, lexicon, st, where))
         for k, part in enumerate(split_coordination(clause)):
             _Clause(part, lexicon, st, where, continuation=k > 0).run()
     _flush(st, where)
     return st.frames
+
+
+def _resolve_move(clause: Clause) -> Clause:
+    """A *move* verb carries when it has an object ("move the cup to the desk") and goes if not."""
+    if clause.verb_class is not VerbClass.MOVE:
+        return clause
+    has_thing = any(_is_object(m) for m in clause.mentions)
+    return replace(clause, verb_class=VerbClass.CARRY if has_thing else VerbClass.GO)
+
+
+def _take_fronted(clause: Clause, lexicon: Lexicon, st: _State, where: Where) -> Clause:
+    """Fold the phrases before the first verb into its clause.
+
+    "The cup on the desk, bring it to me" / "there is a cup on the desk,
+    bring it to me": a fronted thing (with the place said with it) is what
+    ``it`` refers to. "From the fridge bring me a juice" / "in the kitchen,
+    find the cup": fronted phrases are read as if said after the verb.
+    """
+    if not clause.fronted:
+        return clause
+    front = clause.fronted
+    things = [m for m in front if _is_object(m)]
+    pronoun = any(m.kind is MentionKind.THING_PRONOUN for m in clause.mentions)
+    if things and pronoun:
+        helper = _Clause(replace(clause, mentions=front, fronted=()), lexicon, st, where, False)
+        places = [m for m in front if _is_place(m)]
+        source = helper.most_specific(places) if places else None
+        for m in things:
+            st.last_thing = helper.resolve_object(m, source)
+        return replace(clause, fronted=())
+    n = len(front)
+    shifted = [replace(m, modifies=None if m.modifies is None else m.modifies + n)
+               for m in clause.mentions]  # fmt: skip
+    return replace(clause, mentions=(*front, *shifted), fronted=())
 
 
 def split_coordination(clause: Clause) -> list[Clause]:
@@ -192,8 +228,9 @@ class _Clause:
             )
         name, kind = goal
         action = FrameAction.GET if kind is EntryKind.PERSON else FrameAction.PUT
+        room = self.person_room() if kind is EntryKind.PERSON else None
         for t in things:
-            self.st.frames.append(Frame(action, t.name, t.source, name, t.number))
+            self.st.frames.append(Frame(action, t.name, t.source, name, t.number, person_room=room))
         if kind is EntryKind.ROOM:
             self.st.last_room = name
 
@@ -204,6 +241,10 @@ class _Clause:
 
     def find(self) -> None:
         source = self.source()
+        if any(_is_object(m) for m in self.roles.objects):  # "find me a snack"
+            self.roles.objects = [
+                m for m in self.roles.objects if m.kind is not MentionKind.SPEAKER
+            ]
         if not self.roles.objects:
             bare = [m for m in self.c.mentions if m.prep is None and _is_place(m)]
             if bare:
@@ -219,6 +260,12 @@ class _Clause:
                     f"cannot {self.c.lemma} a place ({m.text!r})", "say 'go to ...'", m.col
                 )
             t = self.resolve_object(m, source)
+            if not t.is_person and t.source is None:
+                t = replace(t, source=self.st.go_place)
+            if t.is_person and source is None and self.st.go_place is not None:
+                t = replace(
+                    t, source=self.lex.location_rooms.get(self.st.go_place, self.st.go_place)
+                )
             self.st.frames.append(
                 Frame(
                     FrameAction.FIND,
@@ -232,6 +279,8 @@ class _Clause:
             )
             if not t.is_person:
                 self.st.last_thing = _Thing(t.name, t.number, source or t.source)
+            else:
+                self.st.go_place = None  # the go was to meet someone, not to fetch there
 
     def go(self) -> None:
         person: str | None = None
@@ -257,10 +306,33 @@ class _Clause:
         if person is not None:
             # the person is the object and where they are its source ("alex in the bedroom")
             self.st.frames.append(Frame(FrameAction.GO, person, goal, None, 1, "robot", True))
+            self.st.go_place = None
         else:
             self.st.frames.append(Frame(FrameAction.GO, None, None, goal))
+            self.st.go_place = self.lent_place(goal) if goal is not None else None
         if goal in self.lex.by_kind[EntryKind.ROOM]:
             self.st.last_room = goal
+
+    def lent_place(self, place: str) -> str:
+        """What a go to ``place`` lends as the source of the next frames.
+
+        The place itself, except a location that holds nothing (an armchair,
+        a wardrobe): then the room it stands in.
+        """
+        if place in self.lex.location_rooms and place in self.lex.no_placement:
+            return self.lex.location_rooms[place]
+        return place
+
+    def person_room(self) -> str | None:
+        """The room a place phrase puts the goal person in ("to alex *in the bedroom*")."""
+        for k, m in enumerate(self.c.mentions):
+            if m.entity_kind is not EntryKind.PERSON or k not in self.roles.person_places:
+                continue
+            if m not in self.roles.goals and m not in self.roles.recipients:
+                continue
+            place = self.most_specific([self.roles.person_places[k]])
+            return self.lex.location_rooms.get(place, place)
+        return None
 
     # ---- roles ------------------------------------------------------------
     def things(self, use_pending: bool) -> list[_Thing]:
@@ -277,6 +349,7 @@ class _Clause:
         if not objs:
             raise self.error(f"{self.c.lemma!r} needs an object", "say e.g. 'bring me a coke'")
         out = [self.resolve_object(m, source) for m in objs]
+        out = [replace(t, source=t.source or self.st.go_place) for t in out]
         for t in out:
             self.st.last_thing = t
         return out

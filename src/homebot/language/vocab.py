@@ -8,7 +8,8 @@ are the same in every home.
 from __future__ import annotations
 
 import re
-from enum import StrEnum
+
+from homebot.language.verbs import PARTICLES, VERBS, VerbClass
 
 __all__ = [
     "VerbClass",
@@ -31,67 +32,7 @@ __all__ = [
 ]
 
 
-class VerbClass(StrEnum):
-    """What a command verb asks for, before its roles decide the frame action.
-
-    ``carry`` verbs (bring, give, ...) become ``get`` for a person goal and
-    ``put`` for a place goal; ``take`` verbs (take, grasp, pick up) acquire an
-    object that a following clause may deliver ("... and give it to alex").
-    """
-
-    CARRY = "carry"
-    TAKE = "take"
-    PUT = "put"
-    FIND = "find"
-    GO = "go"
-
-
-VERBS: dict[str, VerbClass] = {
-    # carry: deliver to a person (or a place)
-    "bring": VerbClass.CARRY,
-    "fetch": VerbClass.CARRY,
-    "get": VerbClass.CARRY,
-    "give": VerbClass.CARRY,
-    "deliver": VerbClass.CARRY,
-    "hand": VerbClass.CARRY,
-    "carry": VerbClass.CARRY,
-    "serve": VerbClass.CARRY,
-    "retrieve": VerbClass.CARRY,
-    # take: acquire
-    "take": VerbClass.TAKE,
-    "grasp": VerbClass.TAKE,
-    "grab": VerbClass.TAKE,
-    "pick": VerbClass.TAKE,
-    "collect": VerbClass.TAKE,
-    "lift": VerbClass.TAKE,
-    # put: place on a location
-    "put": VerbClass.PUT,
-    "place": VerbClass.PUT,
-    "set": VerbClass.PUT,
-    "leave": VerbClass.PUT,
-    "store": VerbClass.PUT,
-    "drop": VerbClass.PUT,
-    # find
-    "find": VerbClass.FIND,
-    "locate": VerbClass.FIND,
-    "look": VerbClass.FIND,
-    "search": VerbClass.FIND,
-    "seek": VerbClass.FIND,
-    # go
-    "go": VerbClass.GO,
-    "navigate": VerbClass.GO,
-    "move": VerbClass.GO,
-    "come": VerbClass.GO,
-    "walk": VerbClass.GO,
-    "head": VerbClass.GO,
-    "drive": VerbClass.GO,
-    "enter": VerbClass.GO,
-    "proceed": VerbClass.GO,
-    "return": VerbClass.GO,
-}
-"""Command verbs by lemma."""
-
-PARTICLE_VERBS: frozenset[str] = frozenset({"up", "down"})
+PARTICLE_VERBS: frozenset[str] = PARTICLES
 """Particles that may follow a verb ("pick up", "put down") and carry no role."""
 
 SOURCE_PREPS: frozenset[str] = frozenset({"from", "off", "out"})
@@ -191,3 +132,43 @@ def strip_wrapper(text: str) -> int:
         if m is None or m.end() == n:
             return n
         n = m.end()
+
+
+RELATIVE_WORDS: frozenset[str] = frozenset({"that", "which", "who", "whom", "where"})
+"""Words that open a relative clause after a noun ("the apple *that* is on the counter")."""
+
+RELATIVE_FILLERS: frozenset[str] = frozenset(
+    {
+        "is", "are", "'s", "’s", "was", "were", "be", "been", "currently", "now", "still",
+        "located", "lying", "sitting", "standing", "placed", "kept", "stored", "left",
+        "found", "put", "set", "you", "will", "can", "could", "may", "might", "find",
+        "see", "should", "usually", "probably", "right", "just", "there",
+    }
+)  # fmt: skip
+"""Words that may stand inside such a clause before its place ("which you will find on")."""
+
+EXISTENTIAL: frozenset[str] = frozenset({"there", "is", "are", "'s", "’s"})
+"""The words of "there is a cup on the desk, ..." (a fronted mention, not a command)."""
+
+CLOSED_WORDS: frozenset[str] = (
+    IGNORABLE
+    | PREPOSITIONS
+    | BOUNDARY
+    | CLAUSE_LEAD
+    | frozenset(NUMBER_WORDS)
+    | PARTICLES
+    | OBJECT_PRONOUNS
+    | PERSON_PRONOUNS
+    | SPEAKER_WORDS
+    | RELATIVE_WORDS
+    | RELATIVE_FILLERS
+    | frozenset(VERBS)
+    | frozenset(
+        {
+            "something", "anything", "eat", "drink", "piece", "bit", "hello", "hi", "hey",
+            "want", "need", "like", "wish", "mind", "ahead", "thanks", "where", "here",
+            "wait", "stop", "have", "has", "what", "when", "while", "other", "another",
+        }
+    )
+)  # fmt: skip
+"""The command vocabulary that is the same in every home (never "corrected")."""
