@@ -36,6 +36,7 @@ class Hypothesis:
     name: str
     category: str
     source: str | None  # a room, a location, or None for anywhere
+    not_at: str | None = None  # where it cannot be: the place a put takes it to
 
 
 @dataclass(frozen=True)
@@ -74,8 +75,26 @@ def make_task(frames: Sequence[Frame], beliefs: Beliefs) -> tuple[Task, Beliefs]
         raise InputError("command", "the command asks for nothing", "say what to bring or find")
     frames = _merge_finds(list(frames))
     builder = _Builder(beliefs)
-    subgoals = tuple(builder.subgoal(f) for f in frames)
+    subgoals = tuple(g for f in frames for g in _one_by_one(builder.subgoal(f)))
     return Task(tuple(frames), subgoals, tuple(builder.hyps)), builder.beliefs
+
+
+ONE_BY_ONE_FROM = 3
+"""A get/put of this many objects or more is achieved one object at a time.
+
+With one gripper every object is its own trip, so one plan for all of them
+needs a horizon that grows with the count (three drinks: 17 steps and more);
+in turn, each is a short plan. Two stay one goal (the plans of the paper's
+"two cokes" are unchanged).
+"""
+
+
+def _one_by_one(sub: SubGoal) -> list[SubGoal]:
+    if sub.frame.action not in (FrameAction.GET, FrameAction.PUT) or sub.goal_not:
+        return [sub]
+    if len(sub.goal) < ONE_BY_ONE_FROM:
+        return [sub]
+    return [SubGoal(sub.frame, frozenset([g])) for g in sorted(sub.goal)]
 
 
 def _merge_finds(frames: list[Frame]) -> list[Frame]:
@@ -139,7 +158,8 @@ class _Builder:
                 self.used.add(known[i])
                 continue
             name = hypothesis_name(len(self.hyps) + 1)
-            hyp = Hypothesis(name, f.object, f.source)
+            goal = f.goal if f.action is FrameAction.PUT else None
+            hyp = Hypothesis(name, f.object, f.source, not_at=goal)
             loc = next_location(self.beliefs, hyp)
             if loc is None:
                 raise InputError(
@@ -167,7 +187,10 @@ class _Builder:
             person = f.goal or ROBOT  # "take the cup": the robot just holds it
             if person != ROBOT and person not in s.people:
                 raise InputError("command", f"'get' needs a person to bring it to, not {person!r}")
-            return SubGoal(f, frozenset(Atom("isHeld", (o, person)) for o in self._things(f)))
+            objs = self._things(f)
+            if f.person_room is not None and person != ROBOT:
+                self._place_person(person, f.person_room)  # "... to alex in the bedroom"
+            return SubGoal(f, frozenset(Atom("isHeld", (o, person)) for o in objs))
         if f.action is FrameAction.PUT:
             target = f.goal or ""
             objs = self._things(f)
@@ -222,40 +245,85 @@ class _Builder:
 
     def _person(self, f: Frame, person: str | None) -> SubGoal:
         assert person is not None
-        room = f.source if f.source in self.beliefs.static.rooms else None
-        if room is not None and not self.beliefs.holds(Atom("inRoom", (person, room))):
+        s = self.beliefs.static
+        room = f.source if f.source in s.rooms else s.locations.get(f.source or "")
+        if room is not None:
+            self._place_person(person, room)
+        return SubGoal(f, frozenset([Atom("isNear", (ROBOT, person))]))
+
+    def _place_person(self, person: str, room: str) -> None:
+        """Believe what the command says: ``person`` is in ``room`` (assumed, so it can be revised).
+
+        The robot then looks for the person there, whether its beliefs put
+        them elsewhere or nowhere.
+        """
+        if room not in self.beliefs.static.rooms:
+            raise InputError("command", f"{room!r} is not a room to look for {person} in")
+        if not self.beliefs.holds(Atom("inRoom", (person, room))):
             old = [a for a in self.beliefs.fluents if a.pred == "inRoom" and a.args[0] == person]
             self.beliefs = self.beliefs.with_fluents(
                 [Atom("inRoom", (person, room))], old, Provenance.ASSUMED
             )
-        return SubGoal(f, frozenset([Atom("isNear", (ROBOT, person))]))
 
 
 def next_location(beliefs: Beliefs, hyp: Hypothesis) -> str | None:
     """The most likely place for ``hyp`` not yet searched, by the category priors.
 
-    Within a source room: the priors that stand in it, in order (its most
-    plausible places), then the room's other surfaces by name; with no
-    source, every prior in order. ``None`` when
-    every plausible place has been searched.
+    * a source location: that location, then the rest of its room as below
+      (the person said the table; it stands on the counter);
+    * a source room: the priors that stand in it, in order (its most
+      plausible places), then the room's other surfaces by name;
+    * no source: every prior in order, then every surface room by room, the
+      robot's room and the rooms nearest it (by doors) first, so an object
+      with no prior, or not where the priors say, is still looked for.
+
+    ``None`` when every candidate has been searched.
     """
     s = beliefs.static
     cats = s.categories
+    priors = [p for p in cats.priors(hyp.category) if p in s.locations]
     candidates: list[str]
-    if hyp.source is not None and hyp.source in s.locations:
-        candidates = [hyp.source]
+    if hyp.source is not None and (hyp.source in s.locations or hyp.source in s.rooms):
+        room = s.locations.get(hyp.source, hyp.source)
+        first = [hyp.source] if hyp.source in s.locations else []
+        candidates = first + _room_surfaces(beliefs, room, priors)
     else:
-        priors = list(cats.priors(hyp.category))
-        if hyp.source in s.rooms:
-            in_room = [loc for loc, room in s.locations.items() if room == hyp.source]
-            candidates = [p for p in priors if p in in_room]
-            # then every other surface of the room: the thing may stand anywhere
-            candidates += sorted(loc for loc in in_room if s.placement[loc] and loc not in priors)
-        else:
-            candidates = [p for p in priors if p in s.locations]
+        candidates = list(priors)
+        for room in _rooms_by_distance(beliefs):
+            candidates += _room_surfaces(beliefs, room, priors)
+    seen: set[str] = set()
     for loc in candidates:
+        if loc in seen or loc == hyp.not_at:
+            continue
+        seen.add(loc)
         if not any(
             (loc, c) in beliefs.searched for c in cats.ancestors(hyp.category)
         ) and s.placement.get(loc, False):
             return loc
     return None
+
+
+def _room_surfaces(beliefs: Beliefs, room: str, priors: Sequence[str]) -> list[str]:
+    """The surfaces of ``room``: the category's priors among them first, then the rest by name."""
+    s = beliefs.static
+    in_room = [loc for loc, r in s.locations.items() if r == room and s.placement[loc]]
+    return [p for p in priors if p in in_room] + sorted(x for x in in_room if x not in priors)
+
+
+def _rooms_by_distance(beliefs: Beliefs) -> list[str]:
+    """Every room, the robot's first, then by the number of doors from it (then by name)."""
+    s = beliefs.static
+    start = beliefs.robot_room()
+    if start is None or start not in s.rooms:
+        return sorted(s.rooms)
+    links: dict[str, set[str]] = {r: set() for r in s.rooms}
+    for a, b in s.doors.values():
+        links.setdefault(a, set()).add(b)
+        links.setdefault(b, set()).add(a)
+    order = [start]
+    frontier = [start]
+    while frontier:
+        nxt = sorted({n for r in frontier for n in links.get(r, ()) if n not in order})
+        order += nxt
+        frontier = nxt
+    return order + sorted(r for r in s.rooms if r not in order)
