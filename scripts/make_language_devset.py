@@ -487,10 +487,13 @@ def expected_frames(skeleton: str, slots: list[Slot], names: Names) -> list[str]
     return frames
 
 
-def generate(source: str, world_name: str, n: int, cg: Path, gcu: Path) -> list[dict[str, Any]]:
+def generate(
+    source: str, world_name: str, n: int, cg: Path, gcu: Path, seed_offset: int = 0
+) -> list[dict[str, Any]]:
+    """Up to ``n`` kept commands of one generator over one world, with their frames."""
     world = load_world(world_name)
     names, lists = world_names(world)
-    seed = SEEDS[source] + sum(map(ord, world_name))
+    seed = SEEDS[source] + sum(map(ord, world_name)) + seed_offset
     stream = (
         commandgenerator_commands(cg, lists, seed)
         if source == "commandgenerator2024"
@@ -523,11 +526,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--cg", type=Path, required=True, help="CommandGenerator checkout")
     ap.add_argument("--gpsr", type=Path, required=True, help="gpsr-command-understanding checkout")
     ap.add_argument("--out", type=Path, default=ROOT / "tests/data/language/generated.yaml")
+    ap.add_argument(
+        "--seed-offset", type=int, default=0, help="other seeds, e.g. for a held-out set"
+    )
+    ap.add_argument("--worlds", nargs="*", default=list(WORLDS), help="bundled world names")
     args = ap.parse_args(argv)
     rows: list[dict[str, Any]] = []
     for source in SEEDS:
-        for world_name, n in WORLDS.items():
-            got = generate(source, world_name, n, args.cg, args.gpsr)
+        for world_name in args.worlds:
+            n = WORLDS.get(world_name, 120)
+            got = generate(source, world_name, n, args.cg, args.gpsr, args.seed_offset)
             print(f"{source:22s} {world_name:14s} {len(got)} commands", file=sys.stderr)
             rows.extend(got)
     header = (

@@ -36,6 +36,7 @@ from homebot.language.vocab import (
     CLAUSE_LEAD,
     GOAL_PREPS,
     IGNORABLE,
+    MEASURE_WORDS,
     NEAR_PREPS,
     NUMBER_WORDS,
     OBJECT_PRONOUNS,
@@ -145,8 +146,8 @@ def split_clauses(tokens: Sequence[Token], lexicon: Lexicon, where: Where) -> li
         InputError: no command verb, or an ambiguous name.
         UnknownNameError: an unknown word in an argument slot.
     """
-    mentions = _find_mentions(tokens, lexicon)
-    relative = _relative_spans(tokens, mentions)
+    mentions, measures = _measures(tokens, _find_mentions(tokens, lexicon))
+    relative = _relative_spans(tokens, mentions) | measures
     mentions = [m for m in mentions if m.start not in relative]
     covered = {i for m in mentions for i in range(m.start, m.end)} | relative
     verbs = _find_verbs(tokens, covered)
@@ -169,6 +170,41 @@ def split_clauses(tokens: Sequence[Token], lexicon: Lexicon, where: Where) -> li
         front = tuple(_attach(tokens, fronted, -1, relative)) if k == 0 else ()
         clauses.append(Clause(verb, VERBS[lemma], lemma, tuple(inside), front))
     return clauses
+
+
+def _measures(tokens: Sequence[Token], mentions: list[Mention]) -> tuple[list[Mention], set[int]]:
+    """ "a glass of milk", "two bottles of water": the thing is the milk, counted by the glass.
+
+    Returns the mentions without the measure (when it is itself a name, as
+    "bottle" may be) and the measure's tokens, which carry no role.
+    """
+    by_end = {m.end: m for m in mentions}
+    drop: set[int] = set()
+    covered: set[int] = set()
+    out: list[Mention] = []
+    for m in mentions:
+        i = m.start - 1
+        while i >= 0 and tokens[i].pos in ("DET", "ADJ") and tokens[i].lower != "of":
+            i -= 1
+        if i < 1 or tokens[i].lower != "of" or m.entity_kind is None or not m.entity_kind.is_thing:
+            out.append(m)
+            continue
+        j = i - 1
+        measure = by_end.get(j + 1)
+        if measure is not None and measure.entity_kind is not None and measure.entity_kind.is_thing:
+            drop.add(measure.start)
+            covered.update(range(measure.start, measure.end))
+            first = measure.start
+        elif tokens[j].lower in MEASURE_WORDS or tokens[j].lemma in MEASURE_WORDS:
+            covered.update(range(j, i + 1))
+            first = j
+        else:
+            out.append(m)
+            continue
+        covered.add(i)
+        n = _count(tokens, first, first + 1)
+        out.append(replace(m, number=n if n is not None else m.number))
+    return [m for m in out if m.start not in drop], covered
 
 
 _PARTICIPLES = frozenset({"located", "lying", "sitting", "standing", "placed", "kept", "stored"})

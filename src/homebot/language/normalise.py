@@ -89,8 +89,8 @@ def corrector_words(
         if entry.kind is EntryKind.PERSON or set(entry.names) & people:
             continue
         for w in form:
-            if len(w) >= _MIN_LEN and w.isalpha():
-                targets[w] = w
+            if len(w) >= 3 and w.isalpha():
+                targets[w] = w  # a target may be short ("coke"): a typo of it is then a tie
     return frozenset(known), targets
 
 

@@ -134,6 +134,14 @@ def strip_wrapper(text: str) -> int:
         n = m.end()
 
 
+MEASURE_WORDS: frozenset[str] = frozenset(
+    {
+        "glass", "can", "bottle", "cup", "bag", "box", "pack", "packet", "piece", "jar",
+        "carton", "slice", "bowl", "bit", "bunch", "plate", "mug", "handful", "portion",
+    }
+)  # fmt: skip
+"""Words that measure out a thing ("a *glass* of milk"); matched by word or lemma."""
+
 RELATIVE_WORDS: frozenset[str] = frozenset({"that", "which", "who", "whom", "where"})
 """Words that open a relative clause after a noun ("the apple *that* is on the counter")."""
 
@@ -162,6 +170,7 @@ CLOSED_WORDS: frozenset[str] = (
     | SPEAKER_WORDS
     | RELATIVE_WORDS
     | RELATIVE_FILLERS
+    | MEASURE_WORDS
     | frozenset(VERBS)
     | frozenset(
         {

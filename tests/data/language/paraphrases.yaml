@@ -1007,4 +1007,4 @@
   family: crowd
   text: get me a water from the studdy
   frames:
-  - action(robot, get, water, none, jamie), number(1, water)
+  - action(robot, get, water, study, jamie), number(1, water)
