@@ -65,11 +65,14 @@ def run(rows: list[dict[str, Any]]) -> tuple[list[dict[str, Any]], list[float]]:
     return out, times
 
 
-def cli_seconds(n: int = 3) -> list[float]:
-    """Wall time of ``homebot parse`` as a fresh process."""
+def cli_seconds(n: int = 3) -> list[tuple[float, float]]:
+    """(wall, CPU) seconds of ``homebot parse`` as a fresh process, ``n`` times."""
+    import resource
+
     exe = [sys.executable, "-m", "homebot.cli", "parse", "--world", "robocup_arena"]
     out = []
     for _ in range(n):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         subprocess.run(
             [*exe, "go to the kitchen, find a pear and bring it to me"],
@@ -78,7 +81,10 @@ def cli_seconds(n: int = 3) -> list[float]:
             cwd=ROOT,
             env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
         )
-        out.append(time.perf_counter() - t0)
+        wall = time.perf_counter() - t0
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        out.append((wall, cpu))
     return out
 
 
@@ -113,10 +119,13 @@ def main(argv: list[str] | None = None) -> int:
         f"over {len(ms)} commands (target median ≤ 10 ms)"
     )
     if not args.no_cli:
-        secs = cli_seconds()
+        runs = cli_seconds()
+        wall = statistics.median(w for w, _ in runs)
+        cpu = statistics.median(c for _, c in runs)
         print(
-            f"`homebot parse` fresh process: median {statistics.median(secs):.2f} s wall "
-            f"(runs {', '.join(f'{s:.2f}' for s in secs)}; target ≤ 2 s; machine shared, loaded)"
+            f"`homebot parse` fresh process: median {wall:.2f} s wall, {cpu:.2f} s CPU "
+            f"(runs: {', '.join(f'{w:.2f}/{c:.2f}' for w, c in runs)} s wall/CPU; target ≤ 2 s; "
+            f"on a loaded machine wall time counts the waiting, CPU time does not)"
         )
     if args.failures:
         for r in rows:
