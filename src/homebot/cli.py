@@ -75,7 +75,7 @@ def _table(title: str) -> Any:
 
 
 # Allowed values, listed in --help (a test keeps them equal to the registries).
-BACKENDS_HELP = "symbolic | kinematic"
+BACKENDS_HELP = "symbolic | mujoco | kinematic"
 PLANNERS_HELP = "asp | fd | up"
 BELIEFS_HELP = "map_and_people | map_only | omniscient"
 SUITES_HELP = "smoke | standard"
@@ -114,6 +114,7 @@ def _run(
     pace: float | None = None,
     record: Path | None = None,
     port: int = 8010,
+    video: Path | None = None,
 ) -> None:
     from homebot.api import run as api_run
 
@@ -121,6 +122,9 @@ def _run(
     output_file("--timeline", timeline, PICTURE_SUFFIXES)
     output_file("--render", render, (".png",))
     output_file("--animate", animate, ANIMATION_SUFFIXES)
+    output_file("--video", video, (".mp4",))
+    if video is not None and backend != "mujoco":
+        raise InputError("--video", f"videos are rendered by the mujoco backend, not {backend}")
     output_file("--record", record, (".mcap",))
     w = _world(world)
     server = live = None
@@ -156,6 +160,8 @@ def _run(
         save_timeline(data, timeline)
     if render is not None or animate is not None:
         _pictures(r.episode.world, r.backend, data, render, animate)
+    if video is not None:
+        r.backend.render_video(video)  # type: ignore[attr-defined]
     if as_json:
         sys.stdout.write(json.dumps(data, indent=2) + "\n")
     else:
@@ -187,7 +193,9 @@ def _pictures(
     fn = getattr(viz_render, "render_trace", None)
     if fn is None:
         raise InputError("--render", "this build cannot draw runs yet")
-    if render is not None:
+    if render is not None and hasattr(backend, "render_views"):
+        backend.render_views(render)  # a 3D backend draws the scene itself
+    elif render is not None:
         fn(world, data, render)
     if animate is not None:
         viz_animate = importlib.import_module("homebot.viz.animate")
@@ -248,6 +256,9 @@ TimelineOpt = Annotated[
 ]
 RenderOpt = Annotated[Path | None, typer.Option("--render", help="draw the run's map (.png)")]
 AnimateOpt = Annotated[Path | None, typer.Option("--animate", help="animate the run (.gif)")]
+VideoOpt = Annotated[
+    Path | None, typer.Option("--video", help="a video of the run (.mp4; --backend mujoco)")
+]
 ViewOpt = Annotated[bool, typer.Option("--view", help="watch the run live in the browser viewer")]
 PaceOpt = Annotated[
     float | None,
@@ -275,6 +286,7 @@ def demo(
     pace: PaceOpt = None,
     record: RecordOpt = None,
     view_port: ViewPortOpt = 8010,
+    video: VideoOpt = None,
 ) -> None:
     """The paper's serving-drink task: "Bring a beer from the kitchen for me"."""
     from homebot.session import DEMO_COMMAND
@@ -295,6 +307,7 @@ def demo(
         pace=pace,
         record=record,
         port=view_port,
+        video=video,
     )
 
 
@@ -321,6 +334,7 @@ def run(
         str | None,
         typer.Option("--goal", help="goal atoms instead of a command, e.g. 'clean(kitchen_table)'"),
     ] = None,
+    video: VideoOpt = None,
 ) -> None:
     """Run one command in a world: parse, plan, execute, monitor, replan."""
     if (command is None) == (goal is None):
@@ -342,6 +356,7 @@ def run(
         pace=pace,
         record=record,
         port=view_port,
+        video=video,
     )
 
 
