@@ -30,7 +30,7 @@ from enum import StrEnum
 from homebot.errors import InputError, UnknownNameError
 from homebot.language.lexicon import Entry, EntryKind, Lexicon
 from homebot.language.nlp import Token
-from homebot.language.verbs import NEEDS_PARTICLE
+from homebot.language.verbs import COMMON_VERBS, NEEDS_PARTICLE
 from homebot.language.vocab import (
     BOUNDARY,
     CLAUSE_LEAD,
@@ -377,7 +377,7 @@ def _no_verb(tokens: Sequence[Token], where: Where) -> InputError:
     hint = UnknownNameError("", "verb", first.lower, known).hint
     return InputError(
         where.at(first.idx),
-        "no command verb I know (" + ", ".join(known[:12]) + ", ...)",
+        "no command verb I know (" + ", ".join(COMMON_VERBS) + ", ...)",
         hint or "start with a verb such as 'bring', 'put', 'find' or 'go'",
     )
 

@@ -30,7 +30,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from enum import StrEnum
 
-__all__ = ["VerbClass", "VERB_CLASSES", "VERBS", "PARTICLES", "NEEDS_PARTICLE"]
+__all__ = ["VerbClass", "VERB_CLASSES", "VERBS", "COMMON_VERBS", "PARTICLES", "NEEDS_PARTICLE"]
 
 
 class VerbClass(StrEnum):
@@ -82,6 +82,12 @@ VERB_CLASSES: Mapping[VerbClass, tuple[str, ...]] = {
 
 VERBS: dict[str, VerbClass] = {v: c for c, vs in VERB_CLASSES.items() for v in vs}
 """Command verbs by lemma."""
+
+COMMON_VERBS: tuple[str, ...] = (
+    "bring", "take", "give", "deliver", "put", "place", "move", "find", "locate", "look for",
+    "go", "navigate",
+)  # fmt: skip
+"""The verbs an error message names first (the competition's most used)."""
 
 PARTICLES: frozenset[str] = frozenset({"up", "down", "away", "off", "over", "out", "back"})
 """Particles that may follow a verb ("pick up", "put away", "drop off", "hand over")."""
