@@ -68,6 +68,9 @@ LEADING_GO = [
     ("Head to the office and find the mug", [go("office"), find("mug", "office")]),
     ("Navigate to the study then locate jules", None),  # no study here: an error
     ("Drive to the office and search for Jules", [go("office"), findp("jules", "office")]),
+    ("Go find Jules in the office", [findp("jules", "office")]),  # a serial "go find"
+    ("come get the cup and bring it to me", [get("cup", "none", "jane")]),
+    ("Go and find the cup in the kitchen", [find("cup", "kitchen")]),
     # a location that holds nothing lends its room
     (
         "go to the armchair then find a cola and bring it to me",

@@ -68,12 +68,25 @@ def build_frames(
             without a goal, ``it`` with nothing before it, an ambiguous name).
     """
     st = _State(speaker)
-    for clause in clauses:
+    for k, clause in enumerate(clauses):
+        if _bare_go_before_verb(clause, clauses[k + 1 :]):
+            continue  # "go find jules", "come get the cup": the go is the next verb's
         clause = _resolve_move(_take_fronted(clause, lexicon, st, where))
         for k, part in enumerate(split_coordination(clause)):
             _Clause(part, lexicon, st, where, continuation=k > 0).run()
     _flush(st, where)
     return st.frames
+
+
+def _bare_go_before_verb(clause: Clause, rest: Sequence[Clause]) -> bool:
+    """A go with nothing of its own, right before the next verb ("go find", "go and find")."""
+    return (
+        clause.verb_class is VerbClass.GO
+        and not clause.mentions
+        and not clause.fronted
+        and bool(rest)
+        and rest[0].verb.i - clause.verb.i <= 2
+    )
 
 
 def _resolve_move(clause: Clause) -> Clause:
