@@ -10,7 +10,7 @@ executive's and the evaluator's own messages have known shapes
 digit or an underscore, quoted words) with ``{name}``.
 
 >>> reason_template("no water found in kitchen after searching kitchen_table, fridge")
-'no {category} found in {room} after searching {places}'
+'no {category} found in {source} after searching {places}'
 >>> reason_template("no plan for isHeld(o_a3_1,jamie): no plan of at most 40 steps")
 'no plan for {goal}: no plan of at most {n} steps'
 """
@@ -28,7 +28,7 @@ __all__ = ["KNOWN", "ReasonGroup", "reason_template", "group_reasons"]
 #: (pattern, template) of the messages whose shape homebot knows, tried in order.
 KNOWN: tuple[tuple[str, str], ...] = (
     (r"no \S+ found in \S+ after searching .+",
-     "no {category} found in {room} after searching {places}"),
+     "no {category} found in {source} after searching {places}"),
     (r"no \S+ found after searching .+", "no {category} found after searching {places}"),
     (r"\d+ consecutive action failures", "{n} consecutive action failures"),
     (r"gave up after \d+ replans", "gave up after {n} replans"),
