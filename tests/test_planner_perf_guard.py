@@ -8,6 +8,7 @@ from typing import Any
 import clingo
 import pytest
 
+from homebot.eval.fd_reference import fd_optimal
 from homebot.eval.homes import generate_home
 from homebot.knowledge.policies import make_beliefs
 from homebot.planning import clingo_planner
@@ -48,7 +49,7 @@ def test_route_steps_ground_once_per_target(kejia_domain: Domain, home: World) -
     reach = {n: t.costs() for n, t in routes.items()}
     prog = translate_domain(kejia_domain, compress_routes=True)
     ctl = clingo.Control(["--warn=none"])
-    ctl.add("base", [], prog.base + facts_to_asp(problem, reach))
+    ctl.add("base", [], prog.base + facts_to_asp(problem, routes))
     ctl.add("step", ["t"], prog.step)
     ctl.ground([("base", []), ("step", [clingo.Number(1)]), ("step", [clingo.Number(2)])])
     choices = [
@@ -66,9 +67,13 @@ def test_decode_expands_a_route_from_its_recorded_source(kejia_domain: Domain, h
     problem = relevant_problem(kejia_domain, _far_problem(home, 1))
     routes = route_tables(kejia_domain, Model(kejia_domain, problem.statics), problem.init)
     table = routes["moveIn"]
-    (src, dst), path = max(table.paths.items(), key=lambda kv: len(kv[1]))
+    (src, dst, v), path = max(table.paths.items(), key=lambda kv: len(kv[1]))
     steps = decode_answer(
-        [f"occ(moveIn_route({dst}),1)", f"route(moveIn,{src},{dst},1)", "occ(moveTo(x,y),2)"],
+        [
+            f"occ(moveIn_route({dst},{v}),1)",
+            f"route(moveIn,{src},{dst},{v},1)",
+            "occ(moveTo(x,y),2)",
+        ],
         routes,
     )
     assert steps == (*path, GroundAction("moveTo", ("x", "y")))
@@ -102,7 +107,7 @@ def test_a_goal_no_step_can_reach_is_no_plan(kejia_domain: Domain, home: World) 
     )
     res = ClingoPlanner().plan(kejia_domain, problem, Limits(max_horizon=12))
     assert isinstance(res, NoPlan)
-    assert res.reason is NoPlanReason.HORIZON
+    assert res.reason is NoPlanReason.UNSATISFIABLE  # not even the delete relaxation reaches it
 
 
 # ---- room relevance ---------------------------------------------------------
@@ -174,10 +179,11 @@ def test_room_pruning_keeps_plans_shortest(
         plain_calls.clear()
         pruned = ClingoPlanner().plan(kejia_domain, problem)
         assert plain_calls == [False], goals  # found in route mode over the kept rooms
-        full = ClingoPlanner(prune_rooms=False).plan(kejia_domain, problem)
-        assert isinstance(pruned, Plan) and isinstance(full, Plan), goals
-        assert _solver_steps(pruned) == _solver_steps(full), goals
-        assert len(pruned.steps) == len(full.steps), goals
+        # the optimal reference: Fast Downward's A* with h^max over every room
+        # (the unpruned route search proves the same, but takes seconds here)
+        full = fd_optimal(kejia_domain, problem, 60.0)
+        assert isinstance(pruned, Plan) and full.length is not None, goals
+        assert len(pruned.steps) == full.length, goals
 
 
 def test_relevant_rooms_are_where_the_task_happens(kejia_domain: Domain, kejia_home: World) -> None:
@@ -195,7 +201,14 @@ def test_no_room_pruning_without_its_premises(kejia_domain: Domain, kejia_home: 
     held = _holding(problem, "o_a3_1")
     assert relevant_rooms(kejia_domain, held) is not None  # the goal's object: never parked
     other = Problem(held.statics, held.init, frozenset({Atom("inRoom", ("robot", "kitchen"))}))
-    assert relevant_rooms(kejia_domain, other) is None  # a held object may be parked anywhere
+    # a held object no goal names is parked in the robot's room (the study has its desk) ...
+    assert relevant_rooms(kejia_domain, other) == {"study", "kitchen"}
+    no_spot = Problem(
+        held.statics - {Atom("isPlacement", (p, "true")) for p in ("desk", "bookshelf")},
+        held.init,
+        other.goal,
+    )
+    assert relevant_rooms(kejia_domain, no_spot) is None  # ... else it may be parked anywhere
     two_grippers = Problem(
         problem.statics | {Atom("gripper", ("left",))},
         problem.init | {Atom("empty", ("left",))},
@@ -207,7 +220,7 @@ def test_no_room_pruning_without_its_premises(kejia_domain: Domain, kejia_home: 
     )
     assert relevant_rooms(kejia_domain, negated) is None
     doors = Problem(problem.statics, problem.init, frozenset({Atom("open", ("study_corridor1",))}))
-    assert relevant_rooms(kejia_domain, doors) is None
+    assert relevant_rooms(kejia_domain, doors) == {"study", "corridor1", "kitchen"}  # both sides
     assert relevant_rooms(replace(kejia_domain, name="kejia_copy"), problem) is not None
     edited = replace(kejia_domain, actions=kejia_domain.actions[:-1])  # no open(D)
     assert relevant_rooms(edited, problem) is None
@@ -220,7 +233,7 @@ def test_restricted_route_tables_keep_whole_graph_paths(kejia_domain: Domain, ho
     keep = frozenset(sorted(r.name for r in home.rooms)[::3])
     part = route_tables(kejia_domain, model, problem.init, places=keep)["moveIn"]
     assert part.paths
-    assert all(src in keep and dst in keep for src, dst in part.paths)
+    assert all(src in keep and dst in keep for src, dst, _ in part.paths)
     assert all(full.paths[k] == v for k, v in part.paths.items())
     # cached: the same facts give equal tables
     assert route_tables(kejia_domain, model, problem.init, places=keep)["moveIn"] == part

@@ -83,13 +83,15 @@ def test_route_steps_expand(kejia_home: World, kejia_domain: Domain) -> None:
     b = make_beliefs(kejia_home)
     p = b.problem([])
     routes = route_tables(kejia_domain, Model(kejia_domain, p.statics), p.init)
-    steps = decode_answer(["occ(moveIn_route(kitchen),1)", "route(moveIn,study,kitchen,1)"], routes)
+    steps = decode_answer(
+        ["occ(moveIn_route(kitchen,0),1)", "route(moveIn,study,kitchen,0,1)"], routes
+    )
     assert [str(s) for s in steps] == [
         "moveIn(corridor1,study,study_corridor1)",
         "moveIn(living_room,corridor1,living_room_corridor1)",
         "moveIn(kitchen,living_room,living_room_kitchen)",
     ]
-    assert routes["moveIn"].costs()[("study", "kitchen")] == 3
+    assert routes["moveIn"].costs()[("study", "kitchen", 0)] == 3
 
 
 def test_relevance_drops_objects_the_goal_does_not_need(
@@ -127,11 +129,12 @@ def test_timeout_is_a_typed_no_plan(kejia_home: World, kejia_domain: Domain) -> 
 
 
 def test_unsatisfiable_goal(kejia_home: World, kejia_domain: Domain) -> None:
+    # the oven is no placement: not even the delete relaxation reaches the goal, and
+    # the planner proves it instead of trying every horizon up to a cap
     b = make_beliefs(kejia_home).assume("o1", "beer", "kitchen_table")
-    res = ClingoPlanner().plan(
-        kejia_domain, b.problem([A("isPlaced(o1,oven)")]), Limits(max_horizon=12)
-    )
-    assert isinstance(res, NoPlan) and res.reason is NoPlanReason.HORIZON
+    for limits in (Limits(max_horizon=12), Limits()):
+        res = ClingoPlanner().plan(kejia_domain, b.problem([A("isPlaced(o1,oven)")]), limits)
+        assert isinstance(res, NoPlan) and res.reason is NoPlanReason.UNSATISFIABLE
 
 
 def test_goal_with_unknown_name(kejia_home: World, kejia_domain: Domain) -> None:

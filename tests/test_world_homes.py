@@ -169,7 +169,7 @@ def test_generated_world_round_trips_through_a_file(tmp_path: Path) -> None:
     assert load_world(path) == w
 
 
-@pytest.mark.parametrize(("rooms", "objects"), [(3, 1), (51, 1), (7, -1)])
+@pytest.mark.parametrize(("rooms", "objects"), [(3, 1), (101, 1), (7, -1)])
 def test_bad_arguments_are_input_errors(rooms: int, objects: int) -> None:
     with pytest.raises(InputError):
         generate_home(rooms, objects, 0)

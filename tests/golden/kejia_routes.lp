@@ -50,13 +50,14 @@ del(assume(isNear(H,L)),t) :- occ(findPerson(H,L),t).
 findPerson__H(H,t) :- occ(findPerson(H,L),t).
 add(inRoom(H,R),t) :- findPerson__H(H,t), holds(inRoom(robot,R),t-1).
 % moveIn, compressed into routes from R1 to R2  (kejia.hbd:82:8)
-possible(moveIn_route(R2),t) :- holds(inRoom(robot,R1),t-1), reach(moveIn,R1,R2,_).
-add(inRoom(robot,R2),t) :- occ(moveIn_route(R2),t).
-moveIn_route__(t) :- occ(moveIn_route(R2),t).
+moveIn_route__blocked(R1,R2,VARIANT__,t) :- holds(inRoom(robot,R1),t-1), needs(moveIn,R1,R2,VARIANT__,F__), not holds(F__,t-1).
+possible(moveIn_route(R2,VARIANT__),t) :- holds(inRoom(robot,R1),t-1), reach(moveIn,R1,R2,VARIANT__,_), not moveIn_route__blocked(R1,R2,VARIANT__,t).
+add(inRoom(robot,R2),t) :- occ(moveIn_route(R2,VARIANT__),t).
+moveIn_route__(t) :- occ(moveIn_route(R2,VARIANT__),t).
 del(inRoom(robot,R1),t) :- moveIn_route__(t), holds(inRoom(robot,R1),t-1).
 del(isNear(robot,L),t) :- moveIn_route__(t), holds(isNear(robot,L),t-1).
-route(moveIn,R1,R2,t) :- occ(moveIn_route(R2),t), holds(inRoom(robot,R1),t-1).
-#minimize { C-1,t : route(moveIn,R1,R2,t), reach(moveIn,R1,R2,C) }.
+route(moveIn,R1,R2,VARIANT__,t) :- occ(moveIn_route(R2,VARIANT__),t), holds(inRoom(robot,R1),t-1).
+#minimize { C-1,t : route(moveIn,R1,R2,VARIANT__,t), reach(moveIn,R1,R2,VARIANT__,C) }.
 % moveTo  (kejia.hbd:89:8)
 possible(moveTo(L,R),t) :- place(L), room(R), holds(inRoom(robot,R),t-1), holds(inRoom(L,R),t-1), not holds(isNear(robot,L),t-1).
 add(isNear(robot,L),t) :- occ(moveTo(L,R),t).

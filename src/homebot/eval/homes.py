@@ -54,7 +54,7 @@ __all__ = [
 ]
 
 MIN_ROOMS = 4
-MAX_ROOMS = 50
+MAX_ROOMS = 100
 
 _WALL_GAP = 0.05  # furniture stands this far off the wall
 _PIECE_GAP = 0.9  # clear corridor between two pieces
@@ -483,7 +483,7 @@ def generate_home(n_rooms: int, n_objects: int, seed: int, *, name: str | None =
     """Generate a plausible home on a grid of rooms.
 
     Args:
-        n_rooms: number of rooms, ``MIN_ROOMS`` (4) to ``MAX_ROOMS`` (50).
+        n_rooms: number of rooms, ``MIN_ROOMS`` (4) to ``MAX_ROOMS`` (100).
         n_objects: number of objects to put on placement furniture (0 or more).
         seed: the seed of the one random generator; the same seed gives the same world.
         name: the world's name (default ``home_<rooms>r_<objects>o_s<seed>``).

@@ -14,18 +14,23 @@ The program has three parts, in the form of clingo's incremental examples:
 * ``#program check(t).``  ``#external query(t).`` and the goal test.
 
 A route action (``@route(from: R1, to: R2)``) may be *compressed*: the solver
-then sees one ``NAME_route(R2)`` step to any place the ``reach/4`` facts
-(computed outside it) join to the robot's position; ``route(NAME,R1,R2,t)``
-names the pair, and ``#minimize`` the real steps beyond one per route step
-(``C-1``): at a fixed horizon that is the real length of the plan.
+then sees one ``NAME_route(R2,V)`` step to any place the ``reach/5`` facts
+(computed outside it, :mod:`homebot.planning.routes`) join to the robot's
+position, in variant ``V`` (a shortest chain through the edges it
+``needs``, e.g. doors to open first); ``route(NAME,R1,R2,V,t)`` names the
+pair, and ``#minimize`` the real steps beyond one per route step (``C-1``):
+at a fixed horizon that is the real length of the plan.
 """
 
 from __future__ import annotations
+
+from collections.abc import Mapping
 
 from homebot.planning.atoms import Atom, is_variable
 from homebot.planning.lang.ast import ActionDecl, Domain, Effect, Literal
 from homebot.planning.lang.check import ASSUME
 from homebot.planning.problem import Problem
+from homebot.planning.routes import RouteTable
 
 __all__ = ["AspProgram", "translate_domain", "facts_to_asp", "route_term"]
 
@@ -90,17 +95,21 @@ def translate_domain(domain: Domain, *, compress_routes: bool = False) -> AspPro
     return AspProgram("\n".join(base) + "\n", "\n".join(step) + "\n", "\n".join(check) + "\n")
 
 
-def facts_to_asp(
-    problem: Problem, reach: dict[str, dict[tuple[str, str], int]] | None = None
-) -> str:
-    """The problem as ASP facts: statics, ``init/1``, ``goal/1``, ``goal_not/1``, ``reach/4``."""
+def facts_to_asp(problem: Problem, routes: Mapping[str, RouteTable] | None = None) -> str:
+    """The problem as ASP facts: statics, ``init/1``, ``goal/1``, ``goal_not/1``, routes.
+
+    A route table gives ``reach(Action,From,To,Variant,Cost)`` and, for
+    every fluent a variant needs that is false now, ``needs(Action,From,To,Variant,F)``.
+    """
     lines = [f"{a}." for a in sorted(problem.statics)]
     lines += [f"init({a})." for a in sorted(problem.init)]
     lines += [f"goal({a})." for a in sorted(problem.goal)]
     lines += [f"goal_not({a})." for a in sorted(problem.goal_not)]
-    for action, table in sorted((reach or {}).items()):
-        for (src, dst), cost in sorted(table.items()):
-            lines.append(f"reach({action},{src},{dst},{cost}).")
+    for action, table in sorted((routes or {}).items()):
+        for (src, dst, v), steps in sorted(table.paths.items()):
+            lines.append(f"reach({action},{src},{dst},{v},{len(steps)}).")
+            for f in sorted(table.needs[(src, dst, v)], key=str):
+                lines.append(f"needs({action},{src},{dst},{v},{f}).")
     return "\n".join(lines) + "\n"
 
 
@@ -179,24 +188,32 @@ def _self_delete(e: Effect) -> bool:
     )
 
 
+#: The ASP variable of a route step's variant (upper case, unlike any domain's own).
+_V = "VARIANT__"
+
+
 def _route_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]:
     """One solver step to any place the route action reaches from the robot's position.
 
-    The step names only its target (``moveIn_route(R2)``): the source is the
-    position the robot holds, so a step grounds once per target, not once per
-    pair of places. ``route(moveIn,R1,R2,t)`` records the pair for the cost
-    and for decoding.
+    The step names its target and variant (``moveIn_route(R2,V)``): the
+    source is the position the robot holds, so a step grounds once per
+    target and variant, not once per pair of places. A variant may be taken
+    only while every fluent it ``needs`` holds (the doors it goes through are
+    open). ``route(moveIn,R1,R2,V,t)`` records the pair for the cost and for
+    decoding.
     """
     r = a.route
     assert r is not None
     src, dst = r.source, r.target
-    term = f"{route_term(a.name)}({dst})"
+    term = f"{route_term(a.name)}({dst},{_V})"
     at = next(
         lit for lit in a.pre if lit.positive and src in lit.atom.names and lit.atom.pred in fluents
     )
     here = _atom(at.atom, fluents)
+    blocked = f"{route_term(a.name)}__blocked({src},{dst},{_V},t)"
     out = [f"% {a.name}, compressed into routes from {src} to {dst}  ({a.pos})"]
-    out.append(f"possible({term},t) :- {here}, reach({a.name},{src},{dst},_).")
+    out.append(f"{blocked} :- {here}, needs({a.name},{src},{dst},{_V},F__), not holds(F__,t-1).")
+    out.append(f"possible({term},t) :- {here}, reach({a.name},{src},{dst},{_V},_), not {blocked}.")
     effects = tuple(
         e
         if src not in set(e.atom.names) | {n for c in e.condition for n in c.atom.names}
@@ -205,9 +222,9 @@ def _route_rules(domain: Domain, a: ActionDecl, fluents: set[str]) -> list[str]:
     )
     occ = f"occ({term},t)"
     out.extend(_effect_rules(effects, occ, (dst,), fluents, route_term(a.name)))
-    out.append(f"route({a.name},{src},{dst},t) :- occ({term},t), {here}.")
-    pair = f"{a.name},{src},{dst}"
-    out.append(f"#minimize {{ C-1,t : route({pair},t), reach({pair},C) }}.")
+    out.append(f"route({a.name},{src},{dst},{_V},t) :- occ({term},t), {here}.")
+    key = f"{a.name},{src},{dst},{_V}"
+    out.append(f"#minimize {{ C-1,t : route({key},t), reach({key},C) }}.")
     return out
 
 

@@ -72,11 +72,17 @@ from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason
 from homebot.planning.planner import Limits, Planner, register_planner
 from homebot.planning.problem import Problem
-from homebot.planning.relevance import relevant_problem, relevant_rooms, restrict_to_rooms
-from homebot.planning.routes import RouteTable, route_tables
-from homebot.planning.semantics import model_for
+from homebot.planning.relevance import (
+    enabler_places,
+    relevant_problem,
+    relevant_rooms,
+    restrict_to_rooms,
+    useful_enablers,
+)
+from homebot.planning.routes import MAX_ENABLERS, RouteTable, route_edges, route_tables, routable
+from homebot.planning.semantics import Model, model_for
 
-__all__ = ["ClingoPlanner", "decode_answer", "relevant_problem"]
+__all__ = ["ClingoPlanner", "decode_answer", "relevant_problem", "compressed_problem"]
 
 
 _PROGRAMS: dict[tuple[int, bool], tuple[Domain, AspProgram, tuple[clingo.ast.AST, ...]]] = {}
@@ -93,7 +99,7 @@ def _program(domain: Domain, compress: bool) -> tuple[AspProgram, tuple[clingo.a
         return hit[1], hit[2]
     prog = translate_domain(domain, compress_routes=compress)
     statements: list[clingo.ast.AST] = []
-    clingo.ast.parse_string(prog.text() + "\n#show occ/2.\n#show route/4.\n", statements.append)
+    clingo.ast.parse_string(prog.text() + "\n#show occ/2.\n#show route/5.\n", statements.append)
     if len(_PROGRAMS) >= 32:
         _PROGRAMS.pop(next(iter(_PROGRAMS)))
     _PROGRAMS[(id(domain), compress)] = (domain, prog, tuple(statements))
@@ -129,21 +135,21 @@ def decode_answer(
 
     The atoms come as text or as clingo symbols (read the same way).
 
-    A route step ``occ(moveIn_route(R2),T)`` comes with ``route(moveIn,R1,R2,T)``
-    naming where it starts; it is expanded through ``routes`` into the real
-    ``moveIn`` steps.
+    A route step ``occ(moveIn_route(R2,V),T)`` comes with ``route(moveIn,R1,R2,V,T)``
+    naming where it starts; it is expanded through ``routes`` (variant ``V``)
+    into the real ``moveIn`` steps.
 
     >>> steps = decode_answer(["occ(moveTo(cupboard,kitchen),1)", "occ(findObj(o1,cupboard),2)"])
     >>> [str(s) for s in steps]
     ['moveTo(cupboard,kitchen)', 'findObj(o1,cupboard)']
     """
     timed: list[tuple[int, Atom]] = []
-    sources: dict[tuple[str, str, int], str] = {}
+    sources: dict[tuple[str, str, str, int], str] = {}
     for s in symbols:
         atom = parse_atom(s) if isinstance(s, str) else _atom_of(s)
-        if atom.pred == "route" and len(atom.args) == 4:
-            name, src, dst, when = (str(x) for x in atom.args)
-            sources[(name, dst, int(when))] = src
+        if atom.pred == "route" and len(atom.args) == 5:
+            name, src, dst, variant, when = (str(x) for x in atom.args)
+            sources[(name, dst, variant, int(when))] = src
             continue
         if atom.pred != "occ" or len(atom.args) != 2:
             continue
@@ -158,8 +164,9 @@ def decode_answer(
         entry = by_route.get(act.pred)
         if entry is not None:
             route_name, table = entry
-            (target,) = args
-            steps.extend(table.expand(sources[(route_name, target, t)], target))
+            target, variant = args
+            src = sources[(route_name, target, variant, t)]
+            steps.extend(table.expand(src, target, int(variant)))
         else:
             steps.append(GroundAction(act.pred, args))
     return tuple(steps)
@@ -196,15 +203,51 @@ class ClingoPlanner(Planner):
         model = model_for(domain, problem.statics)
         if self.prune:
             problem = relevant_problem(domain, problem)
-        has_routes = any(a.route is not None for a in domain.actions)
-        if self.compress_routes and has_routes:
-            rooms = relevant_rooms(domain, problem) if self.prune_rooms else None
-            routes = route_tables(domain, model, problem.init, places=rooms)
-            solver_problem = problem if rooms is None else restrict_to_rooms(problem, rooms)
-            res = _solve(domain, solver_problem, limits.max_horizon, deadline, routes)
-            if not isinstance(res, NoPlan) or res.reason is NoPlanReason.TIMEOUT:
-                return res
+        if self.compress_routes and any(a.route is not None for a in domain.actions):
+            compressed = compressed_problem(domain, model, problem, prune_rooms=self.prune_rooms)
+            if compressed is not None:
+                solver_problem, routes, slack = compressed
+                return _solve(domain, solver_problem, limits.max_horizon, deadline, routes, slack)
         return _solve(domain, problem, limits.max_horizon, deadline, None)
+
+
+def compressed_problem(
+    domain: Domain, model: Model, problem: Problem, *, prune_rooms: bool = True
+) -> tuple[Problem, dict[str, RouteTable], int | None] | None:
+    """The problem the route encoding solves, its route tables and its slack, or ``None``.
+
+    ``None`` means: use the plain encoding. The slack bounds how many more
+    solver steps than the fewest a shorter real plan can have (``None``: no
+    bound known, search until the horizon reaches the best length). Under
+    the room argument's premises (:mod:`homebot.planning.relevance`) the only
+    extra steps that can shorten the walk are opening useful doors, each
+    splitting one route step into route, ``open``, route: two steps a door.
+
+    ``None`` when compression would not be exact: a route reads a fluent
+    some action deletes (:func:`~homebot.planning.routes.routable`), or more
+    than :data:`~homebot.planning.routes.MAX_ENABLERS` closed doors could
+    shorten a route. With ``prune_rooms`` the kept rooms grow by the rooms
+    from which a useful closed door can be opened until nothing changes
+    (:func:`~homebot.planning.relevance.useful_enablers`).
+    """
+    if not routable(domain):
+        return None
+    edges = route_edges(domain, model, problem.init)
+    rooms = relevant_rooms(domain, problem) if prune_rooms else None
+    while True:
+        enablers = useful_enablers(domain, model, problem, edges, rooms)
+        if len(enablers) > MAX_ENABLERS:
+            return None
+        if rooms is None:
+            break
+        more = rooms | enabler_places(domain, model, enablers)
+        if more == rooms:
+            break
+        rooms = more
+    routes = route_tables(domain, model, problem.init, places=rooms, enablers=enablers)
+    if rooms is None:
+        return problem, routes, None
+    return restrict_to_rooms(problem, rooms), routes, 2 * len(enablers)
 
 
 #: Steps grounded by the first ground call, and by each later one. One call
@@ -219,18 +262,21 @@ SOLVER_OPTIONS: tuple[str, ...] = ()
 #: the two-object homes and cost ~2 ms on Table 3 (CPU time, see
 #: docs/benchmarks.md), so one-atom goals go without it.
 MULTI_GOAL_OPTIONS: tuple[str, ...] = ("--sat-prepro=2",)
+#: Without ``Limits.max_horizon`` no more solver steps than this are tried
+#: before the first plan (a safety net: the time budget ends a search first).
+HORIZON_CAP = 400
 
 
 def _solve(
     domain: Domain,
     problem: Problem,
-    max_horizon: int,
+    max_horizon: int | None,
     deadline: float,
     routes: dict[str, RouteTable] | None,
+    slack: int | None = None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     _, statements = _program(domain, routes is not None)
-    reach = {name: t.costs() for name, t in (routes or {}).items()}
-    costly = any(c > 1 for table in reach.values() for c in table.values())
+    costly = any(len(p) > 1 for table in (routes or {}).values() for p in table.paths.values())
     args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore", *SOLVER_OPTIONS]
     if len(problem.goal) + len(problem.goal_not) > 1:
         args += MULTI_GOAL_OPTIONS
@@ -238,11 +284,11 @@ def _solve(
     with clingo.ast.ProgramBuilder(ctl) as builder:
         for stm in statements:
             builder.add(stm)
-    ctl.add("base", [], facts_to_asp(problem, reach))
+    ctl.add("base", [], facts_to_asp(problem, routes))
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
     watchdog = _Watchdog(ctl, deadline)
     try:
-        return _search(ctl, problem, max_horizon, deadline, routes)
+        return _search(ctl, problem, max_horizon, deadline, routes, costly, slack)
     finally:
         watchdog.cancel()
 
@@ -250,37 +296,89 @@ def _solve(
 def _search(
     ctl: clingo.Control,
     problem: Problem,
-    max_horizon: int,
+    max_horizon: int | None,
     deadline: float,
     routes: dict[str, RouteTable] | None,
+    costly: bool,
+    slack: int | None = None,
 ) -> tuple[GroundAction, ...] | NoPlan:
-    """Grow the horizon from the grounder's bound until a horizon has a plan."""
+    """Grow the horizon from the grounder's bound; with routes, until no plan can be shorter.
+
+    Without route steps of several real steps the first horizon with a
+    model is a shortest plan. With them a horizon's best model is the
+    shortest plan *of that many solver steps*; a plan of more solver steps
+    may be shorter in real steps (a door opened instead of a detour), but
+    every solver step is at least one real step, so the search goes on,
+    each solve bounded to plans shorter than the best so far, until the
+    horizon reaches the best real length: then no plan is shorter. With a
+    ``slack`` (an argument's bound on how many more solver steps than the
+    first horizon with a plan a shorter plan can have) it stops there.
+    """
     goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
     horizons = _Horizons(ctl, goal)
+    cap = HORIZON_CAP if max_horizon is None else max_horizon
+    best: tuple[int, tuple[GroundAction, ...]] | None = None
+    first = 0
     h = 0
-    while h <= max_horizon:
+    while h <= cap and (best is None or h < best[0]):
+        if best is not None and slack is not None and h > first + slack:
+            break
         if h > horizons.grounded:
+            if not horizons.goal_at(horizons.grounded) and horizons.saturated():
+                break  # the goal is out of reach even of the delete relaxation
             horizons.ground(
-                min(
-                    max_horizon,
-                    horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK),
-                )
+                min(cap, horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK))
             )
         # no plan is shorter than the first step at which the grounder can derive the goal
         h = horizons.first_reachable(h)
         if h > horizons.grounded:
             continue
+        if best is not None and h >= best[0]:
+            break
         horizons.select(h)
+        if costly:
+            # real length = h + the cost; ask only for plans shorter than the best
+            bound = "" if best is None else f",{best[0] - 1 - h}"
+            ctl.configuration.solve.opt_mode = f"opt{bound}"  # type: ignore[union-attr]
         found = _solve_once(ctl, deadline)
         if found is None:
+            if best is not None:
+                return NoPlan(
+                    NoPlanReason.TIMEOUT,
+                    f"a plan of {best[0]} steps was found, but no proof that none is shorter "
+                    f"within the time limit (horizon {h})",
+                    "asp",
+                    0.0,
+                )
             return NoPlan(NoPlanReason.TIMEOUT, f"planning timed out at horizon {h}", "asp", 0.0)
         sat, atoms = found
         if sat:
-            return decode_answer(atoms, routes)
+            steps = decode_answer(atoms, routes)
+            if not costly:
+                return steps
+            if best is None:
+                first = h
+            best = (len(steps), steps)
         h += 1
+    if best is not None:
+        if max_horizon is not None and best[0] > max_horizon:
+            return NoPlan(
+                NoPlanReason.HORIZON,
+                f"the shortest plan has {best[0]} steps, more than {max_horizon}",
+                "asp",
+                0.0,
+            )
+        return best[1]
+    if h <= cap and not horizons.goal_at(horizons.grounded) and horizons.saturated():
+        return NoPlan(
+            NoPlanReason.UNSATISFIABLE,
+            "the goal cannot be reached from the beliefs (not even ignoring deletions)",
+            "asp",
+            0.0,
+        )
     return NoPlan(
         NoPlanReason.HORIZON,
-        f"no plan of at most {max_horizon} steps" + (" (route steps count once)" if routes else ""),
+        f"no plan of at most {cap} steps" + (" (route steps count once)" if routes else ""),
         "asp",
         0.0,
     )
@@ -302,13 +400,32 @@ class _Horizons:
         self.ctl.ground(parts)  # new externals start false: inactive, not queried
         self.grounded = upto
 
+    def saturated(self) -> bool:
+        """True when the last grounded step derives no fluent the step before did not.
+
+        The grounder derives what the delete relaxation reaches; once a step
+        adds nothing new, no later step will, so a goal fluent missing then
+        is unreachable.
+        """
+        if self.grounded < 2:
+            return False
+        count: dict[int, int] = {}
+        last, prev = self.grounded, self.grounded - 1
+        for sa in self.ctl.symbolic_atoms.by_signature("holds", 2):
+            t = sa.symbol.arguments[1].number
+            if t in (last, prev):
+                count[t] = count.get(t, 0) + 1
+        return count.get(last, 0) == count.get(prev, 0)
+
+    def goal_at(self, h: int) -> bool:
+        """True when the grounder derived every goal fluent at step ``h``."""
+        atoms = self.ctl.symbolic_atoms
+        t = clingo.Number(h)
+        return all(atoms[clingo.Function("holds", [g, t])] is not None for g in self.goal)
+
     def first_reachable(self, h: int) -> int:
         """The first grounded step from ``h`` at which every goal fluent may hold."""
-        atoms = self.ctl.symbolic_atoms
-        while h <= self.grounded:
-            t = clingo.Number(h)
-            if all(atoms[clingo.Function("holds", [g, t])] is not None for g in self.goal):
-                return h
+        while h <= self.grounded and not self.goal_at(h):
             h += 1
         return h
 

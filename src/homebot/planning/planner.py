@@ -34,10 +34,15 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Limits:
-    """Budgets of one planning call."""
+    """Budgets of one planning call.
+
+    ``max_horizon`` caps the plan length (solver steps in the ASP planner's
+    search); ``None`` (the default) sets no fixed cap: the first plan found
+    bounds the optimum, and the time budget ends a search that finds none.
+    """
 
     timeout: float = 10.0
-    max_horizon: int = 40
+    max_horizon: int | None = None
 
 
 class PlannerBug(HomebotError):

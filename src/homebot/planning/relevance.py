@@ -48,14 +48,25 @@ shortest path of the whole door graph.
 
 from __future__ import annotations
 
+from collections import deque
+from collections.abc import Mapping
 from functools import cache
 
-from homebot.planning.atoms import Atom
+from homebot.planning.atoms import Atom, is_variable
 from homebot.planning.domain import load_domain
 from homebot.planning.lang.ast import Domain
 from homebot.planning.problem import Problem
+from homebot.planning.routes import Edge
+from homebot.planning.semantics import Model, unify
 
-__all__ = ["relevant_problem", "relevant_rooms", "restrict_to_rooms", "is_bundled_kejia"]
+__all__ = [
+    "relevant_problem",
+    "relevant_rooms",
+    "restrict_to_rooms",
+    "is_bundled_kejia",
+    "useful_enablers",
+    "enabler_places",
+]
 
 #: Goal predicates the room argument covers.
 _GOALS = frozenset({"isHeld", "isPlaced", "inRoom", "isNear"})
@@ -119,19 +130,17 @@ def is_bundled_kejia(domain: Domain) -> bool:
 
 
 def relevant_rooms(domain: Domain, problem: Problem) -> frozenset[str] | None:
-    """The rooms a plan with the fewest solver steps may enter, or ``None`` (no bound known).
+    """The rooms a shortest plan may need to enter, or ``None`` (no bound known).
 
     ``problem`` should already be :func:`relevant_problem`'s (only kept
     objects); the module docstring gives the argument and its premises.
+    The rooms from which a useful closed door can be opened are added by
+    the planner (:func:`useful_enablers`, :func:`enabler_places`).
     """
-    if problem.goal_not or not is_bundled_kejia(domain):
-        return None
-    if any(g.pred not in _GOALS for g in problem.goal):
+    if not is_bundled_kejia(domain):
         return None
     grippers = [a for a in problem.statics if a.pred == "gripper" and len(a.args) == 1]
-    objects = {str(a.args[0]) for a in problem.statics if a.pred == "object" and len(a.args) == 1}
-    goal_names = {n for g in problem.goal for n in g.names}
-    if len(grippers) != 1 or objects - goal_names:
+    if len(grippers) != 1:
         return None
     rooms = {str(a.args[0]) for a in problem.statics if a.pred == "room" and len(a.args) == 1}
     where: dict[str, set[str]] = {}
@@ -142,18 +151,156 @@ def relevant_rooms(domain: Domain, problem: Problem) -> frozenset[str] | None:
     start = where.get("robot", set())
     if len(start) != 1:
         return None
+    (start_room,) = start
+    placements = {
+        str(a.args[0])
+        for a in problem.statics
+        if a.pred == "isPlacement" and len(a.args) == 2 and a.args[1] == "true"
+    }
+    out = set(start)
+    for g in problem.goal:
+        if g.pred in _GOALS:
+            continue
+        if g.pred == "open" and len(g.args) == 1:  # opened from either side of the door
+            out |= _door_rooms(problem, str(g.args[0]))
+            continue
+        return None
+    for g in problem.goal_not:
+        # the object must leave the place: a spare placement in its room parks it at no extra cost
+        if not (g.pred == "isPlaced" and len(g.args) == 2):
+            return None
+        obj, loc = (str(x) for x in g.args)
+        spare = {p for p in placements if p != loc and where.get(p) == where.get(obj)}
+        if not spare or len(where.get(obj, set())) != 1:
+            return None
+    objects = {str(a.args[0]) for a in problem.statics if a.pred == "object" and len(a.args) == 1}
+    goal_names = {n for g in problem.goal | problem.goal_not for n in g.names}
+    if objects - goal_names and not any(where.get(p) == start for p in placements):
+        return None  # a held object no goal names is parked in the robot's room, if it can be
     seeds = goal_names | objects
     names = set(seeds)
     for f in problem.init:
         fnames = set(f.names)
         if fnames & seeds:
             names |= fnames
-    out = set(start)
     for n in names:
         if n in rooms:
             out.add(n)
         out |= where.get(n, set())
+    out.add(start_room)
     return frozenset(out & rooms)
+
+
+def _door_rooms(problem: Problem, door: str) -> set[str]:
+    return {
+        str(a.args[1])
+        for a in problem.statics
+        if a.pred == "door" and len(a.args) == 3 and a.args[0] == door
+    }
+
+
+def useful_enablers(
+    domain: Domain,
+    model: Model,
+    problem: Problem,
+    edges: Mapping[str, tuple[Edge, ...]],
+    places: frozenset[str] | None,
+) -> frozenset[Atom]:
+    """The fluents (closed doors) whose edges could shorten a route between ``places``.
+
+    An edge from ``a`` to ``b`` that needs ``f`` can shorten the way from
+    ``u`` to ``v`` only if ``d(u,a) + 1 + d(b,v)`` is less than the way
+    through the edges open now, with ``d`` the distance when every edge
+    that can be opened is open (a lower bound). A fluent no such pair
+    gains from is never worth its enabling step: a plan through it is
+    never shorter, whichever other fluents are made true. Fluents the goal
+    names are kept too (``places`` ``None``: every place counts).
+    """
+    out: set[Atom] = set()
+    goal = problem.goal | problem.goal_not
+    for action_edges in edges.values():
+        needed = {f for e in action_edges for f in e.needs}
+        if not needed:
+            continue
+        every = _distances(action_edges)
+        now = _distances(tuple(e for e in action_edges if not e.needs))
+        nodes = sorted({e.src for e in action_edges} | {e.dst for e in action_edges})
+        ends = nodes if places is None else [n for n in nodes if n in places]
+        for e in action_edges:
+            if not e.needs or e.needs <= out:
+                continue
+            if e.needs & goal or any(
+                _d(every, u, e.src) + 1 + _d(every, e.dst, v) < _d(now, u, v)
+                for u in ends
+                for v in ends
+            ):
+                out |= e.needs
+    return frozenset(out)
+
+
+def _d(dist: dict[str, dict[str, int]], u: str, v: str) -> float:
+    if u == v:
+        return 0
+    return dist.get(u, {}).get(v, float("inf"))
+
+
+def _distances(edges: tuple[Edge, ...]) -> dict[str, dict[str, int]]:
+    adj: dict[str, list[str]] = {}
+    for e in edges:
+        adj.setdefault(e.src, []).append(e.dst)
+    out: dict[str, dict[str, int]] = {}
+    for src in adj:
+        dist = {src: 0}
+        queue = deque([src])
+        while queue:
+            cur = queue.popleft()
+            for nxt in adj.get(cur, ()):
+                if nxt not in dist:
+                    dist[nxt] = dist[cur] + 1
+                    queue.append(nxt)
+        out[src] = dist
+    return out
+
+
+def enabler_places(domain: Domain, model: Model, enablers: frozenset[Atom]) -> frozenset[str]:
+    """The places from which an action can make an enabler true (the rooms beside a door).
+
+    For every action that adds the fluent, its position precondition (the
+    fluent the route actions hold the robot's position in) bound through the
+    action's static preconditions; an action with no position precondition
+    adds nothing (it can run anywhere).
+    """
+    fluents = model.fluent_predicates
+    positions: list[Atom] = []
+    for a in domain.actions:
+        if a.route is not None:
+            src = a.route.source
+            for lit in a.pre:
+                if lit.positive and src in lit.atom.names and lit.atom.pred in fluents:
+                    positions.append(lit.atom.substitute({src: "POS__"}))
+    out: set[str] = set()
+    for f in enablers:
+        for a in domain.actions:
+            for e in a.effects:
+                b = unify(e.atom, f, {}) if e.add else None
+                if b is None:
+                    continue
+                statics = tuple(lit for lit in a.pre if lit.atom.pred not in fluents)
+                at = [
+                    (lit, pb)
+                    for lit in a.pre
+                    if lit.positive
+                    for pos in positions
+                    if (pb := unify(pos, lit.atom.substitute(b), {})) is not None
+                ]
+                for lit, pb in at:
+                    var = pb["POS__"]
+                    for sol in model.solutions(statics, b, frozenset()):
+                        if var in sol:
+                            out.add(sol[var])
+                        elif not is_variable(var):
+                            out.add(var)
+    return frozenset(out)
 
 
 def restrict_to_rooms(problem: Problem, keep: frozenset[str]) -> Problem:

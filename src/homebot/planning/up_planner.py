@@ -155,7 +155,7 @@ class FastDownwardPlanner(Planner):
                 str(dom),
                 str(prob),
                 "--search",
-                self.search.format(bound=limits.max_horizon + 1),
+                _bounded(self.search, limits),
             ]
             code, log = _run(cmd, tmp, limits.timeout)
             if code is None:
@@ -206,11 +206,17 @@ def _run(cmd: list[str], cwd: str, timeout: float) -> tuple[int | None, str]:
     return proc.returncode, out or ""
 
 
+def _bounded(search: str, limits: Limits) -> str:
+    """``search`` with ``{bound}`` replaced by ``max_horizon + 1`` (``infinity`` without one)."""
+    bound = "infinity" if limits.max_horizon is None else str(limits.max_horizon + 1)
+    return search.replace("{bound}", bound)
+
+
 def _within(
     steps: tuple[GroundAction, ...], limits: Limits, planner: str, who: str
 ) -> tuple[GroundAction, ...] | NoPlan:
     """``steps``, or a ``horizon`` NoPlan when they are more than ``max_horizon``."""
-    if len(steps) <= limits.max_horizon:
+    if limits.max_horizon is None or len(steps) <= limits.max_horizon:
         return steps
     return NoPlan(
         NoPlanReason.HORIZON,
@@ -296,7 +302,7 @@ class UnifiedPlanner(Planner):
             up_problem = PDDLReader(environment=env).parse_problem_string(
                 domain_to_pddl(domain), problem_to_pddl(domain, problem)
             )
-            params = {k: v.format(bound=limits.max_horizon + 1) for k, v in self.params.items()}
+            params = {k: _bounded(v, limits) for k, v in self.params.items()}
             if self.engine not in _engine_names():
                 raise UnknownNameError(
                     "--planner up", "unified-planning engine", self.engine, _engine_names()
