@@ -85,7 +85,7 @@ def test_route_plans_are_as_short_as_plain_plans(kejia_domain: Domain, n_goals: 
     world = generate_home(6, 30, 5)
     problem = _far_problem(world, n_goals)
     fast = ClingoPlanner().plan(kejia_domain, problem)
-    plain = ClingoPlanner(compress_routes=False).plan(kejia_domain, problem)
+    plain = ClingoPlanner(compress_routes=False).plan(kejia_domain, problem, Limits(timeout=120))
     assert isinstance(fast, Plan) and isinstance(plain, Plan)
     assert len(fast.steps) == len(plain.steps)
     assert all(Atom("isHeld", (f"h{i}", world.speaker)) in fast.states[-1] for i in range(n_goals))
