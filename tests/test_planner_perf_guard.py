@@ -177,7 +177,7 @@ def test_room_pruning_keeps_plans_shortest(
     for goals, problem in zip([*cases, cases[1]], problems, strict=True):
         assert relevant_rooms(kejia_domain, relevant_problem(kejia_domain, problem)) is not None
         plain_calls.clear()
-        pruned = ClingoPlanner().plan(kejia_domain, problem)
+        pruned = ClingoPlanner().plan(kejia_domain, problem, Limits(timeout=120))
         assert plain_calls == [False], goals  # found in route mode over the kept rooms
         # the optimal reference: Fast Downward's A* with h^max over every room
         # (the unpruned route search proves the same, but takes seconds here)

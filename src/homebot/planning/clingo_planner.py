@@ -6,52 +6,56 @@ keeps steps past the horizon empty and ``#external query(t)`` asks for the
 goal at one horizon. Solving starts at the first step whose ground program
 contains every goal fluent (the grounder derives only what the delete
 relaxation can reach, so no plan is shorter: an admissible bound for free)
-and grows one step at a time, so the first horizon with a model is the
-fewest solver steps. Every solve runs in the calling thread and a timer
-interrupts it at the deadline (``NoPlan`` ``timeout``); ``max_horizon``
-gives ``horizon``. Goals of several atoms are solved with SAT
-preprocessing (``MULTI_GOAL_OPTIONS``).
+and grows one step at a time. A goal the relaxation never reaches (the
+grounder adds nothing new and still lacks it) is ``unsatisfiable``. There is
+no fixed horizon: ``Limits.max_horizon`` caps it when given, else the first
+plan bounds the rest of the search and the time budget ends a search that
+finds none (``HORIZON_CAP`` is a safety net). Every solve runs in the
+calling thread and a timer interrupts it at the deadline (``NoPlan``
+``timeout``). Goals of several atoms are solved with SAT preprocessing
+(``MULTI_GOAL_OPTIONS``).
 
 Route compression (the default). A chain of ``moveIn`` steps is one solver
 step to any room the door graph joins to the robot's room (routes are
 computed outside the solver, :mod:`homebot.planning.routes`, and expanded
-back into ``moveIn`` steps). At a fixed horizon ``#minimize`` counts the
-real steps beyond one per route step, which is the real plan length minus
-the horizon, so among plans with the fewest solver steps the planner returns
-one with the fewest real steps. What this is, honestly:
+back into ``moveIn`` steps), in *variants* through doors that are closed
+now: a variant may be taken only while the doors it needs are open, and
+``open`` stays an ordinary solver step. At a fixed horizon ``#minimize``
+counts the real steps beyond one per route step, which is the real plan
+length minus the horizon. What is exact, and why:
 
 * Real length = non-move actions + the routes' lengths; solver steps =
-  non-move actions + route steps. The planner minimises solver steps first,
-  real length second. That is the real shortest plan when no shorter real
-  plan has more solver steps, i.e. needs more non-move actions or more
-  separate trips. For fetch-and-deliver goals (the paper's Tables 3 and 4,
-  the benchmark's homes) every plan needs the same non-move actions and,
-  by the triangle inequality of shortest routes, an extra trip never
-  shortens the walk, so the plans are real shortest. In general it is not a
-  theorem: a plan with an extra action that saves a long detour has more
-  solver steps and is not found. The plain encoding
-  (``compress_routes=False``) is exact, at a higher cost.
-* Routes use doors believed open only: a plan must not need ``open`` in
-  route mode. If route mode finds no plan the planner falls back to the plain
-  encoding, which may open doors; if it finds a plan through open doors
-  while opening a closed one would be shorter, the longer plan is returned.
-* Room pruning (``prune_rooms``, the default, Kejia domain only): route
-  steps may only enter the rooms a plan with the fewest solver steps can
-  need (the robot's, the goal's, those of the kept objects' places), and
-  the solver sees no place in the other rooms; routes between kept rooms
-  still follow the shortest path of the whole door graph.
-  :mod:`homebot.planning.relevance` gives the argument and its premises
-  (one gripper, no held object the goal does not name, goals about
-  ``isHeld``/``isPlaced``/``inRoom``/``isNear`` only, no ``goal_not``);
-  outside them nothing is pruned. This is what makes two-object goals in
-  large homes fast: the unsatisfiable horizons are proved over a handful
-  of rooms instead of all of them.
+  non-move actions + route steps. A shorter real plan may have *more*
+  solver steps (open a door instead of a detour, park an object elsewhere),
+  so the search does not stop at the first horizon with a plan: it goes on,
+  each solve bounded to real lengths below the best so far, until the
+  horizon reaches the best real length (every solver step is at least one
+  real step, so no plan with more solver steps can be shorter). The first
+  plan returned is a shortest one, or the planner says it found a plan but
+  could not prove it shortest within its limits (``timeout``).
+* Any run of real moves between two other actions is one route step of the
+  same length: the doors it passes were opened by earlier steps, and the
+  variants hold the shortest chain for every set of open doors. Route
+  compression is used only when that holds (:func:`~homebot.planning.routes.routable`:
+  no action deletes what a route reads) and at most
+  :data:`~homebot.planning.routes.MAX_ENABLERS` closed doors could shorten
+  a route; otherwise the plain encoding (exact, slower) runs.
+* Room pruning (``prune_rooms``, the default, for the Kejia domain up to a
+  renaming of predicates and actions, after dropping the actions backward
+  relevance from the goal excludes: :mod:`homebot.planning.schema`): route
+  steps may only enter the rooms a shortest plan can need (the robot's, the
+  goal's, those of the kept objects' places, the sides of a door the goal
+  names or of a closed door that could shorten a route), and the solver
+  sees no place in the other rooms; routes between kept rooms still follow
+  shortest paths of the whole door graph. :mod:`homebot.planning.relevance`
+  gives the argument and its premises; outside them nothing is pruned.
 * With several shortest plans the one returned is whichever clingo finds
   first; the tests pin the paper's exact plans.
 
 Caches (keyed on the domain object and on fact values, so replanning with
 the same facts reuses them): the translated and parsed domain program, the
-route tables per (statics, the facts the routes read, kept rooms), and the
+route tables per (statics, the facts the routes read, kept rooms, enablers), the
+relevant domain per goal predicates, and the
 replay's :class:`~homebot.planning.semantics.Model` per statics. The replay itself
 always runs (:meth:`Planner.plan <homebot.planning.planner.Planner.plan>`).
 """
@@ -74,12 +78,14 @@ from homebot.planning.planner import Limits, Planner, register_planner
 from homebot.planning.problem import Problem
 from homebot.planning.relevance import (
     enabler_places,
+    kejia_domain,
     relevant_problem,
     relevant_rooms,
     restrict_to_rooms,
     useful_enablers,
 )
-from homebot.planning.routes import MAX_ENABLERS, RouteTable, route_edges, route_tables, routable
+from homebot.planning.routes import MAX_ENABLERS, RouteTable, routable, route_edges, route_tables
+from homebot.planning.schema import kejia_renaming, relevant_domain, rename_problem
 from homebot.planning.semantics import Model, model_for
 
 __all__ = ["ClingoPlanner", "decode_answer", "relevant_problem", "compressed_problem"]
@@ -202,26 +208,20 @@ class ClingoPlanner(Planner):
         # the routes read doors only; the whole problem's model is the one the replay shares
         model = model_for(domain, problem.statics)
         if self.prune:
+            domain = relevant_domain(domain, problem)  # actions no shortest plan contains go
             problem = relevant_problem(domain, problem)
         if self.compress_routes and any(a.route is not None for a in domain.actions):
             compressed = compressed_problem(domain, model, problem, prune_rooms=self.prune_rooms)
             if compressed is not None:
-                solver_problem, routes, slack = compressed
-                return _solve(domain, solver_problem, limits.max_horizon, deadline, routes, slack)
+                solver_problem, routes = compressed
+                return _solve(domain, solver_problem, limits.max_horizon, deadline, routes)
         return _solve(domain, problem, limits.max_horizon, deadline, None)
 
 
 def compressed_problem(
     domain: Domain, model: Model, problem: Problem, *, prune_rooms: bool = True
-) -> tuple[Problem, dict[str, RouteTable], int | None] | None:
-    """The problem the route encoding solves, its route tables and its slack, or ``None``.
-
-    ``None`` means: use the plain encoding. The slack bounds how many more
-    solver steps than the fewest a shorter real plan can have (``None``: no
-    bound known, search until the horizon reaches the best length). Under
-    the room argument's premises (:mod:`homebot.planning.relevance`) the only
-    extra steps that can shorten the walk are opening useful doors, each
-    splitting one route step into route, ``open``, route: two steps a door.
+) -> tuple[Problem, dict[str, RouteTable]] | None:
+    """The problem the route encoding solves and its route tables, or ``None`` (use plain).
 
     ``None`` when compression would not be exact: a route reads a fluent
     some action deletes (:func:`~homebot.planning.routes.routable`), or more
@@ -233,7 +233,10 @@ def compressed_problem(
     if not routable(domain):
         return None
     edges = route_edges(domain, model, problem.init)
-    rooms = relevant_rooms(domain, problem) if prune_rooms else None
+    names = kejia_renaming(domain) if prune_rooms else None
+    back = {v: k for k, v in (names or {}).items()}
+    kejia = rename_problem(problem, names or {})
+    rooms = None if names is None else relevant_rooms(kejia_domain(), kejia)
     while True:
         enablers = useful_enablers(domain, model, problem, edges, rooms)
         if len(enablers) > MAX_ENABLERS:
@@ -246,8 +249,8 @@ def compressed_problem(
         rooms = more
     routes = route_tables(domain, model, problem.init, places=rooms, enablers=enablers)
     if rooms is None:
-        return problem, routes, None
-    return restrict_to_rooms(problem, rooms), routes, 2 * len(enablers)
+        return problem, routes
+    return rename_problem(restrict_to_rooms(kejia, rooms), back), routes
 
 
 #: Steps grounded by the first ground call, and by each later one. One call
@@ -273,7 +276,6 @@ def _solve(
     max_horizon: int | None,
     deadline: float,
     routes: dict[str, RouteTable] | None,
-    slack: int | None = None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     _, statements = _program(domain, routes is not None)
     costly = any(len(p) > 1 for table in (routes or {}).values() for p in table.paths.values())
@@ -288,7 +290,7 @@ def _solve(
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
     watchdog = _Watchdog(ctl, deadline)
     try:
-        return _search(ctl, problem, max_horizon, deadline, routes, costly, slack)
+        return _search(ctl, problem, max_horizon, deadline, routes, costly)
     finally:
         watchdog.cancel()
 
@@ -300,7 +302,6 @@ def _search(
     deadline: float,
     routes: dict[str, RouteTable] | None,
     costly: bool,
-    slack: int | None = None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     """Grow the horizon from the grounder's bound; with routes, until no plan can be shorter.
 
@@ -310,19 +311,14 @@ def _search(
     may be shorter in real steps (a door opened instead of a detour), but
     every solver step is at least one real step, so the search goes on,
     each solve bounded to plans shorter than the best so far, until the
-    horizon reaches the best real length: then no plan is shorter. With a
-    ``slack`` (an argument's bound on how many more solver steps than the
-    first horizon with a plan a shorter plan can have) it stops there.
+    horizon reaches the best real length: then no plan is shorter.
     """
     goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
     horizons = _Horizons(ctl, goal)
     cap = HORIZON_CAP if max_horizon is None else max_horizon
     best: tuple[int, tuple[GroundAction, ...]] | None = None
-    first = 0
     h = 0
     while h <= cap and (best is None or h < best[0]):
-        if best is not None and slack is not None and h > first + slack:
-            break
         if h > horizons.grounded:
             if not horizons.goal_at(horizons.grounded) and horizons.saturated():
                 break  # the goal is out of reach even of the delete relaxation
@@ -356,8 +352,6 @@ def _search(
             steps = decode_answer(atoms, routes)
             if not costly:
                 return steps
-            if best is None:
-                first = h
             best = (len(steps), steps)
         h += 1
     if best is not None:

@@ -17,10 +17,9 @@ route step, ``moveTo`` and ``open``. In a plan with the fewest solver steps:
   A→B→A only drops the robot's ``isNear``, and dropping both steps leaves a
   state in which a shorter plan exists: the only action that needs
   ``not isNear(robot, L)`` is ``moveTo(L, _)``, which is then not needed);
-* ``open`` is useless: routes follow the doors believed open at the start
-  and a door opened later changes no route (so only a goal about doors may
-  need it, and such a goal switches the pruning off);
-* so a route step into room R is followed by ``moveTo(L, R)``, and that
+* ``open`` is useful only for a door the goal names or one a later route
+  step passes (see below for the rooms that keeps);
+* so a route step into room R is followed by ``open`` or ``moveTo(L, R)``, and that
   ``moveTo`` by an action that needs ``isNear(robot, L)`` (otherwise the
   next ``moveTo``/route step deletes it unused and the ``moveTo`` can go):
   ``pickup``/``findObj`` at a place where a kept object is or is assumed,
@@ -36,14 +35,26 @@ route step, ``moveTo`` and ``open``. In a plan with the fewest solver steps:
 
 Hence the rooms a shortest plan enters are the robot's room, the rooms the
 goal names, and the rooms of the places the goal's names and the kept
-objects' facts mention. When the premises fail (a held object the goal
-does not name, not exactly one gripper, a goal predicate other than
-``isHeld``/``isPlaced``/``inRoom``/``isNear``, a ``goal_not``, a domain
-whose actions are not exactly the bundled Kejia ones) there is no pruning.
-The argument is about solver steps (the planner's first criterion); among
-plans with the fewest solver steps the planner minimises the real length
-over the kept rooms, and a route through any room still takes the
-shortest path of the whole door graph.
+objects' facts mention. Every step of the argument removes steps or
+merges route steps into no longer ones, so it holds for the real length
+too, which the planner minimises. Three more kinds of goal keep it:
+
+* ``open(D)`` in the goal: the route step before the ``open`` ends on a
+  side of ``D``; both sides are kept.
+* A closed door that could shorten a route (:func:`useful_enablers`): a
+  route step may end beside it for the ``open``; the planner adds the rooms
+  from which it can be opened (:func:`enabler_places`) until nothing changes.
+* A held object the goal does not name, or a ``goal_not isPlaced(O, L)``:
+  the object has to be parked. Parking costs a ``moveTo`` and a ``putdown``
+  wherever it happens, so when the robot's room (for a held object) or the
+  object's room (for ``goal_not``, a placement other than ``L``) has a
+  placement, parking there is no longer than parking in any other room on
+  the way, and no other room is needed; else there is no pruning.
+
+When the premises fail (not exactly one gripper, another goal or
+``goal_not`` predicate, no spare placement, a domain that is not Kejia's
+up to renaming after backward relevance) there is no pruning. A route
+through any room still takes the shortest path of the whole door graph.
 """
 
 from __future__ import annotations
@@ -73,7 +84,22 @@ _GOALS = frozenset({"isHeld", "isPlaced", "inRoom", "isNear"})
 
 
 def relevant_problem(domain: Domain, problem: Problem) -> Problem:
-    """Drop objects the goal cannot need: not in the goal, not held, not assumed for the goal."""
+    """Drop objects the goal cannot need: not in the goal, not held, not assumed for the goal.
+
+    The argument is the Kejia actions' (objects meet only through the
+    gripper), so it applies to a domain whose relevant actions are those up
+    to renaming (:func:`~homebot.planning.schema.kejia_renaming`); any other
+    domain's problem is returned as it is.
+    """
+    from homebot.planning.schema import kejia_renaming, relevant_domain, rename_problem
+
+    renaming = kejia_renaming(relevant_domain(domain, problem))
+    if renaming is None:
+        return problem
+    if renaming:
+        back = {v: k for k, v in renaming.items()}
+        kejia = relevant_problem(_bundled_kejia(), rename_problem(problem, renaming))
+        return rename_problem(kejia, back)
     objects = {str(a.args[0]) for a in problem.statics if a.pred == "object" and len(a.args) == 1}
     if not objects:
         return problem
@@ -112,6 +138,11 @@ def _mentions(atom: Atom, names: set[str]) -> bool:
 @cache
 def _bundled_kejia() -> Domain:
     return load_domain("kejia")
+
+
+def kejia_domain() -> Domain:
+    """The bundled Kejia domain (loaded once): the names the room argument is written in."""
+    return _bundled_kejia()
 
 
 def is_bundled_kejia(domain: Domain) -> bool:
@@ -293,7 +324,7 @@ def enabler_places(domain: Domain, model: Model, enablers: frozenset[Atom]) -> f
                     for pos in positions
                     if (pb := unify(pos, lit.atom.substitute(b), {})) is not None
                 ]
-                for lit, pb in at:
+                for _lit, pb in at:
                     var = pb["POS__"]
                     for sol in model.solutions(statics, b, frozenset()):
                         if var in sol:
