@@ -37,7 +37,7 @@ from homebot.knowledge.policies import make_beliefs
 from homebot.planning.atoms import Atom
 from homebot.planning.clingo_planner import ClingoPlanner
 from homebot.planning.domain import load_domain
-from homebot.planning.plan import Plan
+from homebot.planning.plan import NoPlan, NoPlanReason, Plan
 from homebot.planning.planner import Limits
 from homebot.world.io import load_world
 
@@ -69,14 +69,31 @@ def demo_ms(repeat: int = 21) -> dict[str, float]:
     return out
 
 
-def measure(rooms: int, kind: str, limit: float) -> dict[str, object]:
-    """One row: asp and Fast Downward on one case."""
+def measure(
+    rooms: int, kind: str, limit: float, fd_row: dict[str, object] | None = None
+) -> dict[str, object]:
+    """One row: asp and Fast Downward on one case (FD's figures from ``fd_row`` when given)."""
     domain = load_domain("kejia")
     case = make_case(rooms, kind)
     c = time.process_time()
-    res = ClingoPlanner().plan(domain, case.problem, Limits(timeout=limit))
+    # the planner's budget is wall time: generous, so that the CPU limit is what counts
+    res = ClingoPlanner().plan(domain, case.problem, Limits(timeout=4 * limit))
     asp_cpu = time.process_time() - c
+    if asp_cpu > limit and isinstance(res, Plan):
+        res = NoPlan(NoPlanReason.TIMEOUT, f"over the {limit:g} s CPU limit", "asp", 0.0)
     asp_len = len(res.steps) if isinstance(res, Plan) else None
+    if fd_row is not None and fd_row.get("note") == case.note:
+        return {
+            "rooms": rooms,
+            "case": kind,
+            "objects": GOAL_OBJECTS[kind],
+            "note": case.note,
+            "asp_cpu": round(asp_cpu, 3),
+            "asp_len": asp_len,
+            "asp_status": "plan" if isinstance(res, Plan) else res.message,
+            **{k: fd_row[k] for k in ("fd_cpu", "fd_len", "fd_bound", "fd_status")},
+            "fd_from": "earlier run",
+        }
     fd = fd_optimal(domain, case.problem, limit)
     return {
         "rooms": rooms,
@@ -122,7 +139,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--cases", nargs="*", default=list(CASES), choices=CASES)
     ap.add_argument("--limit", type=float, default=60.0, help="CPU seconds per planner and case")
     ap.add_argument("--out", type=Path, help="append rows as JSON lines; skip rows already there")
+    ap.add_argument(
+        "--fd-from",
+        type=Path,
+        help="take Fast Downward's figures from the rows of an earlier --out (same problems)",
+    )
     args = ap.parse_args(argv)
+    earlier: dict[tuple[int, str], dict[str, object]] = {}
+    if args.fd_from is not None:
+        for line in args.fd_from.read_text(encoding="utf-8").splitlines():
+            if line.strip():
+                r = json.loads(line)
+                earlier[(int(r["rooms"]), str(r["case"]))] = r
     done: dict[tuple[int, str], dict[str, object]] = {}
     if args.out is not None and args.out.exists():
         for line in args.out.read_text(encoding="utf-8").splitlines():
@@ -134,7 +162,7 @@ def main(argv: list[str] | None = None) -> int:
         for kind in args.cases:
             r = done.get((rooms, kind))
             if r is None:
-                r = measure(rooms, kind, args.limit)
+                r = measure(rooms, kind, args.limit, earlier.get((rooms, kind)))
                 if args.out is not None:
                     with args.out.open("a", encoding="utf-8") as fh:
                         fh.write(json.dumps(r) + "\n")
