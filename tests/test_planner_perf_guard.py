@@ -247,4 +247,4 @@ def test_a_deadline_inside_a_solve_is_a_timeout(kejia_domain: Domain, home: Worl
     assert isinstance(res, NoPlan)
     assert res.reason is NoPlanReason.TIMEOUT
     # the first call's watchdog is gone: a later call with time to spare plans
-    assert isinstance(ClingoPlanner().plan(kejia_domain, problem), Plan)
+    assert isinstance(ClingoPlanner().plan(kejia_domain, problem, Limits(timeout=120)), Plan)
