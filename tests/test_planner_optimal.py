@@ -30,7 +30,11 @@ def _check_fd(domain: Domain, index: int) -> None:
     if fd.status == "unsolvable":
         # asp proves it when the delete relaxation does; else it runs out of budget
         assert isinstance(asp, NoPlan), (index, case.note)
-        assert asp.reason in (NoPlanReason.UNSATISFIABLE, NoPlanReason.HORIZON), index
+        assert asp.reason in (
+            NoPlanReason.UNSATISFIABLE,
+            NoPlanReason.HORIZON,
+            NoPlanReason.SEARCH_LIMIT,
+        ), index
         return
     assert fd.length is not None, (index, fd.status)
     assert isinstance(asp, Plan), (index, case.note, asp)

@@ -223,6 +223,7 @@ def bench(
     domain: str | None = None,
     limit: int | None = None,
     progress: bool = False,
+    traces: str = "failed",
 ) -> Any:
     """Run every scenario × planner × seed of a suite; see :func:`homebot.eval.bench.bench`.
 
@@ -243,6 +244,7 @@ def bench(
         limit=limit,
         progress=progress,
         domain=domain,
+        traces=traces,
     )
 
 

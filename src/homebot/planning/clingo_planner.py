@@ -10,10 +10,13 @@ and grows one step at a time. A goal the relaxation never reaches (the
 grounder adds nothing new and still lacks it) is ``unsatisfiable``. There is
 no fixed horizon: ``Limits.max_horizon`` caps it when given, else the first
 plan bounds the rest of the search and the time budget ends a search that
-finds none (``HORIZON_CAP`` is a safety net). Every solve runs in the
-calling thread and a timer interrupts it at the deadline (``NoPlan``
-``timeout``). Goals of several atoms are solved with SAT preprocessing
-(``MULTI_GOAL_OPTIONS``).
+finds none (``HORIZON_CAP`` is a safety net). The budget does not depend
+on the machine: a solve of one horizon may use ``Limits.max_conflicts``
+conflicts (clingo's ``--solve-limit``; past it ``NoPlan`` ``search_limit``),
+so one problem gets one answer however busy the machine is. Only when a
+caller asks for a wall-clock ``Limits.timeout`` does a timer interrupt the
+solve at the deadline (``NoPlan`` ``timeout``). Goals of several atoms are
+solved with SAT preprocessing (``MULTI_GOAL_OPTIONS``).
 
 Route compression (the default). A chain of ``moveIn`` steps is one solver
 step to any room the door graph joins to the robot's room (routes are
@@ -160,7 +163,8 @@ def decode_answer(
         if atom.pred != "occ" or len(atom.args) != 2:
             continue
         act, step = atom.args
-        assert isinstance(step, str)
+        if not isinstance(step, str) or not step.isdigit():
+            raise ValueError(f"{atom}: the step of an occ/2 atom must be a number")
         timed.append((int(step), act if isinstance(act, Atom) else Atom(act)))
     timed.sort(key=lambda x: x[0])
     by_route = {route_term(name): (name, table) for name, table in (routes or {}).items()}
@@ -204,7 +208,7 @@ class ClingoPlanner(Planner):
     def _plan(
         self, domain: Domain, problem: Problem, limits: Limits
     ) -> tuple[GroundAction, ...] | NoPlan:
-        deadline = time.perf_counter() + limits.timeout
+        deadline = None if limits.timeout is None else time.perf_counter() + limits.timeout
         # the routes read doors only; the whole problem's model is the one the replay shares
         model = model_for(domain, problem.statics)
         if self.prune:
@@ -214,8 +218,8 @@ class ClingoPlanner(Planner):
             compressed = compressed_problem(domain, model, problem, prune_rooms=self.prune_rooms)
             if compressed is not None:
                 solver_problem, routes = compressed
-                return _solve(domain, solver_problem, limits.max_horizon, deadline, routes)
-        return _solve(domain, problem, limits.max_horizon, deadline, None)
+                return _solve(domain, solver_problem, limits, deadline, routes)
+        return _solve(domain, problem, limits, deadline, None)
 
 
 def compressed_problem(
@@ -273,8 +277,8 @@ HORIZON_CAP = 400
 def _solve(
     domain: Domain,
     problem: Problem,
-    max_horizon: int | None,
-    deadline: float,
+    limits: Limits,
+    deadline: float | None,
     routes: dict[str, RouteTable] | None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     _, statements = _program(domain, routes is not None)
@@ -282,15 +286,19 @@ def _solve(
     args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore", *SOLVER_OPTIONS]
     if len(problem.goal) + len(problem.goal_not) > 1:
         args += MULTI_GOAL_OPTIONS
+    if limits.max_conflicts is not None:
+        args.append(f"--solve-limit={max(1, limits.max_conflicts)}")  # per solve call
     ctl = clingo.Control(args)
     with clingo.ast.ProgramBuilder(ctl) as builder:
         for stm in statements:
             builder.add(stm)
     ctl.add("base", [], facts_to_asp(problem, routes))
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+    if deadline is None:
+        return _search(ctl, problem, limits, None, routes, costly)
     watchdog = _Watchdog(ctl, deadline)
     try:
-        return _search(ctl, problem, max_horizon, deadline, routes, costly)
+        return _search(ctl, problem, limits, deadline, routes, costly)
     finally:
         watchdog.cancel()
 
@@ -298,8 +306,8 @@ def _solve(
 def _search(
     ctl: clingo.Control,
     problem: Problem,
-    max_horizon: int | None,
-    deadline: float,
+    limits: Limits,
+    deadline: float | None,
     routes: dict[str, RouteTable] | None,
     costly: bool,
 ) -> tuple[GroundAction, ...] | NoPlan:
@@ -313,6 +321,7 @@ def _search(
     each solve bounded to plans shorter than the best so far, until the
     horizon reaches the best real length: then no plan is shorter.
     """
+    max_horizon = limits.max_horizon
     goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
     horizons = _Horizons(ctl, goal)
     cap = HORIZON_CAP if max_horizon is None else max_horizon
@@ -337,16 +346,21 @@ def _search(
             bound = "" if best is None else f",{best[0] - 1 - h}"
             ctl.configuration.solve.opt_mode = f"opt{bound}"  # type: ignore[union-attr]
         found = _solve_once(ctl, deadline)
-        if found is None:
+        if isinstance(found, NoPlanReason):
+            what = (
+                f"the wall-clock limit of {limits.timeout:g} s"
+                if found is NoPlanReason.TIMEOUT and limits.timeout is not None
+                else f"the search budget of {limits.max_conflicts} conflicts"
+            )
             if best is not None:
                 return NoPlan(
-                    NoPlanReason.TIMEOUT,
+                    found,
                     f"a plan of {best[0]} steps was found, but no proof that none is shorter "
-                    f"within the time limit (horizon {h})",
+                    f"within {what} (horizon {h})",
                     "asp",
                     0.0,
                 )
-            return NoPlan(NoPlanReason.TIMEOUT, f"planning timed out at horizon {h}", "asp", 0.0)
+            return NoPlan(found, f"planning stopped at horizon {h}: {what} was spent", "asp", 0.0)
         sat, atoms = found
         if sat:
             steps = decode_answer(atoms, routes)
@@ -436,16 +450,18 @@ class _Horizons:
 
 
 def _solve_once(
-    ctl: clingo.Control, deadline: float
-) -> tuple[bool, Sequence[clingo.Symbol]] | None:
-    """(satisfiable, the best model's shown atoms), or ``None`` on timeout.
+    ctl: clingo.Control, deadline: float | None
+) -> tuple[bool, Sequence[clingo.Symbol]] | NoPlanReason:
+    """(satisfiable, the best model's shown atoms), or the limit that stopped it.
 
-    Solving runs in this thread (an asynchronous solve hands over to a solver
-    thread and back at every call, which on a loaded machine waits for the
-    scheduler); :class:`_Watchdog` interrupts it at the deadline.
+    ``SEARCH_LIMIT`` when the solve spent its conflict budget before it knew;
+    ``TIMEOUT`` only under a wall-clock deadline. Solving runs in this thread
+    (an asynchronous solve hands over to a solver thread and back at every
+    call, which on a loaded machine waits for the scheduler);
+    :class:`_Watchdog` interrupts it at the deadline.
     """
-    if deadline - time.perf_counter() <= 0:
-        return None
+    if deadline is not None and deadline - time.perf_counter() <= 0:
+        return NoPlanReason.TIMEOUT
     best: list[clingo.Symbol] = []
 
     def on_model(m: clingo.Model) -> None:
@@ -453,7 +469,9 @@ def _solve_once(
 
     result = ctl.solve(on_model=on_model)
     if result.interrupted:
-        return None
+        return NoPlanReason.TIMEOUT
+    if result.unknown:
+        return NoPlanReason.SEARCH_LIMIT
     return bool(result.satisfiable), best
 
 
