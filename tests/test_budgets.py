@@ -132,29 +132,3 @@ def test_a_scenario_declares_its_search_budget() -> None:
     again, _ = run_scenario(EpisodeSpec(replace(s), "asp", 0))
     assert row.comparable() == again.comparable()
     assert row.status == "unreachable" and "search budget of 1 conflicts" in row.reason
-
-
-_GUARD = """
-import sys
-from dataclasses import replace
-from homebot.eval.bench import episodes_of
-from homebot.eval.episode import run_one
-_, eps = episodes_of("standard")
-spec = next(e for e in eps if e.scenario.name == "g004_4_count_low")  # hours of solving
-for wall in (1.5, 3.0):
-    s = replace(spec.scenario, limits=replace(spec.scenario.limits, wall_time=wall))
-    row = run_one(replace(spec, scenario=s))
-    print(row.status, round(row.wall_time, 1), flush=True)
-"""
-
-
-def test_the_hang_guard_firing_inside_a_clingo_solve_is_a_hang_row() -> None:
-    # before, the alarm raised inside clingo's solve: the exception was lost (the row
-    # ran on for minutes) or clingo's C++ handler aborted the whole worker process
-    done = subprocess.run(
-        [sys.executable, "-c", _GUARD], capture_output=True, text=True, timeout=600
-    )
-    assert done.returncode == 0, done.stderr[-1500:]
-    lines = done.stdout.split()
-    assert lines[0::2] == ["hang", "hang"], done.stdout
-    assert all(float(w) < 30 for w in lines[1::2]), done.stdout

@@ -155,14 +155,6 @@ def _wall_guard(seconds: float) -> Iterator[None]:
         return
 
     def _alarm(signum: int, frame: Any) -> None:
-        from homebot.planning import clingo_planner
-
-        if clingo_planner.solving():
-            # raising inside clingo's solve would abort the process (its C++
-            # callbacks terminate on a Python exception): stop the solve, come back
-            clingo_planner.interrupt_solving()
-            signal.setitimer(signal.ITIMER_REAL, 0.01)
-            return
         raise _WallClock()
 
     outer, _interval = signal.getitimer(signal.ITIMER_REAL)  # an enclosing timer, kept running

@@ -467,36 +467,12 @@ def _solve_once(
     def on_model(m: clingo.Model) -> None:
         best[:] = m.symbols(shown=True)  # symbols are values: they outlive the model
 
-    _SOLVING.append(ctl)
-    try:
-        result = ctl.solve(on_model=on_model)
-    finally:
-        _SOLVING.pop()
+    result = ctl.solve(on_model=on_model)
     if result.interrupted:
         return NoPlanReason.TIMEOUT
     if result.unknown:
         return NoPlanReason.SEARCH_LIMIT
     return bool(result.satisfiable), best
-
-
-#: The controls solving in this thread now (innermost last): see :func:`solving`.
-_SOLVING: list[clingo.Control] = []
-
-
-def solving() -> bool:
-    """True while a clingo solve runs in this process's main thread.
-
-    An exception raised inside it (by a signal handler, say) would reach
-    clingo's C++ callbacks and abort the whole process; a signal handler asks
-    :func:`interrupt_solving` instead and raises once the solve has returned.
-    """
-    return bool(_SOLVING)
-
-
-def interrupt_solving() -> None:
-    """Interrupt the running solve (it returns as interrupted: ``NoPlan`` ``timeout``)."""
-    if _SOLVING:
-        _SOLVING[-1].interrupt()
 
 
 class _Watchdog:
