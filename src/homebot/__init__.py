@@ -22,7 +22,9 @@ from homebot.errors import HomebotError, InputError, UnknownNameError
 from homebot.outcome import Outcome, Status
 
 if TYPE_CHECKING:
+    from homebot import env
     from homebot.api import (
+        DEMO_COMMAND,
         Budget,
         Episode,
         Faults,
@@ -62,6 +64,8 @@ __all__ = [
     "register_backend",
     "planners",
     "backends",
+    "DEMO_COMMAND",
+    "env",
 ]
 
 __version__ = "0.1.0"
@@ -70,6 +74,8 @@ _API = frozenset(__all__[6:])
 
 
 def __getattr__(name: str) -> Any:
+    if name == "env":  # the Gymnasium agent API, a module (imports gymnasium)
+        return importlib.import_module("homebot.env")
     if name in _API:
         return getattr(importlib.import_module("homebot.api"), name)
     raise AttributeError(f"module 'homebot' has no attribute {name!r}")

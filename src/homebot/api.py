@@ -216,16 +216,20 @@ def bench(
     level: str | None = None,
     backend: str | None = None,
     domain: str | None = None,
+    agents: Sequence[str] = (),
     limit: int | None = None,
     progress: bool = False,
 ) -> Any:
     """Run every scenario × planner × seed of a suite; see :func:`homebot.eval.bench.bench`.
 
+    ``agents`` are closed-loop agents (:mod:`homebot.agents`: ``asp_replan``,
+    ``random``, plug-ins), scored like planners under the name ``agent:NAME``.
     Returns a :class:`~homebot.eval.bench.BenchResult` (``rows``, ``out``, ``summary``).
     """
+    from homebot.agents import agent_planner_name
     from homebot.eval.bench import bench as _bench
 
-    names = list(planners)
+    names = list(planners) + [agent_planner_name(a) for a in agents]
     return _bench(
         suite,
         names,

@@ -79,6 +79,7 @@ BACKENDS_HELP = "symbolic | kinematic"
 PLANNERS_HELP = "asp | fd | up"
 BELIEFS_HELP = "map_and_people | map_only | omniscient"
 SUITES_HELP = "smoke | standard"
+AGENTS_HELP = "asp_replan | random"
 
 WorldOpt = Annotated[str, typer.Option("--world", "-w", help="bundled world name or YAML path")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="print JSON")]
@@ -473,6 +474,10 @@ def bench(
         list[str] | None,
         typer.Option(help=f"planner(s) to compare: {PLANNERS_HELP}{_PLUGIN}"),
     ] = None,
+    agent: Annotated[
+        list[str] | None,
+        typer.Option(help=f"closed-loop agent(s), scored like planners: {AGENTS_HELP}{_PLUGIN}"),
+    ] = None,
     workers: Annotated[int, typer.Option(min=1, help="local worker processes (1 or more)")] = 1,
     ray: Annotated[str | None, typer.Option(help="address of a Ray cluster")] = None,
     out_dir: Annotated[
@@ -499,6 +504,7 @@ def bench(
     res = run_bench(
         suite,
         planner or (),
+        agents=agent or (),
         workers=workers,
         ray_address=ray,
         out=out_dir,

@@ -63,7 +63,12 @@ def episodes_of(
     from homebot.planning.planner import check_planner
 
     for p in planners:
-        check_planner(p)  # a name, a plug-in or package.module:Class
+        if p.startswith("agent:"):  # a closed-loop agent (homebot.agents), scored alike
+            from homebot.agents import check_agent
+
+            check_agent(p)
+        else:
+            check_planner(p)  # a name, a plug-in or package.module:Class
     seed_list: tuple[int, ...] | None
     if seeds is None:
         seed_list = None

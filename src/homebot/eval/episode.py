@@ -189,6 +189,10 @@ def _run(spec: EpisodeSpec) -> Row:
         task, beliefs = make_task(frames, beliefs)
     except InputError as exc:
         return _row(spec, "rejected", str(exc))
+    if spec.planner.startswith("agent:"):  # a closed-loop agent chooses every action
+        from homebot.eval.agent_episode import agent_row
+
+        return agent_row(spec, world, truth, faults, backend_seed, frames)
     from homebot.session import make_backend
 
     backend = make_backend(s.backend, truth, backend_seed, faults)

@@ -347,10 +347,12 @@ class Beliefs:
         if obs.looked_for and cat is None and obs.looked_for in b.static.categories:
             cat = obs.looked_for
         if cat is not None:
+            # a thing already bound to another hypothesis is not the one looked for
+            taken = {real for hyp, real in b.bindings.items() if hyp != obs.looked_for}
             found = [
                 o
                 for o in obs.seen
-                if o in b.objects and b.static.categories.is_a(b.objects[o], cat)
+                if o in b.objects and o not in taken and b.static.categories.is_a(b.objects[o], cat)
             ]
             if not found:
                 b = replace(b, searched=b.searched | {(obs.location, cat)})
