@@ -110,6 +110,11 @@ def _run(
     animate: Path | None,
     domain: str = "kejia",
     goal: str | None = None,
+    *,
+    view: bool = False,
+    pace: float | None = None,
+    record: Path | None = None,
+    port: int = 8010,
 ) -> None:
     from homebot.api import run as api_run
 
@@ -117,17 +122,35 @@ def _run(
     output_file("--timeline", timeline, PICTURE_SUFFIXES)
     output_file("--render", render, (".png",))
     output_file("--animate", animate, ANIMATION_SUFFIXES)
-    r = api_run(
-        command,
-        world=_world(world),
-        goal=goal,
-        backend=backend,
-        planner=planner,
-        domain=domain,
-        beliefs=beliefs,
-        seed=seed,
-    )
+    output_file("--record", record, (".mcap",))
+    w = _world(world)
+    server = live = None
+    if view:
+        from homebot.viz.viewer.live import open_live
+
+        pace = pace or 10.0
+        live, server = open_live(w, pace=pace, port=port)
+    try:
+        r = api_run(
+            command,
+            world=w,
+            goal=goal,
+            backend=backend,
+            planner=planner,
+            domain=domain,
+            beliefs=beliefs,
+            seed=seed,
+            pace=pace,
+            follow=live.attach if live is not None else None,
+        )
+    finally:
+        if live is not None:
+            live.finish()
     data = r.to_json()
+    if record is not None:
+        from homebot.viz.mcap_record import write_mcap
+
+        write_mcap(data, r.episode.world, record)
     if timeline is not None:
         from homebot.viz.timeline import save_timeline
 
@@ -138,8 +161,21 @@ def _run(
         sys.stdout.write(json.dumps(data, indent=2) + "\n")
     else:
         _print_run(data)
+    if server is not None:
+        _serve_until_interrupted(server)
     if not r.ok:
         raise _Exit(1)
+
+
+def _serve_until_interrupted(server: Any) -> None:
+    import time
+
+    sys.stderr.write("the run has ended; the viewer stays open until Ctrl-C\n")
+    try:
+        while not server.should_exit:
+            time.sleep(0.2)
+    except KeyboardInterrupt:
+        server.should_exit = True
 
 
 def _pictures(
@@ -213,6 +249,17 @@ TimelineOpt = Annotated[
 ]
 RenderOpt = Annotated[Path | None, typer.Option("--render", help="draw the run's map (.png)")]
 AnimateOpt = Annotated[Path | None, typer.Option("--animate", help="animate the run (.gif)")]
+ViewOpt = Annotated[bool, typer.Option("--view", help="watch the run live in the browser viewer")]
+PaceOpt = Annotated[
+    float | None,
+    typer.Option("--pace", min=0.001, help="run at most this many times real time (--view: 10)"),
+]
+RecordOpt = Annotated[
+    Path | None, typer.Option("--record", help="write the run as a ROS 2 recording (.mcap)")
+]
+ViewPortOpt = Annotated[
+    int, typer.Option("--view-port", min=1, max=65535, help="port of the live viewer")
+]
 
 
 @app.command()
@@ -225,6 +272,10 @@ def demo(
     seed: SeedOpt = 0,
     domain: DomainOpt = "kejia",
     planner: PlannerOpt = "asp",
+    view: ViewOpt = False,
+    pace: PaceOpt = None,
+    record: RecordOpt = None,
+    view_port: ViewPortOpt = 8010,
 ) -> None:
     """The paper's serving-drink task: "Bring a beer from the kitchen for me"."""
     from homebot.session import DEMO_COMMAND
@@ -241,6 +292,10 @@ def demo(
         render,
         animate,
         domain,
+        view=view,
+        pace=pace,
+        record=record,
+        port=view_port,
     )
 
 
@@ -259,6 +314,10 @@ def run(
     render: RenderOpt = None,
     animate: AnimateOpt = None,
     domain: DomainOpt = "kejia",
+    view: ViewOpt = False,
+    pace: PaceOpt = None,
+    record: RecordOpt = None,
+    view_port: ViewPortOpt = 8010,
     goal: Annotated[
         str | None,
         typer.Option("--goal", help="goal atoms instead of a command, e.g. 'clean(kitchen_table)'"),
@@ -280,7 +339,51 @@ def run(
         animate,
         domain,
         goal,
+        view=view,
+        pace=pace,
+        record=record,
+        port=view_port,
     )
+
+
+@app.command()
+def view(
+    path: Annotated[Path, typer.Argument(help="a trace JSON (run --json) or a bench --out folder")],
+    world: Annotated[
+        str | None, typer.Option("--world", "-w", help="the world, when the trace's is not found")
+    ] = None,
+    host: Annotated[str, typer.Option(help="address to listen on")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(help="port")] = 8010,
+) -> None:
+    """Replay a run, or browse a bench, in the browser (read-only)."""
+    from homebot.viz.viewer.app import serve_viewer
+    from homebot.viz.viewer.sources import BenchSource, open_source
+
+    source = open_source(path, _world(world) if world else None)
+    if isinstance(source, BenchSource):
+        source.rows()  # a bad folder is a one-line error here, not a 404 later
+    else:
+        source.document()
+    sys.stderr.write(f"viewer at http://{host}:{port}/ (Ctrl-C to stop)\n")
+    serve_viewer(source, host, port).run()
+
+
+@app.command()
+def record(
+    trace: Annotated[Path, typer.Argument(help="a trace JSON (run --json)")],
+    out_path: Annotated[Path, typer.Option("--out", help="the .mcap file to write")],
+    world: Annotated[
+        str | None, typer.Option("--world", "-w", help="the world, when the trace's is not found")
+    ] = None,
+) -> None:
+    """Turn a saved trace into a ROS 2 recording (MCAP)."""
+    from homebot.viz.mcap_record import write_mcap
+    from homebot.viz.viewer.sources import TraceSource, resolve_world
+
+    data = TraceSource(trace).trace_data()
+    w = _world(world) if world else resolve_world(str(data.get("world", "")), (trace.parent,))
+    write_mcap(data, w, out_path)
+    out.print(f"wrote {out_path}")
 
 
 @app.command()

@@ -21,6 +21,7 @@ from homebot.planning.planner import get_planner
 from homebot.sim.backend import Backend
 from homebot.sim.capability import check_backend_can_run
 from homebot.sim.faults import Faults
+from homebot.sim.recording import TruthRecorder
 from homebot.sim.symbolic import SymbolicBackend
 from homebot.tasks.goals import make_task
 from homebot.world.model import World
@@ -146,12 +147,25 @@ def search_budget(budget: Budget, faults: Faults) -> Budget:
     return replace(budget, search_rounds=rounds)
 
 
-def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
+def run_episode(
+    ep: Episode,
+    *,
+    pace: float | None = None,
+    follow: Callable[[Trace, TruthRecorder], None] | None = None,
+) -> tuple[RunResult, Backend]:
     """Parse, make the task, run it; returns the result and the backend (for pictures).
 
     Everything the run needs is checked before it starts: the domain, the
     planner, the backend, and that the backend can run every action of the
-    domain (:func:`homebot.sim.capability.check_backend_can_run`).
+    domain (:func:`homebot.sim.capability.check_backend_can_run`). The trace
+    records the truth after every action (``trace.truth``, for the viewer and
+    recordings; the executive itself never sees it).
+
+    Args:
+        ep: what to run.
+        pace: run at most this many times faster than real time (a live viewer).
+        follow: called once with the trace and the recorder before the first
+            action, so that a live viewer can read them while the run goes on.
     """
     domain = load_domain(ep.domain)
     planner = get_planner(ep.planner)
@@ -169,8 +183,12 @@ def run_episode(ep: Episode) -> tuple[RunResult, Backend]:
         task, beliefs = make_task(frames, beliefs)
     backend = make_backend(ep.backend, ep.world, ep.seed, ep.faults)
     check_backend_can_run(backend, domain)
-    trace = Trace(command=ep.command, frames=[str(f) for f in frames])
-    executive = Executive(domain, planner, backend, search_budget(ep.budget, ep.faults))
+    recorder = TruthRecorder(backend, pace=pace)
+    trace = Trace(command=ep.command, frames=[str(f) for f in frames], world=ep.world.name)
+    trace.truth = recorder.records
+    executive = Executive(domain, planner, recorder, search_budget(ep.budget, ep.faults))
+    if follow is not None:
+        follow(trace, recorder)
     result = executive.run(task, beliefs, trace)
     result.trace.metrics["backend"] = ep.backend
     result.trace.metrics["seed"] = ep.seed
