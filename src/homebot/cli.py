@@ -661,6 +661,16 @@ def report(
     out.print(f"wrote {make_report(directory)}")
 
 
+@app.command()
+def schema(
+    name: Annotated[str, typer.Argument(help="world | scenario | suite | trace")],
+) -> None:
+    """Print the JSON Schema of a file kind (shipped in homebot/data/schemas/)."""
+    from homebot.schemas import schema_text
+
+    sys.stdout.write(schema_text(name))
+
+
 # ---- maps / editor --------------------------------------------------------------------
 @map_app.command("export")
 def map_export(

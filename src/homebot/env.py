@@ -178,7 +178,13 @@ class HomebotEnv(gym.Env[dict[str, str], str]):
         check_backend_can_run(backend, self.domain)
         self._stepper = Stepper(self.domain, backend, self.budget)
         self._stepper.start(
-            task, beliefs, Trace(command=self.command or "", frames=[str(f) for f in frames])
+            task,
+            beliefs,
+            Trace(
+                command=self.command or "",
+                frames=[str(f) for f in frames],
+                world=self.world.name,
+            ),
         )
         self._frames_text = "; ".join(str(f) for f in frames)
         self._steps = 0

@@ -190,6 +190,9 @@ def run_episode(
     if follow is not None:
         follow(trace, recorder)
     result = executive.run(task, beliefs, trace)
+    from homebot.sim.compile_note import note_done
+
+    note_done()  # after a first kinematic run that compiled: how long it took
     result.trace.metrics["backend"] = ep.backend
     result.trace.metrics["seed"] = ep.seed
     return result, backend

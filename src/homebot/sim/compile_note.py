@@ -11,9 +11,10 @@ when the cache holds no kernels of some module.
 from __future__ import annotations
 
 import sys
+import time
 from importlib import resources
 
-__all__ = ["KERNEL_MODULES", "cold_modules", "note_if_cold"]
+__all__ = ["KERNEL_MODULES", "cold_modules", "note_if_cold", "note_done"]
 
 KERNEL_MODULES = (
     "sim/raycast",
@@ -26,6 +27,7 @@ KERNEL_MODULES = (
 """The modules with compiled kernels, as paths under the package."""
 
 _said = False
+_started: float | None = None
 
 
 def cold_modules() -> list[str]:
@@ -48,16 +50,27 @@ def cold_modules() -> list[str]:
 
 def note_if_cold() -> bool:
     """Print the note when kernels must be compiled (once per process); True if printed."""
-    global _said
+    global _said, _started
     if _said:
         return False
     _said = True
     cold = cold_modules()
     if not cold:
         return False
+    _started = time.perf_counter()
     sys.stderr.write(
         "homebot: first kinematic run here: numba compiles the body's kernels "
         f"({', '.join(cold)}); this takes about a minute once, then they are cached\n"
     )
     sys.stderr.flush()
     return True
+
+
+def note_done() -> None:
+    """After the first kinematic run that compiled: say how long compiling and running took."""
+    global _started
+    if _started is None:
+        return
+    took = time.perf_counter() - _started
+    _started = None
+    sys.stderr.write(f"homebot: kernels compiled and cached; the first run took {took:.0f} s\n")
