@@ -175,7 +175,12 @@ def run_episode(
         from homebot.tasks.goals import goal_task
 
         frames: list[Any] = []
-        task = goal_task(goal_from_text(ep.goal))
+        goal = goal_from_text(ep.goal)
+        known = {pr.name for pr in domain.predicates}
+        for atom in sorted(goal):
+            if atom.pred not in known:
+                raise UnknownNameError(f"--goal {atom}", f"{domain.name} predicate", atom.pred, known)
+        task = goal_task(goal)
     else:
         from homebot.language import parse_command
 
