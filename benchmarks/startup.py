@@ -47,6 +47,15 @@ def import_time() -> tuple[float, list[tuple[int, str]]]:
     return total / 1e6, top
 
 
+def import_cpu() -> float:
+    """CPU seconds this process spends importing homebot.cli (in a fresh process)."""
+    code = (
+        "import time; t = time.process_time(); import homebot.cli; print(time.process_time() - t)"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return float(r.stdout.strip())
+
+
 def timed(argv: list[str]) -> tuple[float, float]:
     """(wall, cpu) seconds of one ``homebot ARGV`` in a fresh process."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -70,7 +79,11 @@ def main() -> None:
     args = ap.parse_args()
     imp = min(import_time()[0] for _ in range(args.runs))
     _, top = import_time()
-    print(f"import homebot.cli: {imp * 1000:.0f} ms (best of {args.runs})")
+    cpu_imp = min(import_cpu() for _ in range(args.runs))
+    print(
+        f"import homebot.cli: {imp * 1000:.0f} ms wall (-X importtime), "
+        f"{cpu_imp * 1000:.0f} ms CPU (best of {args.runs})"
+    )
     for us, name in top:
         print(f"    {us / 1000:7.1f} ms  {name}")
     print(f"{'command':<34} {'wall s':>7} {'cpu s':>7}  target {TARGET} s (cpu)")

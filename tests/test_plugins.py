@@ -11,6 +11,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 import venv
@@ -32,9 +33,11 @@ def plugin_python(tmp_path_factory: pytest.TempPathFactory) -> Path:
     venv.EnvBuilder(system_site_packages=True, with_pip=False).create(where)
     py = where / "bin" / "python"
     build = tmp_path_factory.mktemp("build")
+    source = build / "pkg"  # built from a copy: the source tree stays clean
+    shutil.copytree(PLUGIN_PKG, source, ignore=shutil.ignore_patterns("build", "*.egg-info"))
     subprocess.run(
         [sys.executable, "-m", "pip", "install", "--quiet", "--no-index", "--no-deps",
-         "--no-build-isolation", "--target", str(build / "site"), str(PLUGIN_PKG)],
+         "--no-build-isolation", "--target", str(build / "site"), str(source)],
         check=True, capture_output=True, text=True, cwd=build,
     )  # fmt: skip
     site = next((where / "lib").glob("python*/site-packages"))
