@@ -44,6 +44,7 @@ from homebot.knowledge.observations import (
 from homebot.nav.result import NavResult
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
+from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.backend import ActionContext
 from homebot.sim.body import KinematicBody, NavConfig
@@ -282,7 +283,7 @@ class KinematicBackend(SymbolicBackend):
             return Outcome(Status.EXECUTION_FAILED, f"door {door} is locked", obs, dt)
         self._world = self._world.with_door_state(door, DoorState.OPEN)
         self.body.set_door(door, DoorState.OPEN)
-        self.body.doors_seen[door] = DoorState.OPEN
+        self.body.door_opened(door)
         return Outcome(Status.SUCCESS, "", (DoorObserved(self._t(dt), door, DoorState.OPEN),), dt)
 
     # ---- the Rig the skills drive ------------------------------------------------------
@@ -296,8 +297,11 @@ class KinematicBackend(SymbolicBackend):
         """The camera's miss probability (from the faults)."""
         return self.faults.miss_prob
 
-    def advance_to(self, t: float) -> None:
-        """Run the body's clock up to ``t`` (a timed joint motion), with due door events."""
+    def advance_to(self, t: float, trajectory: JointTrajectory | None = None) -> None:
+        """Run the body's clock up to ``t`` (a timed joint motion), with due door events.
+
+        A kinematic body needs only the time: ``trajectory`` is not read.
+        """
         if t > self.body.t:
             self.body.clock.advance(t - self.body.t)
             self.body.run_due_events()
