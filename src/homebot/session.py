@@ -192,7 +192,9 @@ def run_episode(
         known = {pr.name for pr in domain.predicates}
         for atom in sorted(goal):
             if atom.pred not in known:
-                raise UnknownNameError(f"--goal {atom}", f"{domain.name} predicate", atom.pred, known)
+                raise UnknownNameError(
+                    f"--goal {atom}", f"{domain.name} predicate", atom.pred, known
+                )
         task = goal_task(goal)
     else:
         from homebot.language import parse_command
