@@ -224,6 +224,7 @@ def bench(
     agents: Sequence[str] = (),
     limit: int | None = None,
     progress: bool = False,
+    traces: str = "failed",
 ) -> Any:
     """Run every scenario × planner × seed of a suite; see :func:`homebot.eval.bench.bench`.
 
@@ -247,6 +248,7 @@ def bench(
         limit=limit,
         progress=progress,
         domain=domain,
+        traces=traces,
     )
 
 

@@ -47,9 +47,10 @@ from homebot.executive.trace import Trace
 from homebot.knowledge.policies import make_beliefs
 from homebot.language.frames import Frame
 from homebot.outcome import Status
+from homebot.pipeline import episode_budget
 from homebot.planning.domain import load_domain
 from homebot.planning.plan import GroundAction
-from homebot.session import DEMO_COMMAND, make_backend, search_budget
+from homebot.session import DEMO_COMMAND, make_backend
 from homebot.sim.capability import check_backend_can_run
 from homebot.sim.faults import Faults
 from homebot.tasks.goals import make_task
@@ -100,8 +101,9 @@ class HomebotEnv(gym.Env[dict[str, str], str]):
         frames: frames instead of a command (a scenario's ``goal``).
         truth: the world as it really is, when it differs from the map (evaluation).
         faults: seeded faults of the backend.
-        budget: the executive's limits (consecutive failures, sim time); the default is
-            ``homebot run``'s (search rounds fitted to the camera's miss rate).
+        budget: the executive's limits (consecutive failures, sim time), with search
+            rounds fitted to the camera's miss rate as every episode has them
+            (:func:`homebot.pipeline.episode_budget`).
         max_steps: actions before the episode is truncated.
         render_mode: ``None`` or ``"ansi"`` (``render()`` returns the text observation).
     """
@@ -137,8 +139,8 @@ class HomebotEnv(gym.Env[dict[str, str], str]):
         self.command = command if goal is None and frames is None else (command or "")
         self.goal_text = goal
         self.faults = faults or Faults()
-        # as homebot run: the default budget searches as often as the camera's misses need
-        self.budget = budget if budget is not None else search_budget(Budget(), self.faults)
+        # as the executive's episodes: search as often as the camera's misses need
+        self.budget = episode_budget(budget or Budget(), self.faults)
         self.max_steps = max_steps
         self.render_mode = render_mode
         self._frames: list[Frame] | None = list(frames) if frames is not None else None

@@ -3,7 +3,8 @@
 :func:`homebot.eval.episode.run_one` hands episodes whose planner name is
 ``agent:NAME`` here: the same world, realised truth, faults, backend seed,
 budgets and expected goal as a planner's episode, but the agent chooses
-every action in :class:`homebot.env.HomebotEnv`. The row has the same
+every action in :class:`homebot.env.HomebotEnv` (from the same
+:class:`~homebot.pipeline.EpisodeInputs` the executive's episode gets). The row has the same
 columns; ``plans`` counts the agent's planning calls when it reports them.
 """
 
@@ -11,13 +12,10 @@ from __future__ import annotations
 
 from typing import Any
 
+from homebot.errors import InputError
 from homebot.eval.episode import EpisodeSpec, Row, _row
 from homebot.eval.expect import check_expects
-from homebot.executive.loop import Budget
-from homebot.language.frames import Frame
-from homebot.planning.planner import Limits as PlanLimits
-from homebot.sim.faults import Faults
-from homebot.world.model import World
+from homebot.pipeline import EpisodeInputs
 
 __all__ = ["agent_row", "MAX_STEPS"]
 
@@ -25,40 +23,30 @@ MAX_STEPS = 400
 """Actions an agent may take in one evaluation episode."""
 
 
-def agent_row(
-    spec: EpisodeSpec,
-    world: World,
-    truth: World,
-    faults: Faults,
-    backend_seed: int,
-    frames: list[Frame],
-) -> Row:
-    """Run the agent of ``spec`` on its scenario and score the end against the truth."""
+def agent_row(spec: EpisodeSpec, inputs: EpisodeInputs) -> Row:
+    """Run the agent of ``spec`` on its episode's inputs and score the end against the truth."""
     from homebot.agents import get_agent, run_agent
     from homebot.env import HomebotEnv
 
     s = spec.scenario
     lim = s.limits
-    budget = Budget(
-        max_replans=lim.max_replans,
-        max_consecutive_failures=lim.max_consecutive_failures,
-        max_sim_time=lim.max_sim_time,
-        planning=PlanLimits(timeout=lim.planning_timeout),
-    )
-    env = HomebotEnv(
-        command=s.command or "",
-        world=world,
-        backend=s.backend,
-        domain=s.domain,
-        beliefs=s.beliefs,
-        frames=frames,
-        truth=truth,
-        faults=faults,
-        budget=budget,
-        max_steps=MAX_STEPS,
-    )
-    agent = get_agent(spec.planner)
-    info = run_agent(env, agent, backend_seed)
+    try:
+        env = HomebotEnv(
+            command=inputs.command,
+            world=inputs.declared,
+            backend=inputs.backend,
+            domain=inputs.domain,
+            beliefs=inputs.beliefs,
+            frames=inputs.frames,
+            truth=inputs.truth,
+            faults=inputs.faults,
+            budget=inputs.budget,
+            max_steps=MAX_STEPS,
+        )
+        agent = get_agent(spec.planner)
+        info = run_agent(env, agent, inputs.backend_seed)
+    except InputError as exc:
+        return _row(spec, "rejected", str(exc))
     backend = env.backend
     events = env.trace.events
     sim_time = round(float(info["sim_time"]), 3)
@@ -78,7 +66,7 @@ def agent_row(
         )
     if info["status"] != "success":
         return _row(spec, info["status"], info["reason"], **figures)
-    ok, why = check_expects(s.expect, backend.truth, backend.snapshot(), truth)
+    ok, why = check_expects(s.expect, backend.truth, backend.snapshot(), inputs.truth)
     if not ok:
         return _row(spec, "goal_not_met", why, **figures)
     return _row(spec, "success", "", success=True, **figures)
