@@ -126,6 +126,8 @@ def _budget() -> dict[str, Any]:
         "max_sim_time": {"type": "number", "minimum": 1},
         "max_replans": _COUNT,
         "max_consecutive_failures": {"type": "integer", "minimum": 1},
+        "max_horizon": {"type": "integer", "minimum": 1},
+        "max_conflicts": {"oneOf": [{"type": "integer", "minimum": 1}, {"type": "null"}]},
         "planning_timeout": {"type": "number", "minimum": 0.01},
         "wall_time": {"type": "number", "minimum": 0.1},
     }
