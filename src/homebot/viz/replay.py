@@ -65,8 +65,9 @@ def _room_outline(room: Any) -> list[list[float]]:
 
 
 def world_grid(world: World) -> OccupancyGrid | None:
-    """The occupancy grid a world carries (a real map), or ``None``."""
-    grid = getattr(world, "grid", None)
+    """The occupancy grid a world keeps (a real map: ``world.grid_map``), or ``None``."""
+    kept = getattr(world, "grid_map", None)
+    grid = getattr(kept, "grid", None)
     return grid if isinstance(grid, OccupancyGrid) else None
 
 
