@@ -462,6 +462,23 @@ def map_export(
     out.print(f"wrote {out_yaml}")
 
 
+@map_app.command("segment")
+def map_segment(
+    map_yaml: Annotated[Path, typer.Argument(help="map_server YAML of the 2D map")],
+    out_txt: Annotated[Path, typer.Option("--out", help="map-editor text file to write")],
+    png: Annotated[Path | None, typer.Option("--png", help="picture of the rooms to write")] = None,
+) -> None:
+    """Propose rooms and doors from a 2D map (the editor's text format, polygons where needed)."""
+    from homebot.maps.segment_map import segment_map_file
+
+    seg = segment_map_file(map_yaml, out_txt, png)
+    out.print(f"wrote {out_txt}: {len(seg.rooms)} rooms, {len(seg.doors)} doors")
+    for line in seg.decisions:
+        out.print(f"decide: {line}")
+    if png is not None:
+        out.print(f"wrote {png}")
+
+
 @map_app.command("topo")
 def map_topo(
     world: Annotated[str, typer.Argument(help="world YAML or bundled name")],

@@ -8,6 +8,15 @@ furniture only, an optional surface height::
     furniture.cupboard	   -8.450    2.950   -7.750    4.100
     door.living_room_kitchen:kitchen,living_room,left	   -5.550    0.800   -5.300    2.050
 
+**Polygon rooms** (homebot's extension, for rooms traced from real maps that
+no rectangle fits): ``room.NAME:polygon``, a tab, then the corners
+``x1 y1 x2 y2 x3 y3 ...`` (three corners or more, in order, not closed)::
+
+    room.hall:polygon	    0.000    0.000    6.000    0.000    6.000    2.000    2.000    5.000
+
+A polygon room's rectangle is its bounding box; rectangle rooms are written
+exactly as before, so files without polygons read the same everywhere.
+
 Blank lines and lines starting with ``#`` are ignored. Reading is strict:
 every problem is an :class:`~homebot.errors.InputError` naming ``file:line``
 (an unknown type, a door naming a room that does not exist, ``x2 < x1``, a
@@ -39,6 +48,7 @@ from homebot.maps.semantic import (
     door_side,
     validate,
 )
+from homebot.world import shapes
 from homebot.world.model import Rect
 
 __all__ = [
@@ -80,9 +90,15 @@ def parse_map_text(text: str, source: str = "<map>") -> SemanticMap:
         name, colon, extra = rest.partition(":")
         if not name:
             raise InputError(where, f"{kind} without a name", f"write {kind}.NAME")
+        values = [_number(v, where, i) for i, v in enumerate(numbers)]
+        if kind == "room" and colon:
+            if extra != "polygon":
+                raise InputError(where, f"unknown room shape {extra!r}", "write room.NAME:polygon")
+            rect, corners = _polygon(values, where)
+            rooms.append(MapRoom(name, rect, lineno, corners))
+            continue
         if colon and kind != "door":
             raise InputError(where, f"only doors take ':rooms' (got {head!r})")
-        values = [_number(v, where, i) for i, v in enumerate(numbers)]
         max_values = 5 if kind == "furniture" else 4
         if not 4 <= len(values) <= max_values:
             raise InputError(
@@ -114,6 +130,27 @@ def parse_map_text(text: str, source: str = "<map>") -> SemanticMap:
         p = problems[0]
         raise InputError(f"{source}:{p.line}" if p.line else source, p.message, p.hint)
     return smap
+
+
+def _polygon(values: list[float], where: str) -> tuple[Rect, tuple[tuple[float, float], ...]]:
+    """The bounding box and corners of a polygon room's numbers."""
+    if len(values) < 6 or len(values) % 2:
+        raise InputError(
+            where,
+            f"a polygon room needs x y pairs of three corners or more, got {len(values)} numbers",
+            "x1 y1 x2 y2 x3 y3 ...",
+        )
+    pts = tuple((values[i], values[i + 1]) for i in range(0, len(values), 2))
+    area = shapes.polygon_area(pts)
+    if abs(area) < 1e-6:
+        raise InputError(where, "the polygon has no area", "list the corners in order")
+    import shapely
+
+    if not shapely.Polygon(pts).is_valid:
+        raise InputError(where, "the polygon crosses itself", "list the corners in order")
+    if area < 0:
+        pts = pts[::-1]
+    return shapes.bounding_rect(pts), pts
 
 
 def _split(line: str, where: str) -> tuple[str, list[str]]:
@@ -168,7 +205,10 @@ def format_map_text(smap: SemanticMap) -> str:
     for kind, _, e in smap.entities():
         head = f"{kind}.{e.name}"
         tail = _fmt(e.rect)
-        if isinstance(e, MapDoor):
+        if isinstance(e, MapRoom) and e.polygon:
+            head += ":polygon"
+            tail = "".join(f"{x:9.3f}{y:9.3f}" for x, y in e.polygon)
+        elif isinstance(e, MapDoor):
             head += f":{e.rooms[0]},{e.rooms[1]}" + (f",{e.side}" if e.side else "")
         elif isinstance(e, MapFurniture) and e.height is not None:
             tail += f"{e.height:9.3f}"

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from homebot.errors import UnknownNameError
+from homebot.world import shapes
 from homebot.world.model import Rect, World
 
 __all__ = [
@@ -62,11 +63,23 @@ TOUCH = 0.02
 
 @dataclass(frozen=True)
 class MapRoom:
-    """A room: a named rectangle."""
+    """A room: a named rectangle, or a polygon with ``rect`` its bounding box.
+
+    Attributes:
+        name: the room's name.
+        rect: the room (or the polygon's bounding box).
+        line: source line (text format) or 0; not part of equality.
+        polygon: the room's outline (counter-clockwise), or ``()`` for a rectangle.
+    """
 
     name: str
     rect: Rect
     line: int = field(default=0, compare=False)
+    polygon: tuple[tuple[float, float], ...] = ()
+
+    def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
+        """Whether the point lies in the room."""
+        return shapes.contains(self.rect, self.polygon, x, y, margin)
 
 
 @dataclass(frozen=True)
@@ -174,7 +187,7 @@ class SemanticMap:
 
     def rooms_at(self, x: float, y: float) -> tuple[str, ...]:
         """The rooms whose rectangle contains the point."""
-        return tuple(r.name for r in self.rooms if r.rect.contains(x, y))
+        return tuple(r.name for r in self.rooms if r.contains(x, y))
 
     def room_of(self, rect: Rect) -> str | None:
         """The room a rectangle stands in: one containing all of it, else its centre.
@@ -182,14 +195,18 @@ class SemanticMap:
         Returns ``None`` when the centre lies in no room.
         """
         for r in self.rooms:
-            if rect.inside(r.rect, tol=TOUCH):
+            if shapes.rect_inside(r.rect, r.polygon, rect, TOUCH):
                 return r.name
         found = self.rooms_at(*rect.center)
         return found[0] if found else None
 
     def rooms_touching(self, rect: Rect) -> tuple[str, ...]:
         """The rooms whose rectangle overlaps ``rect`` by more than a sliver."""
-        return tuple(r.name for r in self.rooms if _overlap(rect, r.rect))
+        return tuple(
+            r.name
+            for r in self.rooms
+            if _overlap(rect, r.rect) and shapes.rect_touches(r.rect, r.polygon, rect, TOUCH)
+        )
 
 
 def _overlap(a: Rect, b: Rect, tol: float = TOUCH) -> bool:
@@ -287,7 +304,9 @@ def _door_problems(
     if missing:
         return out
     for n in (a, b):
-        if not _overlap(door.rect, rooms[n].rect):
+        room = rooms[n]
+        if not (_overlap(door.rect, room.rect)
+                and shapes.rect_touches(room.rect, room.polygon, door.rect, TOUCH)):  # fmt: skip
             add(f"door {door.name!r} does not touch room {n!r}", "move the door onto their wall")
     if door.side and door.side not in SIDES:
         add(f"unknown door side {door.side!r}", "use one of " + ", ".join(SIDES))
@@ -301,7 +320,7 @@ def semantic_from_world(world: World) -> SemanticMap:
         for d in world.doors
     )
     return SemanticMap(
-        rooms=tuple(MapRoom(r.name, r.rect) for r in world.rooms),
+        rooms=tuple(MapRoom(r.name, r.rect, polygon=r.polygon) for r in world.rooms),
         doors=doors,
         furniture=tuple(MapFurniture(loc.name, loc.rect, loc.height) for loc in world.locations),
     )

@@ -113,10 +113,24 @@ class DoorState(StrEnum):
 
 @dataclass(frozen=True)
 class Room:
-    """A room: a named rectangle."""
+    """A room: a named rectangle, or a polygon (traced from a real map) inside ``rect``.
+
+    Attributes:
+        name: the room's name.
+        rect: the room, or the bounding box of its polygon.
+        polygon: the room's outline (counter-clockwise, three corners or more), or
+            ``()`` when the rectangle is the room (see :mod:`homebot.world.shapes`).
+    """
 
     name: str
     rect: Rect
+    polygon: tuple[tuple[float, float], ...] = ()
+
+    def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
+        """Whether the point lies in the room."""
+        from homebot.world.shapes import contains
+
+        return contains(self.rect, self.polygon, x, y, margin)
 
 
 @dataclass(frozen=True)
@@ -305,7 +319,7 @@ class World:
     def room_at(self, x: float, y: float) -> str | None:
         """The room containing the point, or ``None``."""
         for r in self.rooms:
-            if r.rect.contains(x, y):
+            if r.contains(x, y):
                 return r.name
         return None
 
