@@ -214,7 +214,7 @@ def test_polygon_rooms_in_the_text_format_round_trip() -> None:
     assert parse_map_text(format_map_text(smap)) == smap
     assert format_map_text(smap).splitlines()[1].startswith("room.nook\t")  # rectangles as before
     for bad, what in (("0 0 1 1", "three corners"), ("0 0 1 1 2 2", "no area"),
-                      ("0 0 2 0 0 2 2 2", "crosses itself")):  # fmt: skip
+                      ("0 0 2 0 0 2 3 3", "crosses itself")):  # fmt: skip
         with pytest.raises(InputError, match=what):
             parse_map_text(f"room.x:polygon\t{bad}\n")
     with pytest.raises(InputError, match="touch"):
