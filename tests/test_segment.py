@@ -143,7 +143,10 @@ def test_bad_parameters_and_rotated_origins() -> None:
     assert np.array_equal(a.labels, b.labels)
     (da,), (db,) = a.doors, b.doors
     x, y = da.center
-    expected = (1.0 + math.cos(yaw) * x - math.sin(yaw) * y, 2.0 + math.sin(yaw) * x + math.cos(yaw) * y)
+    expected = (
+        1.0 + math.cos(yaw) * x - math.sin(yaw) * y,
+        2.0 + math.sin(yaw) * x + math.cos(yaw) * y,
+    )
     assert db.center == pytest.approx(expected, abs=0.01)
     assert db.width == pytest.approx(da.width)
     assert all(r.polygon for r in b.rooms)  # no axis-aligned rectangle fits a rotated room

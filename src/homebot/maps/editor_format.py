@@ -93,7 +93,11 @@ def parse_map_text(text: str, source: str = "<map>") -> SemanticMap:
         values = [_number(v, where, i) for i, v in enumerate(numbers)]
         if kind == "room" and colon:
             if extra != "polygon":
-                raise InputError(where, f"unknown room shape {extra!r}", "write room.NAME:polygon")
+                raise InputError(
+                    where,
+                    f"only doors take ':rooms' (got {head!r})",
+                    "a polygon room is room.NAME:polygon",
+                )
             rect, corners = _polygon(values, where)
             rooms.append(MapRoom(name, rect, lineno, corners))
             continue

@@ -124,8 +124,8 @@ class OccupancyGrid:
         inv = 1.0 / self.resolution
         return (np.floor(gy * inv).astype(np.intp), np.floor(gx * inv).astype(np.intp))
 
-    def cell_to_world(self, row: int, col: int) -> tuple[float, float]:
-        """The map-frame centre of cell ``(row, col)``."""
+    def cell_to_world(self, row: float, col: float) -> tuple[float, float]:
+        """The map-frame centre of cell ``(row, col)`` (fractional cells give points between)."""
         gx, gy = (col + 0.5) * self.resolution, (row + 0.5) * self.resolution
         return (
             self.origin[0] + self._cos * gx - self._sin * gy,

@@ -86,9 +86,7 @@ def score_labels(segments: np.ndarray, rooms: np.ndarray, *, min_pixels: int = 1
     seg, gt = _compact(seg), _compact(gt)
     n_seg, n_gt = int(seg.max()) + 1, int(gt.max()) + 1
     both = (seg > 0) & (gt > 0)
-    overlap = np.bincount(seg[both] * n_gt + gt[both], minlength=n_seg * n_gt).reshape(
-        n_seg, n_gt
-    )
+    overlap = np.bincount(seg[both] * n_gt + gt[both], minlength=n_seg * n_gt).reshape(n_seg, n_gt)
     seg_size = np.bincount(seg.ravel(), minlength=n_seg)[1:].astype(float)
     gt_size = np.bincount(gt.ravel(), minlength=n_gt)[1:].astype(float)
     best_of_seg = overlap[1:, 1:].max(axis=1) if n_gt > 1 else np.zeros(n_seg - 1)
@@ -115,13 +113,13 @@ def _grey(path: Path) -> np.ndarray:
     try:
         with Image.open(path) as im:
             if im.mode in ("LA", "RGBA", "PA"):
-                im = im.convert("RGBA")
-                rgba = np.asarray(im, dtype=np.float64)
+                rgba = np.asarray(im.convert("RGBA"), dtype=np.float64)
                 grey = rgba[..., :3].mean(axis=2)
                 # transparent pixels are background: occupied
                 out: np.ndarray = np.where(rgba[..., 3] > 0, grey, 0.0)
                 return out
-            return np.asarray(im.convert("RGB"), dtype=np.float64).mean(axis=2)
+            rgb: np.ndarray = np.asarray(im.convert("RGB"), dtype=np.float64).mean(axis=2)
+            return rgb
     except FileNotFoundError:
         raise InputError(str(path), "image not found") from None
     except (UnidentifiedImageError, OSError) as exc:

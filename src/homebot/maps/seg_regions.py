@@ -37,7 +37,15 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy import ndimage
 
-__all__ = ["RegionParams", "Passage", "Regions", "region_labels", "passages", "door_line", "door_depth"]
+__all__ = [
+    "RegionParams",
+    "Passage",
+    "Regions",
+    "region_labels",
+    "passages",
+    "door_line",
+    "door_depth",
+]
 
 _EIGHT = np.ones((3, 3), dtype=bool)
 
@@ -123,7 +131,9 @@ def _coarsen(free: np.ndarray, f: int) -> np.ndarray:
     rows, cols = free.shape
     pr, pc = (-rows) % f, (-cols) % f
     padded = np.pad(free, ((0, pr), (0, pc)), constant_values=False)
-    out: np.ndarray = padded.reshape((rows + pr) // f, f, (cols + pc) // f, f).all(axis=(1, 3))
+    out: np.ndarray = np.asarray(
+        padded.reshape((rows + pr) // f, f, (cols + pc) // f, f).all(axis=(1, 3))
+    )
     return out
 
 
@@ -187,26 +197,8 @@ def _seeds(dist: np.ndarray, res: float, p: RegionParams) -> np.ndarray:
 # ---- passages --------------------------------------------------------------
 
 
-def _sample_labels(labels: np.ndarray, r: np.ndarray, c: np.ndarray) -> np.ndarray:
-    ri = np.floor(r + 0.5).astype(np.intp)
-    ci = np.floor(c + 0.5).astype(np.intp)
-    inside = (ri >= 0) & (ci >= 0) & (ri < labels.shape[0]) & (ci < labels.shape[1])
-    out = np.zeros(r.shape, dtype=labels.dtype)
-    out[inside] = labels[ri[inside], ci[inside]]
-    return out
-
-
-def _sample(free: np.ndarray, r: np.ndarray, c: np.ndarray) -> np.ndarray:
-    ri = np.floor(r + 0.5).astype(np.intp)
-    ci = np.floor(c + 0.5).astype(np.intp)
-    inside = (ri >= 0) & (ci >= 0) & (ri < free.shape[0]) & (ci < free.shape[1])
-    out = np.zeros(r.shape, dtype=bool)
-    out[inside] = free[ri[inside], ci[inside]]
-    return out
-
-
 def _runs(m: np.ndarray, reach: int) -> np.ndarray:
-    """Per row of the bool matrix ``m``: ``(length, middle offset)`` of the run through its centre."""
+    """Per row of the bool matrix ``m``: ``(length, middle offset)`` of the centre's run."""
     left = np.cumprod(m[:, :reach][:, ::-1], axis=1).sum(axis=1)
     right = np.cumprod(m[:, reach + 1 :], axis=1).sum(axis=1)
     on = m[:, reach]

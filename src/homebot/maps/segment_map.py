@@ -16,7 +16,7 @@ import numpy as np
 from homebot.fileio import atomic_write_bytes
 from homebot.maps.editor_format import write_map_text
 from homebot.maps.grid import load_map
-from homebot.maps.segment import SegmentParams, Segmentation, segment_rooms
+from homebot.maps.segment import Segmentation, SegmentParams, segment_rooms
 
 __all__ = ["segment_map_file", "segmentation_png"]
 
