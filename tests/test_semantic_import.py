@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -48,7 +49,9 @@ def test_import_files_gives_a_world_that_loads_and_checks(tmp_path: Path) -> Non
     world = load_world("kejia_home").with_door_state("bedroom_corridor1", DoorState.CLOSED)
     write_map_text(semantic_from_world(world), tmp_path / "home.txt")
     (tmp_path / "facts.yaml").write_text(yaml.safe_dump(facts_from_world(world)))
-    save_map(rasterise(world, 0.05), tmp_path / "home.yaml")
+    # the map was made with every door open (a door shut on the map is a wall to the world)
+    opened = world.with_door_state("bedroom_corridor1", DoorState.OPEN)
+    save_map(rasterise(opened, 0.05), tmp_path / "home.yaml")
     out = tmp_path / "world.yaml"
     made = import_map_to_file(
         tmp_path / "home.txt",
@@ -56,7 +59,9 @@ def test_import_files_gives_a_world_that_loads_and_checks(tmp_path: Path) -> Non
         grid_yaml=tmp_path / "home.yaml",
         facts_yaml=tmp_path / "facts.yaml",
     )
-    assert load_world(out) == made == world
+    assert load_world(out) == made
+    assert made.grid_map is not None  # the world keeps its map
+    assert replace(made, grid_map=None) == world
     assert check_world(made) == []
 
 

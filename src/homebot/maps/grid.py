@@ -32,6 +32,7 @@ __all__ = [
     "rasterise",
     "draw_grid",
     "door_opening",
+    "resample",
     "load_map",
     "save_map",
     "FREE_PIXEL",
@@ -250,6 +251,8 @@ def draw_grid(
     """
     if not (math.isfinite(resolution) and resolution > 0):
         raise InputError("rasterise: resolution", f"must be positive, got {resolution}")
+    if world.grid_map is not None:
+        return _draw_on_map(world, resolution, wall_thickness, include_furniture)
     if not world.rooms:
         raise InputError(
             f"world {world.name!r}: rooms", "a world with no rooms cannot be rasterised"
@@ -294,6 +297,47 @@ def draw_grid(
             rs, cs = geo.rect_slices(loc.rect)
             occ[rs, cs] = True
     return OccupancyGrid(occ, resolution, (ox, oy, 0.0))
+
+
+def resample(grid: OccupancyGrid, resolution: float) -> OccupancyGrid:
+    """``grid`` on cells of ``resolution`` (nearest cell; the same grid when equal)."""
+    if abs(grid.resolution - resolution) < 1e-9:
+        return grid
+    ox, oy, yaw = grid.origin
+    cols = max(1, int(round(grid.cols * grid.resolution / resolution)))
+    rows = max(1, int(round(grid.rows * grid.resolution / resolution)))
+    rr = np.minimum(
+        ((np.arange(rows) + 0.5) * resolution / grid.resolution).astype(int), grid.rows - 1
+    )
+    cc = np.minimum(
+        ((np.arange(cols) + 0.5) * resolution / grid.resolution).astype(int), grid.cols - 1
+    )
+    unk = None if grid.unknown is None else grid.unknown[np.ix_(rr, cc)]
+    return OccupancyGrid(grid.occupied[np.ix_(rr, cc)], resolution, (ox, oy, yaw), unk)
+
+
+def _draw_on_map(
+    world: World, resolution: float, wall_thickness: float, include_furniture: bool
+) -> OccupancyGrid:
+    """A world that keeps a map: the map's blocked cells, closed door leaves and furniture on top.
+
+    The map is the truth of walls and of what nobody drew: no wall is drawn from
+    the rooms and an open door cuts nothing (a door drawn on a solid wall stays
+    shut; :func:`homebot.world.check_grid.grid_problems` reports it).
+    """
+    assert world.grid_map is not None
+    base = resample(world.grid_map.grid, resolution)
+    occ = np.array(base.blocked, dtype=bool)
+    thick = max(wall_thickness, resolution)
+    for door in world.doors:
+        if door.state is not DoorState.OPEN:
+            rs, cs = base.rect_slices(door_opening(door, thick, margin=0.0))
+            occ[rs, cs] = True
+    if include_furniture:
+        for loc in world.locations:
+            rs, cs = base.rect_slices(loc.rect)
+            occ[rs, cs] = True
+    return OccupancyGrid(occ, resolution, base.origin)
 
 
 # ---- ROS map_server files ---------------------------------------------------

@@ -264,7 +264,9 @@ def import_map(
 ) -> World:
     """Read a map-editor text file (+ grid, + facts) and build the world.
 
-    With a grid, entities outside the map are an error (naming the text line).
+    With a grid, entities outside the map are an error (naming the text line),
+    and the world keeps the grid (:attr:`~homebot.world.model.World.grid_map`;
+    its file names the map relative to itself when written).
     """
     smap = read_map_text(map_txt)
     if grid_yaml is not None:
@@ -276,7 +278,15 @@ def import_map(
     src = None
     if facts_yaml is not None:
         facts, src = read_facts(facts_yaml)
-    return world_from_semantic(smap, facts, name=_stem_name(Path(map_txt)), source=src)
+    world = world_from_semantic(smap, facts, name=_stem_name(Path(map_txt)), source=src)
+    if grid_yaml is not None:  # the world keeps its map: the truth of walls
+        from dataclasses import replace
+
+        from homebot.world.gridmap import load_world_map
+
+        gm = load_world_map(str(Path(grid_yaml).resolve()), ".", f"{grid_yaml}")
+        world = replace(world, grid_map=replace(gm, path=str(grid_yaml)))
+    return world
 
 
 def _stem_name(path: Path) -> str:

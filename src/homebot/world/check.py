@@ -205,4 +205,8 @@ def check_world(world: World) -> list[Problem]:
     if world.speaker and world.speaker not in {p.name for p in world.people}:
         problems.append(Problem("speaker", f"{world.speaker!r} is not a person of the world"))
     problems += _categories(world)
+    if world.grid_map is not None:
+        from homebot.world.check_grid import grid_problems
+
+        problems += grid_problems(world)
     return problems

@@ -11,6 +11,7 @@ load → write → load gives an equal world.
 from __future__ import annotations
 
 import os
+from dataclasses import replace
 from pathlib import Path as FilePath
 from typing import Any
 
@@ -182,5 +183,11 @@ def dumps_world(world: World) -> str:
 
 
 def write_world(world: World, path: str | os.PathLike[str]) -> None:
-    """Write ``world`` as a YAML world file, atomically; ``load_world(path) == world``."""
+    """Write ``world`` as a YAML world file, atomically; ``load_world(path) == world``.
+
+    A world's map is named relative to the file written.
+    """
+    if world.grid_map is not None:
+        folder = os.path.dirname(os.path.abspath(path))
+        world = replace(world, grid_map=world.grid_map.relative_to(folder))
     atomic_write_text(path, dumps_world(world))

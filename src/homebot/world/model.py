@@ -13,9 +13,12 @@ import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
-from typing import TypeVar
+from typing import TYPE_CHECKING, TypeVar
 
 from homebot.errors import UnknownNameError
+
+if TYPE_CHECKING:
+    from homebot.world.gridmap import WorldMap
 
 __all__ = [
     "Rect",
@@ -294,6 +297,8 @@ class World:
     robot_pose: Pose
     categories: CategoryTree
     speaker: str = ""
+    grid_map: WorldMap | None = None
+    """The occupancy map the world keeps (the truth of walls), or ``None``."""
 
     # ---- look-ups -------------------------------------------------------
     def room(self, name: str) -> Room:

@@ -14,6 +14,10 @@ objects, people, the robot's start). The top-level keys are::
     objects:    [{name, category, location, size?: [w, d, h], offset?: [dx, dy]}, ...]
     people:     [{name, room, pose: [x, y, yaw?]}, ...]
     robot:      {room, pose: [x, y, yaw?]}
+    map:        home.yaml      # optional: a ROS map_server map, relative to the world file
+
+A room may be a polygon instead (``{name, polygon: [[x, y], ...]}``, three
+corners or more); its rect is then the polygon's bounding box.
 
 Validation is by hand, not by passing keys blindly into constructors: every
 unknown key (with a "did you mean"), missing key, wrong type, empty rect,
@@ -30,9 +34,12 @@ import math
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from homebot.errors import InputError, did_you_mean
+
+if TYPE_CHECKING:
+    from homebot.world.gridmap import WorldMap
 from homebot.world.model import (
     Category,
     CategoryTree,
@@ -67,7 +74,7 @@ _NAME_HINT = "names are lowercase letters, digits and '_', starting with a lette
 _PLURALS = {"category": "categories", "person": "people"}
 
 _TOP_REQUIRED = ("name", "categories", "rooms", "locations", "robot")
-_TOP_OPTIONAL = ("speaker", "doors", "objects", "people")
+_TOP_OPTIONAL = ("speaker", "doors", "objects", "people", "map")
 
 
 @dataclass(frozen=True)
@@ -294,10 +301,10 @@ def world_from_data(data: object, smap: SourceMap | None = None) -> World:
     rooms: dict[str, Room] = {}
     for i, item in enumerate(r.seq(top["rooms"], ("rooms",), nonempty=True)):
         path: KeyPath = ("rooms", i)
-        d = r.mapping(item, path, ("name", "rect"))
+        d = r.mapping(item, path, ("name",), ("rect", "polygon"))
         name = r.name(d["name"], path + ("name",))
         names.add(name, "room", path)
-        rooms[name] = Room(name, r.rect(d["rect"], path + ("rect",)))
+        rooms[name] = _room(r, d, name, path)
 
     doors: list[Door] = []
     for i, item in enumerate(r.seq(top.get("doors", []), ("doors",))):
@@ -387,7 +394,11 @@ def world_from_data(data: object, smap: SourceMap | None = None) -> World:
     if top.get("speaker") is not None:
         speaker = r.ref(top["speaker"], ("speaker",), "person", {p.name: p for p in people})
 
+    grid_map = None
+    if top.get("map") is not None:
+        grid_map = _grid_map(r, top["map"])
     return World(
+        grid_map=grid_map,
         name=world_name,
         rooms=tuple(rooms.values()),
         doors=tuple(doors),
@@ -399,6 +410,40 @@ def world_from_data(data: object, smap: SourceMap | None = None) -> World:
         categories=CategoryTree(tuple(cats)),
         speaker=speaker,
     )
+
+
+def _room(r: _Reader, d: Mapping[str, Any], name: str, path: KeyPath) -> Room:
+    if "rect" not in d and "polygon" not in d:
+        raise r.error(path, "missing key 'rect'", "or give the room a polygon: [[x, y], ...]")
+    if "rect" in d and "polygon" in d:
+        raise r.error(path, "a room has a rect or a polygon, not both")
+    if "rect" in d:
+        return Room(name, r.rect(d["rect"], path + ("rect",)))
+    where = path + ("polygon",)
+    corners = r.seq(d["polygon"], where, nonempty=True)
+    pts = tuple(
+        tuple(r.vector(c, where + (i,), (2,), "a corner [x, y]")) for i, c in enumerate(corners)
+    )
+    from homebot.world import shapes
+
+    if len(pts) < 3 or abs(shapes.polygon_area(pts)) < 1e-6:  # type: ignore[arg-type]
+        raise r.error(where, "a polygon needs three corners or more around an area")
+    if shapes.polygon_area(pts) < 0:  # type: ignore[arg-type]
+        pts = pts[::-1]
+    poly = tuple((float(x), float(y)) for x, y in pts)
+    return Room(name, shapes.bounding_rect(poly), poly)
+
+
+def _grid_map(r: _Reader, value: object) -> WorldMap:
+    import os
+
+    from homebot.world.gridmap import load_world_map
+
+    if not isinstance(value, str) or not value:
+        raise r.error(("map",), f"expected the path of a map_server YAML, got {value!r}")
+    source = r.smap.source
+    base = os.path.dirname(os.path.abspath(source)) if os.path.isfile(source) else os.getcwd()
+    return load_world_map(value, base, r.smap.where(("map",)))
 
 
 def _rect(r: Rect) -> list[float]:
@@ -427,7 +472,12 @@ def world_to_data(world: World) -> dict[str, Any]:
     if world.speaker:
         data["speaker"] = world.speaker
     data["categories"] = cats
-    data["rooms"] = [{"name": r.name, "rect": _rect(r.rect)} for r in world.rooms]
+    data["rooms"] = [
+        {"name": r.name, "polygon": [[float(x), float(y)] for x, y in r.polygon]}
+        if r.polygon
+        else {"name": r.name, "rect": _rect(r.rect)}
+        for r in world.rooms
+    ]
     data["doors"] = [
         {"name": d.name, "rooms": list(d.rooms), "rect": _rect(d.rect), "state": d.state.value}
         for d in world.doors
@@ -456,4 +506,6 @@ def world_to_data(world: World) -> dict[str, Any]:
     ]
     data["people"] = [{"name": p.name, "room": p.room, "pose": _pose(p.pose)} for p in world.people]
     data["robot"] = {"room": world.robot_room, "pose": _pose(world.robot_pose)}
+    if world.grid_map is not None:
+        data["map"] = world.grid_map.path
     return data
