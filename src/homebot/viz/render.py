@@ -62,7 +62,12 @@ def draw_world(
     *,
     labels: bool = True,
 ) -> None:
-    """Draw the static scene (grid, rooms, doors, furniture, objects, people) on ``ax``."""
+    """Draw the static scene (grid, rooms, doors, furniture, objects, people) on ``ax``.
+
+    Without ``grid``, a world that keeps its map draws that map underneath.
+    """
+    if grid is None and world.grid_map is not None:
+        grid = world.grid_map.grid
     if grid is not None:
         b = grid.bounds
         img = np.where(grid.occupied, 0.25, 1.0)
@@ -80,9 +85,16 @@ def draw_world(
         )
     for room in world.rooms:
         r = room.rect
-        ax.add_patch(
-            Rectangle((r.x1, r.y1), r.width, r.depth, fill=False, lw=1.0, ec="#555555", zorder=1)
-        )
+        if room.polygon:
+            from matplotlib.patches import Polygon
+
+            ax.add_patch(Polygon(room.polygon, fill=False, lw=1.0, ec="#555555", zorder=1))
+        else:
+            ax.add_patch(
+                Rectangle(
+                    (r.x1, r.y1), r.width, r.depth, fill=False, lw=1.0, ec="#555555", zorder=1
+                )
+            )
         if labels:
             ax.text(
                 r.x1 + 0.1,
