@@ -6,55 +6,59 @@ keeps steps past the horizon empty and ``#external query(t)`` asks for the
 goal at one horizon. Solving starts at the first step whose ground program
 contains every goal fluent (the grounder derives only what the delete
 relaxation can reach, so no plan is shorter: an admissible bound for free)
-and grows one step at a time, so the first horizon with a model is the
-fewest solver steps. The budget does not depend on the machine: a solve of
-one horizon may use ``Limits.max_conflicts`` conflicts (clingo's
-``--solve-limit``; past it ``NoPlan`` ``search_limit``) and ``max_horizon``
-gives ``horizon``, so one problem gets one answer however busy the machine
-is. Only when a caller asks for a wall-clock ``Limits.timeout`` does a
-timer interrupt the solve at the deadline (``NoPlan`` ``timeout``). Goals
-of several atoms are solved with SAT preprocessing (``MULTI_GOAL_OPTIONS``).
+and grows one step at a time. A goal the relaxation never reaches (the
+grounder adds nothing new and still lacks it) is ``unsatisfiable``. There is
+no fixed horizon: ``Limits.max_horizon`` caps it when given, else the first
+plan bounds the rest of the search and the time budget ends a search that
+finds none (``HORIZON_CAP`` is a safety net). The budget does not depend
+on the machine: a solve of one horizon may use ``Limits.max_conflicts``
+conflicts (clingo's ``--solve-limit``; past it ``NoPlan`` ``search_limit``),
+so one problem gets one answer however busy the machine is. Only when a
+caller asks for a wall-clock ``Limits.timeout`` does a timer interrupt the
+solve at the deadline (``NoPlan`` ``timeout``). Goals of several atoms are
+solved with SAT preprocessing (``MULTI_GOAL_OPTIONS``).
 
 Route compression (the default). A chain of ``moveIn`` steps is one solver
 step to any room the door graph joins to the robot's room (routes are
 computed outside the solver, :mod:`homebot.planning.routes`, and expanded
-back into ``moveIn`` steps). At a fixed horizon ``#minimize`` counts the
-real steps beyond one per route step, which is the real plan length minus
-the horizon, so among plans with the fewest solver steps the planner returns
-one with the fewest real steps. What this is, honestly:
+back into ``moveIn`` steps), in *variants* through doors that are closed
+now: a variant may be taken only while the doors it needs are open, and
+``open`` stays an ordinary solver step. At a fixed horizon ``#minimize``
+counts the real steps beyond one per route step, which is the real plan
+length minus the horizon. What is exact, and why:
 
 * Real length = non-move actions + the routes' lengths; solver steps =
-  non-move actions + route steps. The planner minimises solver steps first,
-  real length second. That is the real shortest plan when no shorter real
-  plan has more solver steps, i.e. needs more non-move actions or more
-  separate trips. For fetch-and-deliver goals (the paper's Tables 3 and 4,
-  the benchmark's homes) every plan needs the same non-move actions and,
-  by the triangle inequality of shortest routes, an extra trip never
-  shortens the walk, so the plans are real shortest. In general it is not a
-  theorem: a plan with an extra action that saves a long detour has more
-  solver steps and is not found. The plain encoding
-  (``compress_routes=False``) is exact, at a higher cost.
-* Routes use doors believed open only: a plan must not need ``open`` in
-  route mode. If route mode finds no plan the planner falls back to the plain
-  encoding, which may open doors; if it finds a plan through open doors
-  while opening a closed one would be shorter, the longer plan is returned.
-* Room pruning (``prune_rooms``, the default, Kejia domain only): route
-  steps may only enter the rooms a plan with the fewest solver steps can
-  need (the robot's, the goal's, those of the kept objects' places), and
-  the solver sees no place in the other rooms; routes between kept rooms
-  still follow the shortest path of the whole door graph.
-  :mod:`homebot.planning.relevance` gives the argument and its premises
-  (one gripper, no held object the goal does not name, goals about
-  ``isHeld``/``isPlaced``/``inRoom``/``isNear`` only, no ``goal_not``);
-  outside them nothing is pruned. This is what makes two-object goals in
-  large homes fast: the unsatisfiable horizons are proved over a handful
-  of rooms instead of all of them.
+  non-move actions + route steps. A shorter real plan may have *more*
+  solver steps (open a door instead of a detour, park an object elsewhere),
+  so the search does not stop at the first horizon with a plan: it goes on,
+  each solve bounded to real lengths below the best so far, until the
+  horizon reaches the best real length (every solver step is at least one
+  real step, so no plan with more solver steps can be shorter). The first
+  plan returned is a shortest one, or the planner says it found a plan but
+  could not prove it shortest within its limits (``timeout``).
+* Any run of real moves between two other actions is one route step of the
+  same length: the doors it passes were opened by earlier steps, and the
+  variants hold the shortest chain for every set of open doors. Route
+  compression is used only when that holds (:func:`~homebot.planning.routes.routable`:
+  no action deletes what a route reads) and at most
+  :data:`~homebot.planning.routes.MAX_ENABLERS` closed doors could shorten
+  a route; otherwise the plain encoding (exact, slower) runs.
+* Room pruning (``prune_rooms``, the default, for the Kejia domain up to a
+  renaming of predicates and actions, after dropping the actions backward
+  relevance from the goal excludes: :mod:`homebot.planning.schema`): route
+  steps may only enter the rooms a shortest plan can need (the robot's, the
+  goal's, those of the kept objects' places, the sides of a door the goal
+  names or of a closed door that could shorten a route), and the solver
+  sees no place in the other rooms; routes between kept rooms still follow
+  shortest paths of the whole door graph. :mod:`homebot.planning.relevance`
+  gives the argument and its premises; outside them nothing is pruned.
 * With several shortest plans the one returned is whichever clingo finds
   first; the tests pin the paper's exact plans.
 
 Caches (keyed on the domain object and on fact values, so replanning with
 the same facts reuses them): the translated and parsed domain program, the
-route tables per (statics, the facts the routes read, kept rooms), and the
+route tables per (statics, the facts the routes read, kept rooms, enablers), the
+relevant domain per goal predicates, and the
 replay's :class:`~homebot.planning.semantics.Model` per statics. The replay itself
 always runs (:meth:`Planner.plan <homebot.planning.planner.Planner.plan>`).
 """
@@ -75,11 +79,19 @@ from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason
 from homebot.planning.planner import Limits, Planner, register_planner
 from homebot.planning.problem import Problem
-from homebot.planning.relevance import relevant_problem, relevant_rooms, restrict_to_rooms
-from homebot.planning.routes import RouteTable, route_tables
-from homebot.planning.semantics import model_for
+from homebot.planning.relevance import (
+    enabler_places,
+    kejia_domain,
+    relevant_problem,
+    relevant_rooms,
+    restrict_to_rooms,
+    useful_enablers,
+)
+from homebot.planning.routes import MAX_ENABLERS, RouteTable, routable, route_edges, route_tables
+from homebot.planning.schema import kejia_renaming, relevant_domain, rename_problem
+from homebot.planning.semantics import Model, model_for
 
-__all__ = ["ClingoPlanner", "decode_answer", "relevant_problem"]
+__all__ = ["ClingoPlanner", "decode_answer", "relevant_problem", "compressed_problem"]
 
 
 _PROGRAMS: dict[tuple[int, bool], tuple[Domain, AspProgram, tuple[clingo.ast.AST, ...]]] = {}
@@ -96,7 +108,7 @@ def _program(domain: Domain, compress: bool) -> tuple[AspProgram, tuple[clingo.a
         return hit[1], hit[2]
     prog = translate_domain(domain, compress_routes=compress)
     statements: list[clingo.ast.AST] = []
-    clingo.ast.parse_string(prog.text() + "\n#show occ/2.\n#show route/4.\n", statements.append)
+    clingo.ast.parse_string(prog.text() + "\n#show occ/2.\n#show route/5.\n", statements.append)
     if len(_PROGRAMS) >= 32:
         _PROGRAMS.pop(next(iter(_PROGRAMS)))
     _PROGRAMS[(id(domain), compress)] = (domain, prog, tuple(statements))
@@ -132,21 +144,21 @@ def decode_answer(
 
     The atoms come as text or as clingo symbols (read the same way).
 
-    A route step ``occ(moveIn_route(R2),T)`` comes with ``route(moveIn,R1,R2,T)``
-    naming where it starts; it is expanded through ``routes`` into the real
-    ``moveIn`` steps.
+    A route step ``occ(moveIn_route(R2,V),T)`` comes with ``route(moveIn,R1,R2,V,T)``
+    naming where it starts; it is expanded through ``routes`` (variant ``V``)
+    into the real ``moveIn`` steps.
 
     >>> steps = decode_answer(["occ(moveTo(cupboard,kitchen),1)", "occ(findObj(o1,cupboard),2)"])
     >>> [str(s) for s in steps]
     ['moveTo(cupboard,kitchen)', 'findObj(o1,cupboard)']
     """
     timed: list[tuple[int, Atom]] = []
-    sources: dict[tuple[str, str, int], str] = {}
+    sources: dict[tuple[str, str, str, int], str] = {}
     for s in symbols:
         atom = parse_atom(s) if isinstance(s, str) else _atom_of(s)
-        if atom.pred == "route" and len(atom.args) == 4:
-            name, src, dst, when = (str(x) for x in atom.args)
-            sources[(name, dst, int(when))] = src
+        if atom.pred == "route" and len(atom.args) == 5:
+            name, src, dst, variant, when = (str(x) for x in atom.args)
+            sources[(name, dst, variant, int(when))] = src
             continue
         if atom.pred != "occ" or len(atom.args) != 2:
             continue
@@ -162,8 +174,9 @@ def decode_answer(
         entry = by_route.get(act.pred)
         if entry is not None:
             route_name, table = entry
-            (target,) = args
-            steps.extend(table.expand(sources[(route_name, target, t)], target))
+            target, variant = args
+            src = sources[(route_name, target, variant, t)]
+            steps.extend(table.expand(src, target, int(variant)))
         else:
             steps.append(GroundAction(act.pred, args))
     return tuple(steps)
@@ -199,20 +212,49 @@ class ClingoPlanner(Planner):
         # the routes read doors only; the whole problem's model is the one the replay shares
         model = model_for(domain, problem.statics)
         if self.prune:
+            domain = relevant_domain(domain, problem)  # actions no shortest plan contains go
             problem = relevant_problem(domain, problem)
-        has_routes = any(a.route is not None for a in domain.actions)
-        if self.compress_routes and has_routes:
-            rooms = relevant_rooms(domain, problem) if self.prune_rooms else None
-            routes = route_tables(domain, model, problem.init, places=rooms)
-            solver_problem = problem if rooms is None else restrict_to_rooms(problem, rooms)
-            res = _solve(domain, solver_problem, limits, deadline, routes)
-            if not isinstance(res, NoPlan) or res.reason in _FINAL:
-                return res
+        if self.compress_routes and any(a.route is not None for a in domain.actions):
+            compressed = compressed_problem(domain, model, problem, prune_rooms=self.prune_rooms)
+            if compressed is not None:
+                solver_problem, routes = compressed
+                return _solve(domain, solver_problem, limits, deadline, routes)
         return _solve(domain, problem, limits, deadline, None)
 
 
-#: No-plan reasons after which the plain encoding is not tried (a budget is spent).
-_FINAL = frozenset({NoPlanReason.TIMEOUT, NoPlanReason.SEARCH_LIMIT})
+def compressed_problem(
+    domain: Domain, model: Model, problem: Problem, *, prune_rooms: bool = True
+) -> tuple[Problem, dict[str, RouteTable]] | None:
+    """The problem the route encoding solves and its route tables, or ``None`` (use plain).
+
+    ``None`` when compression would not be exact: a route reads a fluent
+    some action deletes (:func:`~homebot.planning.routes.routable`), or more
+    than :data:`~homebot.planning.routes.MAX_ENABLERS` closed doors could
+    shorten a route. With ``prune_rooms`` the kept rooms grow by the rooms
+    from which a useful closed door can be opened until nothing changes
+    (:func:`~homebot.planning.relevance.useful_enablers`).
+    """
+    if not routable(domain):
+        return None
+    edges = route_edges(domain, model, problem.init)
+    names = kejia_renaming(domain) if prune_rooms else None
+    back = {v: k for k, v in (names or {}).items()}
+    kejia = rename_problem(problem, names or {})
+    rooms = None if names is None else relevant_rooms(kejia_domain(), kejia)
+    while True:
+        enablers = useful_enablers(domain, model, problem, edges, rooms)
+        if len(enablers) > MAX_ENABLERS:
+            return None
+        if rooms is None:
+            break
+        more = rooms | enabler_places(domain, model, enablers)
+        if more == rooms:
+            break
+        rooms = more
+    routes = route_tables(domain, model, problem.init, places=rooms, enablers=enablers)
+    if rooms is None:
+        return problem, routes
+    return rename_problem(restrict_to_rooms(kejia, rooms), back), routes
 
 
 #: Steps grounded by the first ground call, and by each later one. One call
@@ -227,6 +269,9 @@ SOLVER_OPTIONS: tuple[str, ...] = ()
 #: the two-object homes and cost ~2 ms on Table 3 (CPU time, see
 #: docs/benchmarks.md), so one-atom goals go without it.
 MULTI_GOAL_OPTIONS: tuple[str, ...] = ("--sat-prepro=2",)
+#: Without ``Limits.max_horizon`` no more solver steps than this are tried
+#: before the first plan (a safety net: the time budget ends a search first).
+HORIZON_CAP = 400
 
 
 def _solve(
@@ -237,8 +282,7 @@ def _solve(
     routes: dict[str, RouteTable] | None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     _, statements = _program(domain, routes is not None)
-    reach = {name: t.costs() for name, t in (routes or {}).items()}
-    costly = any(c > 1 for table in reach.values() for c in table.values())
+    costly = any(len(p) > 1 for table in (routes or {}).values() for p in table.paths.values())
     args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore", *SOLVER_OPTIONS]
     if len(problem.goal) + len(problem.goal_not) > 1:
         args += MULTI_GOAL_OPTIONS
@@ -248,13 +292,13 @@ def _solve(
     with clingo.ast.ProgramBuilder(ctl) as builder:
         for stm in statements:
             builder.add(stm)
-    ctl.add("base", [], facts_to_asp(problem, reach))
+    ctl.add("base", [], facts_to_asp(problem, routes))
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
     if deadline is None:
-        return _search(ctl, problem, limits, None, routes)
+        return _search(ctl, problem, limits, None, routes, costly)
     watchdog = _Watchdog(ctl, deadline)
     try:
-        return _search(ctl, problem, limits, deadline, routes)
+        return _search(ctl, problem, limits, deadline, routes, costly)
     finally:
         watchdog.cancel()
 
@@ -265,47 +309,84 @@ def _search(
     limits: Limits,
     deadline: float | None,
     routes: dict[str, RouteTable] | None,
+    costly: bool,
 ) -> tuple[GroundAction, ...] | NoPlan:
-    """Grow the horizon from the grounder's bound until a horizon has a plan."""
+    """Grow the horizon from the grounder's bound; with routes, until no plan can be shorter.
+
+    Without route steps of several real steps the first horizon with a
+    model is a shortest plan. With them a horizon's best model is the
+    shortest plan *of that many solver steps*; a plan of more solver steps
+    may be shorter in real steps (a door opened instead of a detour), but
+    every solver step is at least one real step, so the search goes on,
+    each solve bounded to plans shorter than the best so far, until the
+    horizon reaches the best real length: then no plan is shorter.
+    """
     max_horizon = limits.max_horizon
     goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
     horizons = _Horizons(ctl, goal)
+    cap = HORIZON_CAP if max_horizon is None else max_horizon
+    best: tuple[int, tuple[GroundAction, ...]] | None = None
     h = 0
-    while h <= max_horizon:
+    while h <= cap and (best is None or h < best[0]):
         if h > horizons.grounded:
+            if not horizons.goal_at(horizons.grounded) and horizons.saturated():
+                break  # the goal is out of reach even of the delete relaxation
             horizons.ground(
-                min(
-                    max_horizon,
-                    horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK),
-                )
+                min(cap, horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK))
             )
         # no plan is shorter than the first step at which the grounder can derive the goal
         h = horizons.first_reachable(h)
         if h > horizons.grounded:
             continue
+        if best is not None and h >= best[0]:
+            break
         horizons.select(h)
+        if costly:
+            # real length = h + the cost; ask only for plans shorter than the best
+            bound = "" if best is None else f",{best[0] - 1 - h}"
+            ctl.configuration.solve.opt_mode = f"opt{bound}"  # type: ignore[union-attr]
         found = _solve_once(ctl, deadline)
-        if isinstance(found, NoPlanReason) and found is NoPlanReason.TIMEOUT:
-            return NoPlan(
-                NoPlanReason.TIMEOUT,
-                f"planning timed out at horizon {h} (wall-clock limit of {limits.timeout:g} s)",
-                "asp",
-                0.0,
+        if isinstance(found, NoPlanReason):
+            what = (
+                f"the wall-clock limit of {limits.timeout:g} s"
+                if found is NoPlanReason.TIMEOUT and limits.timeout is not None
+                else f"the search budget of {limits.max_conflicts} conflicts"
             )
-        if isinstance(found, NoPlanReason):  # the conflict budget
-            return NoPlan(
-                NoPlanReason.SEARCH_LIMIT,
-                f"search budget of {limits.max_conflicts} conflicts spent at horizon {h}",
-                "asp",
-                0.0,
-            )
+            if best is not None:
+                return NoPlan(
+                    found,
+                    f"a plan of {best[0]} steps was found, but no proof that none is shorter "
+                    f"within {what} (horizon {h})",
+                    "asp",
+                    0.0,
+                )
+            return NoPlan(found, f"planning stopped at horizon {h}: {what} was spent", "asp", 0.0)
         sat, atoms = found
         if sat:
-            return decode_answer(atoms, routes)
+            steps = decode_answer(atoms, routes)
+            if not costly:
+                return steps
+            best = (len(steps), steps)
         h += 1
+    if best is not None:
+        if max_horizon is not None and best[0] > max_horizon:
+            return NoPlan(
+                NoPlanReason.HORIZON,
+                f"the shortest plan has {best[0]} steps, more than {max_horizon}",
+                "asp",
+                0.0,
+            )
+        return best[1]
+    if h <= cap and not horizons.goal_at(horizons.grounded) and horizons.saturated():
+        return NoPlan(
+            NoPlanReason.UNSATISFIABLE,
+            "the goal cannot be reached from the beliefs (not even ignoring deletions)",
+            "asp",
+            0.0,
+        )
     return NoPlan(
         NoPlanReason.HORIZON,
-        f"no plan of at most {max_horizon} steps" + (" (route steps count once)" if routes else ""),
+        f"no plan of at most {cap} steps" + (" (route steps count once)" if routes else ""),
         "asp",
         0.0,
     )
@@ -327,13 +408,32 @@ class _Horizons:
         self.ctl.ground(parts)  # new externals start false: inactive, not queried
         self.grounded = upto
 
+    def saturated(self) -> bool:
+        """True when the last grounded step derives no fluent the step before did not.
+
+        The grounder derives what the delete relaxation reaches; once a step
+        adds nothing new, no later step will, so a goal fluent missing then
+        is unreachable.
+        """
+        if self.grounded < 2:
+            return False
+        count: dict[int, int] = {}
+        last, prev = self.grounded, self.grounded - 1
+        for sa in self.ctl.symbolic_atoms.by_signature("holds", 2):
+            t = sa.symbol.arguments[1].number
+            if t in (last, prev):
+                count[t] = count.get(t, 0) + 1
+        return count.get(last, 0) == count.get(prev, 0)
+
+    def goal_at(self, h: int) -> bool:
+        """True when the grounder derived every goal fluent at step ``h``."""
+        atoms = self.ctl.symbolic_atoms
+        t = clingo.Number(h)
+        return all(atoms[clingo.Function("holds", [g, t])] is not None for g in self.goal)
+
     def first_reachable(self, h: int) -> int:
         """The first grounded step from ``h`` at which every goal fluent may hold."""
-        atoms = self.ctl.symbolic_atoms
-        while h <= self.grounded:
-            t = clingo.Number(h)
-            if all(atoms[clingo.Function("holds", [g, t])] is not None for g in self.goal):
-                return h
+        while h <= self.grounded and not self.goal_at(h):
             h += 1
         return h
 
