@@ -253,6 +253,14 @@ def inputs_for(spec: EpisodeSpec) -> EpisodeInputs:
 def _run(spec: EpisodeSpec, trace: Trace) -> Row:
     s = spec.scenario
     lim = s.limits
+    if spec.planner.startswith("agent:"):  # a closed-loop agent chooses every action
+        from homebot.eval.agent_episode import agent_row
+
+        try:
+            agent_inputs = inputs_for(spec)
+        except InputError as exc:
+            return _row(spec, "rejected", str(exc))
+        return agent_row(spec, agent_inputs)
     try:
         inputs = inputs_for(spec)
         result, backend = execute(inputs, trace)
