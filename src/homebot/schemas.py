@@ -59,7 +59,17 @@ def _world() -> dict[str, Any]:
             "priors": {"type": "array", "items": _NAME},
         },
     )
-    room = _obj(("name", "rect"), {"name": _NAME, "rect": _RECT})
+    corner = {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
+    room = _obj(
+        ("name",),
+        {
+            "name": _NAME,
+            "rect": _RECT,
+            "polygon": {"type": "array", "items": corner, "minItems": 3},
+        },
+        "A rectangle room (rect) or a polygon room (polygon: its corners).",
+    )
+    room["oneOf"] = [{"required": ["rect"]}, {"required": ["polygon"]}]
     door = _obj(
         ("name", "rooms", "rect"),
         {
@@ -114,6 +124,10 @@ def _world() -> dict[str, Any]:
             "objects": seq(obj),
             "people": seq(person),
             "robot": robot,
+            "map": {
+                "type": "string",
+                "description": "a ROS map_server YAML the world keeps, relative to the world file",
+            },
         },
         "A homebot world: category catalogue and instance layout (docs/formats.md).",
     )
