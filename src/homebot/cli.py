@@ -686,6 +686,9 @@ def bench(
     traces: Annotated[
         str, typer.Option(help="with --out, keep the traces of: failed, all or none episodes")
     ] = "failed",
+    record: Annotated[
+        bool, typer.Option("--record", help="with --out, also write kept traces as .mcap")
+    ] = False,
 ) -> None:
     """Run every scenario × planner × seed of a suite and summarise.
 
@@ -710,6 +713,7 @@ def bench(
         limit=limit,
         progress=True,
         traces=traces,
+        record=record,
     )
     s = res.summary
     t = _table(
@@ -815,6 +819,23 @@ def map_export(
 
     save_map(rasterise(_world(world), resolution), out_yaml)
     out.print(f"wrote {out_yaml}")
+
+
+@map_app.command("segment")
+def map_segment(
+    map_yaml: Annotated[Path, typer.Argument(help="map_server YAML of the 2D map")],
+    out_txt: Annotated[Path, typer.Option("--out", help="map-editor text file to write")],
+    png: Annotated[Path | None, typer.Option("--png", help="picture of the rooms to write")] = None,
+) -> None:
+    """Propose rooms and doors from a 2D map (the editor's text format, polygons where needed)."""
+    from homebot.maps.segment_map import segment_map_file
+
+    seg = segment_map_file(map_yaml, out_txt, png)
+    out.print(f"wrote {out_txt}: {len(seg.rooms)} rooms, {len(seg.doors)} doors")
+    for line in seg.decisions:
+        out.print(f"decide: {line}")
+    if png is not None:
+        out.print(f"wrote {png}")
 
 
 @map_app.command("topo")
