@@ -131,3 +131,25 @@ def test_a_map_the_world_cannot_load_is_a_clear_error(tmp_path: Path) -> None:
     path.write_text(path.read_text() + "map: nowhere.yaml\n")
     with pytest.raises(InputError, match=r"w\.yaml:\d+: map.*nowhere\.yaml"):
         load_world(path)
+
+
+def test_the_viewer_and_the_recording_draw_the_real_map(tmp_path: Path) -> None:
+    import base64
+    import io
+
+    from PIL import Image
+
+    from homebot.viz.replay import scene_json, world_grid
+
+    world = load_world(_imported(tmp_path))
+    grid = world_grid(world)
+    assert grid is not None and bool(grid.occupied[grid.rect_slices(PILLAR)].all())
+    png = scene_json(world)["grid"]["png"]
+    img = np.array(Image.open(io.BytesIO(base64.b64decode(png.split(",", 1)[1]))))
+    assert img.shape == grid.occupied.shape
+    # the pillar (only in the grid) is dark in the page's map image
+    rs, cs = grid.rect_slices(PILLAR)
+    flipped = np.flipud(img)
+    assert flipped[rs, cs].max() < 100
+    # the rectangle-only world has no map to draw
+    assert scene_json(load_world("kejia_home"))["grid"] is None
