@@ -241,7 +241,7 @@ def test_png_image_loads(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("yaml_text", "pgm", "match"),
     [
-        ("image: m.pgm\nresolution: [0.1\n", None, r"m\.yaml:\d+:\d+: malformed YAML"),
+        ("image: m.pgm\nresolution: [0.1\n", None, r"m\.yaml:\d+: malformed YAML"),
         ("- just\n- a list\n", None, "expected a mapping"),
         ("resolution: 0.1\norigin: [0, 0, 0]\n", None, "m.yaml: image: missing field"),
         ("image: m.pgm\norigin: [0, 0, 0]\n", None, "m.yaml: resolution: missing field"),

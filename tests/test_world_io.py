@@ -235,10 +235,12 @@ def test_world_value_is_built_not_blindly_passed() -> None:
 
 # ---- property-based round trips -------------------------------------------------------
 _coord = st.floats(min_value=-1e4, max_value=1e4, allow_nan=False, allow_infinity=False)
+# rooms stay within homebot.limits.MAX_EXTENT of each other
+_near = st.floats(min_value=-100.0, max_value=100.0, allow_nan=False, allow_infinity=False)
 
 
 @settings(max_examples=60, deadline=None)
-@given(x=_coord, y=_coord, yaw=_coord, w=st.floats(min_value=1e-3, max_value=50.0))
+@given(x=_near, y=_near, yaw=_coord, w=st.floats(min_value=1e-3, max_value=50.0))
 def test_any_finite_numbers_round_trip_exactly(x: float, y: float, yaw: float, w: float) -> None:
     base = loads_world(SMALL)
     world = replace(

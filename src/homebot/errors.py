@@ -15,7 +15,29 @@ __all__ = [
     "InputError",
     "UnknownNameError",
     "did_you_mean",
+    "one_line",
+    "MAX_MESSAGE",
 ]
+
+MAX_MESSAGE = 400
+"""Longest error message (characters): longer ones are cut with an ellipsis."""
+
+
+def one_line(text: str, limit: int = MAX_MESSAGE) -> str:
+    """``text`` on one line (control characters as spaces) of at most ``limit`` characters.
+
+    A message may echo what it read (a name, a value), and what it read may be
+    a megabyte of garbage or hold line breaks; the person gets one short line.
+
+    >>> one_line("a\\nb  c")
+    'a b c'
+    >>> len(one_line("x" * 1000))
+    400
+    """
+    flat = " ".join("".join(c if c.isprintable() else " " for c in text[: 4 * limit]).split())
+    if len(flat) > limit or len(text) > 4 * limit:
+        return flat[: limit - 1] + "…"
+    return flat
 
 
 class HomebotError(Exception):
@@ -36,13 +58,14 @@ class InputError(HomebotError):
     """
 
     def __init__(self, where: str, problem: str, hint: str = "") -> None:
-        self.where = where
-        self.problem = problem
-        self.hint = hint
+        self.where = one_line(where, 160)
+        self.problem = one_line(problem, 240)
+        self.hint = one_line(hint, 160)
+        where, problem, hint = self.where, self.problem, self.hint
         text = f"{where}: {problem}" if where else problem
         if hint:
             text += f" ({hint})"
-        super().__init__(text)
+        super().__init__(one_line(text))
 
 
 class UnknownNameError(InputError):

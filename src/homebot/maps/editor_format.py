@@ -28,6 +28,7 @@ from pathlib import Path
 
 from homebot.errors import InputError
 from homebot.fileio import atomic_write_text
+from homebot.limits import MAX_COORD, read_input_text
 from homebot.maps.semantic import (
     ENTITY_TYPES,
     SIDES,
@@ -133,6 +134,8 @@ def _number(text: str, where: str, index: int) -> float:
         raise InputError(where, f"number {index + 1} is not a number: {text!r}") from None
     if not math.isfinite(v):
         raise InputError(where, f"number {index + 1} is not finite: {text!r}")
+    if abs(v) > MAX_COORD:
+        raise InputError(where, f"number {index + 1} is out of range", f"at most {MAX_COORD:g}")
     return v
 
 
@@ -179,13 +182,7 @@ def format_map_text(smap: SemanticMap) -> str:
 def read_map_text(path: str | Path) -> SemanticMap:
     """Read and check a map-editor text file; errors name ``path:line``."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(str(p), f"cannot read: {exc.strerror or exc}") from None
-    except UnicodeDecodeError:
-        raise InputError(str(p), "not a UTF-8 text file") from None
-    return parse_map_text(text, str(p))
+    return parse_map_text(read_input_text(p, "map text file"), str(p))
 
 
 def write_map_text(smap: SemanticMap, path: str | Path) -> None:

@@ -24,6 +24,7 @@ import numpy as np
 import yaml
 
 from homebot.errors import InputError
+from homebot.limits import check_grid_cells
 from homebot.maps.rosmap import MapMeta, pgm_bytes, read_image, read_map_yaml, write_atomic
 from homebot.world.model import Door, DoorState, Rect, World
 
@@ -256,6 +257,11 @@ def draw_grid(
         )
     b = world.bounds
     pad = wall_thickness + resolution
+    check_grid_cells(
+        (b.depth + 2 * pad) / resolution + 2,
+        (b.width + 2 * pad) / resolution + 2,
+        f"world {world.name!r} at resolution {resolution:g}",
+    )
     ox = math.floor((b.x1 - pad) / resolution) * resolution
     oy = math.floor((b.y1 - pad) / resolution) * resolution
     cols = math.ceil((b.x2 + pad - ox) / resolution)

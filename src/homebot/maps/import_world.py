@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from homebot.errors import InputError, UnknownNameError, did_you_mean
+from homebot.limits import read_input_text
 from homebot.maps.editor_format import atomic_write_text, read_map_text, write_map_text
 from homebot.maps.grid import OccupancyGrid, load_map
 from homebot.maps.semantic import Problem, SemanticMap, semantic_from_world, validate
@@ -74,12 +75,7 @@ def furniture_kind(name: str) -> str:
 def read_facts(path: str | Path) -> tuple[dict[str, Any], SourceMap]:
     """Read a facts file: its data (a mapping) and where each key came from."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(str(p), f"cannot read the facts file ({exc.strerror or exc})") from None
-    except UnicodeDecodeError:
-        raise InputError(str(p), "not UTF-8 text") from None
+    text = read_input_text(p, "facts file")
     data, smap = parse_yaml(text, str(p))
     if data is None:
         data = {}
@@ -176,12 +172,15 @@ def world_from_semantic(
             }
         )
     centres = {r.name: r.rect.center for r in smap.rooms}
-    people = []
-    for person in facts.get("people", []) or []:
-        if isinstance(person, dict) and "pose" not in person:
+    people: Any = facts.get("people", []) or []
+    if isinstance(people, list):  # anything else is reported by the world schema
+        people = [
             # an unknown room keeps a placeholder pose, so the room is what gets reported
-            person = {**person, "pose": list(centres.get(str(person.get("room")), (0.0, 0.0)))}
-        people.append(person)
+            {**p, "pose": list(centres.get(str(p.get("room")), (0.0, 0.0)))}
+            if isinstance(p, dict) and "pose" not in p
+            else p
+            for p in people
+        ]
     first = smap.rooms[0].name if smap.rooms else ""
     robot = facts.get("robot", {"room": first})
     if isinstance(robot, dict) and "pose" not in robot:

@@ -17,10 +17,18 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from homebot.errors import InputError
 from homebot.fileio import atomic_write_bytes
+from homebot.limits import (
+    MAX_COORD,
+    MAX_GRID_CELLS,
+    MAX_RESOLUTION,
+    MIN_RESOLUTION,
+    check_grid_cells,
+    read_input_bytes,
+    read_input_text,
+)
 
 __all__ = ["MapMeta", "read_map_yaml", "read_pgm", "read_image", "pgm_bytes", "write_atomic"]
 
@@ -50,12 +58,25 @@ class MapMeta:
     mode: str = "trinary"
 
 
-def _number(where: str, value: Any) -> float:
+def _shown(value: Any) -> str:
+    """A short picture of a value for a message (never the repr of a megabyte)."""
+    if isinstance(value, list | tuple):
+        return f"a list of {len(value)}"
+    if isinstance(value, dict):
+        return "a mapping"
+    text = repr(value) if isinstance(value, str | bool | float) or value is None else str(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _number(where: str, value: Any, limit: float = MAX_COORD) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise InputError(where, f"expected a number, got {value!r}")
-    out = float(value)
-    if not math.isfinite(out):
-        raise InputError(where, f"expected a finite number, got {value!r}")
+        raise InputError(where, f"expected a number, got {_shown(value)}")
+    try:
+        out = float(value)
+    except OverflowError:
+        out = math.inf
+    if not math.isfinite(out) or abs(out) > limit:
+        raise InputError(where, "expected a finite number", f"at most {limit:g} in size")
     return out
 
 
@@ -73,20 +94,11 @@ def read_map_yaml(path: str | Path) -> MapMeta:
             missing or has a bad value; the message names ``file: field`` or
             ``file:line``.
     """
+    from homebot.world.io import parse_yaml
+
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(str(p), "map file not found", "check the path") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(str(p), f"cannot read map file: {exc}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"{p}:{mark.line + 1}:{mark.column + 1}" if mark is not None else str(p)
-        problem = getattr(exc, "problem", None) or "malformed YAML"
-        raise InputError(where, f"malformed YAML: {problem}") from None
+    text = read_input_text(p, "map file", missing="map file not found")
+    data, _lines = parse_yaml(text, str(p))
     if not isinstance(data, dict):
         raise InputError(str(p), "expected a mapping with image, resolution and origin")
     for key in ("image", "resolution", "origin"):
@@ -95,20 +107,26 @@ def read_map_yaml(path: str | Path) -> MapMeta:
                 f"{p}: {key}", "missing field", "map_server maps need image, resolution, origin"
             )
     image = data["image"]
-    if not isinstance(image, str) or not image:
-        raise InputError(f"{p}: image", f"expected a file name, got {image!r}")
+    if not isinstance(image, str) or not image or "\0" in image:
+        raise InputError(f"{p}: image", f"expected a file name, got {_shown(image)}")
     res = _number(f"{p}: resolution", data["resolution"])
     if res <= 0:
-        raise InputError(f"{p}: resolution", f"must be positive, got {res}")
+        raise InputError(f"{p}: resolution", f"must be positive, got {res:g}")
+    if not MIN_RESOLUTION <= res <= MAX_RESOLUTION:
+        raise InputError(
+            f"{p}: resolution",
+            f"{res:g} m per pixel is out of range",
+            f"use {MIN_RESOLUTION:g} to {MAX_RESOLUTION:g}",
+        )
     origin = data["origin"]
     if not isinstance(origin, list | tuple) or len(origin) not in (2, 3):
-        raise InputError(f"{p}: origin", f"expected [x, y, yaw], got {origin!r}")
+        raise InputError(f"{p}: origin", f"expected [x, y, yaw], got {_shown(origin)}")
     ox = [_number(f"{p}: origin[{i}]", v) for i, v in enumerate(origin)]
     if len(ox) == 2:
         ox.append(0.0)
     negate = data.get("negate", 0)
-    if negate not in (0, 1, True, False):
-        raise InputError(f"{p}: negate", f"expected 0 or 1, got {negate!r}")
+    if isinstance(negate, float) or negate not in (0, 1, True, False):
+        raise InputError(f"{p}: negate", f"expected 0 or 1, got {_shown(negate)}")
     occ = _number(f"{p}: occupied_thresh", data.get("occupied_thresh", 0.65))
     free = _number(f"{p}: free_thresh", data.get("free_thresh", 0.196))
     if not 0.0 <= free <= occ <= 1.0:
@@ -117,8 +135,10 @@ def read_map_yaml(path: str | Path) -> MapMeta:
             f"need 0 <= free_thresh ({free}) <= occupied_thresh ({occ}) <= 1",
         )
     mode = data.get("mode", "trinary")
-    if mode not in _MODES:
-        raise InputError(f"{p}: mode", f"unknown mode {mode!r}", f"use one of {', '.join(_MODES)}")
+    if not isinstance(mode, str) or mode not in _MODES:
+        raise InputError(
+            f"{p}: mode", f"unknown mode {_shown(mode)}", f"use one of {', '.join(_MODES)}"
+        )
     img = Path(image)
     if not img.is_absolute():
         img = p.parent / img
@@ -163,12 +183,9 @@ def read_pgm(path: str | Path) -> np.ndarray:
     """
     p = Path(path)
     where = str(p)
-    try:
-        data = p.read_bytes()
-    except FileNotFoundError:
-        raise InputError(where, "map image not found", "the YAML 'image' field names it") from None
-    except OSError as exc:
-        raise InputError(where, f"cannot read image: {exc}") from None
+    data = read_input_bytes(
+        p, "map image", missing="map image not found", hint="the YAML 'image' field names it"
+    )
     magic = data[:2]
     if magic not in (b"P5", b"P2"):
         raise InputError(f"{where}: header", f"bad magic {magic!r}", "expected a P5 or P2 PGM")
@@ -177,6 +194,7 @@ def read_pgm(path: str | Path) -> np.ndarray:
         raise InputError(f"{where}: header", f"bad size {width} x {height}")
     if not 0 < maxval < 65536:
         raise InputError(f"{where}: header", f"bad maxval {maxval}", "must be 1..65535")
+    check_grid_cells(height, width, f"{where}: header")
     count = width * height
     if magic == b"P5":
         dtype = np.dtype(">u2") if maxval > 255 else np.dtype("u1")
@@ -217,15 +235,29 @@ def read_image(path: Path) -> np.ndarray:
     """
     if path.suffix.lower() in (".pgm", ".pnm", ""):
         return read_pgm(path)
-    if not path.exists():
-        raise InputError(str(path), "map image not found", "the YAML 'image' field names it")
+    import io
+    import warnings
+
     from PIL import Image, UnidentifiedImageError
 
+    data = read_input_bytes(
+        path, "map image", missing="map image not found", hint="the YAML 'image' field names it"
+    )
     try:
-        with Image.open(path) as im:
-            arr: np.ndarray = np.asarray(im.convert("RGB"), dtype=np.float64).mean(axis=2)
-    except (UnidentifiedImageError, OSError) as exc:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            with Image.open(io.BytesIO(data)) as im:
+                width, height = im.size  # from the header: nothing decoded yet
+                check_grid_cells(height, width, f"{path}: header")
+                arr: np.ndarray = np.asarray(im.convert("RGB"), dtype=np.float64).mean(axis=2)
+    except (UnidentifiedImageError, OSError, ValueError, SyntaxError, EOFError) as exc:
         raise InputError(str(path), f"cannot decode image: {exc}") from None
+    except (Image.DecompressionBombError, Image.DecompressionBombWarning):
+        raise InputError(
+            str(path), f"the image has more than {MAX_GRID_CELLS} pixels", "use a smaller map"
+        ) from None
+    if arr.ndim != 2 or arr.size == 0:
+        raise InputError(str(path), "the image has no pixels")
     return arr
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -42,7 +43,7 @@ def _load(text: str, label: str) -> Domain:
 
 def _source(name_or_path: str) -> tuple[str, str]:
     p = Path(name_or_path)
-    if p.suffix == DOMAIN_SUFFIX or p.exists() or "/" in name_or_path:
+    if p.suffix == DOMAIN_SUFFIX or "/" in name_or_path or os.path.isfile(p):
         return load_domain_text(p), str(p)
     names = bundled_domains()
     if name_or_path not in names:

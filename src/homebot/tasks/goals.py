@@ -132,6 +132,7 @@ class _Builder:
             and self._at_source(o, f.source)
             and o not in b.bindings.values()
         ]
+        self._check_count(f, len(known))
         out: list[str] = []
         for i in range(f.number):
             if i < len(known):
@@ -151,6 +152,30 @@ class _Builder:
             self.beliefs = self.beliefs.assume(name, f.object, loc)
             out.append(name)
         return out
+
+    def _check_count(self, f: Frame, known: int) -> None:
+        """Refuse a count the home cannot hold before making a hypothesis for each.
+
+        A thing not yet known may be assumed on any surface where it could
+        stand (the source, the source room's surfaces, else every surface), so
+        at most ``known + surfaces`` of them can be fetched: "bring 1000
+        beers" is one line, not minutes of planning.
+        """
+        s = self.beliefs.static
+        if f.source is not None and f.source in s.locations:
+            places = 1
+        elif f.source in s.rooms:
+            places = sum(1 for loc, room in s.locations.items() if room == f.source)
+        else:
+            places = sum(1 for loc in s.locations if s.placement.get(loc, False))
+        cap = known + places
+        if f.number > cap:
+            where = f" in {f.source}" if f.source else ""
+            raise InputError(
+                f"number {f.number}",
+                f"only {cap} {f.object}(s) are known or could be assumed{where}",
+                f"ask for at most {cap}",
+            )
 
     def _at_source(self, obj: str, source: str | None) -> bool:
         if source is None:

@@ -18,6 +18,7 @@ import yaml
 
 from homebot.errors import InputError
 from homebot.fileio import atomic_write_text
+from homebot.limits import MAX_INPUT_BYTES, MAX_YAML_DEPTH, MAX_YAML_VALUES, read_input_text
 from homebot.world.bundled import UnknownWorldError, bundled_world_file, bundled_worlds
 from homebot.world.describe import describe_world
 from homebot.world.model import World
@@ -33,28 +34,83 @@ __all__ = [
     "describe_world",
 ]
 
-_MAX_DEPTH = 64
+_MAX_DEPTH = MAX_YAML_DEPTH
 
 # libyaml's C parser and emitter when PyYAML has them (about 10x faster), else pure Python.
 _Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _BaseDumper: type[yaml.SafeDumper] = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 
-def _build(
-    loader: yaml.SafeLoader, node: yaml.Node, path: KeyPath, lines: dict[KeyPath, int]
-) -> Any:
-    """Turn a composed node into plain data, recording the line of every key and item."""
-    if len(path) > _MAX_DEPTH:
-        raise yaml.constructor.ConstructorError(
-            None, None, "nesting too deep (a recursive alias?)", node.start_mark
+def _too_big(source: str, mark: Any, problem: str) -> InputError:
+    where = f"{source}:{mark.line + 1}" if mark is not None else source
+    return InputError(where, problem, "homebot's files are plain data, without alias trees")
+
+
+class _Budget:
+    """How many more values a document may build (aliases count at every use)."""
+
+    def __init__(self, values: int, source: str) -> None:
+        self.left = values
+        self.source = source
+
+    def spend(self, node: yaml.Node) -> None:
+        self.left -= 1
+        if self.left < 0:
+            raise _too_big(
+                self.source,
+                node.start_mark,
+                f"more than {MAX_YAML_VALUES} values once aliases are expanded",
+            )
+
+
+def _expanded_size(node: yaml.Node, memo: dict[int, int], source: str) -> int:
+    """How many values ``node`` builds once its aliases are expanded, without building them.
+
+    The composer shares an aliased node wherever it is used, so the size is
+    counted once per distinct node (``memo``): a billion laughs is refused
+    in microseconds. The depth is already bounded by :func:`_check_depth`.
+    """
+    key = id(node)
+    if key in memo:
+        return memo[key]
+    total = 1
+    if isinstance(node, yaml.SequenceNode):
+        for item in node.value:
+            total += _expanded_size(item, memo, source)
+    elif isinstance(node, yaml.MappingNode):
+        for k, v in node.value:
+            total += _expanded_size(k, memo, source) + _expanded_size(v, memo, source)
+    memo[key] = total
+    if total > MAX_YAML_VALUES:
+        raise _too_big(
+            source, node.start_mark, f"more than {MAX_YAML_VALUES} values once aliases are expanded"
         )
+    return total
+
+
+def _build(
+    loader: yaml.SafeLoader,
+    node: yaml.Node,
+    path: KeyPath,
+    lines: dict[KeyPath, int],
+    budget: _Budget,
+) -> Any:
+    """Turn a composed node into plain data, recording the line of every key and item.
+
+    Aliases are expanded here (the composer shares their nodes), so every
+    value built is paid from ``budget``: a few kilobytes of nested aliases
+    cannot grow into gigabytes.
+    """
+    budget.spend(node)
+    if len(path) > _MAX_DEPTH:
+        raise _too_big(budget.source, node.start_mark, f"nesting deeper than {_MAX_DEPTH} levels")
     if isinstance(node, yaml.ScalarNode):
         return loader.construct_object(node, deep=True)
     if isinstance(node, yaml.SequenceNode):
         out: list[Any] = []
         for i, item in enumerate(node.value):
             lines[path + (i,)] = item.start_mark.line + 1
-            out.append(_build(loader, item, path + (i,), lines))
+            out.append(_build(loader, item, path + (i,), lines, budget))
         return out
     if isinstance(node, yaml.MappingNode):
         result: dict[Any, Any] = {}
@@ -70,9 +126,32 @@ def _build(
                 )
             step = key if isinstance(key, str) else str(key)
             lines[path + (step,)] = key_node.start_mark.line + 1
-            result[key] = _build(loader, value_node, path + (step,), lines)
+            result[key] = _build(loader, value_node, path + (step,), lines, budget)
         return result
     raise yaml.constructor.ConstructorError(None, None, "unexpected YAML node", node.start_mark)
+
+
+def _check_depth(text: str, source: str) -> None:
+    """Refuse nesting deeper than the limit from the event stream, before composing.
+
+    libyaml's composer builds nodes by recursion in C: ``[[[[…`` a hundred
+    thousand deep would overflow the C stack (a segfault, not an exception).
+    Its parser is a state machine, so walking the events first is safe.
+    """
+    loader = _Loader(text)
+    depth = 0
+    try:
+        while (event := loader.get_event()) is not None:  # type: ignore[no-untyped-call]
+            if isinstance(event, yaml.CollectionStartEvent):
+                depth += 1
+                if depth > _MAX_DEPTH:
+                    raise _too_big(
+                        source, event.start_mark, f"nesting deeper than {_MAX_DEPTH} levels"
+                    )
+            elif isinstance(event, yaml.CollectionEndEvent):
+                depth -= 1
+    finally:
+        loader.dispose()
 
 
 def parse_yaml(text: str, source: str = "<string>") -> tuple[Any, SourceMap]:
@@ -82,16 +161,23 @@ def parse_yaml(text: str, source: str = "<string>") -> tuple[Any, SourceMap]:
         The plain data (as :func:`yaml.safe_load` would give) and its :class:`SourceMap`.
 
     Raises:
-        InputError: malformed YAML, naming ``source:LINE``.
+        InputError: malformed YAML, naming ``source:LINE``; a text longer than
+            :data:`~homebot.limits.MAX_INPUT_BYTES`, more than
+            :data:`~homebot.limits.MAX_YAML_VALUES` values once aliases are
+            expanded, or nesting deeper than :data:`~homebot.limits.MAX_YAML_DEPTH`.
     """
+    if len(text) > MAX_INPUT_BYTES:
+        raise InputError(source, f"more than {MAX_INPUT_BYTES} characters of YAML")
     loader = _Loader(text)
     lines: dict[KeyPath, int] = {}
     try:
+        _check_depth(text, source)
         node = loader.get_single_node()
         data = None
         if node is not None:
+            _expanded_size(node, {}, source)
             lines[()] = node.start_mark.line + 1
-            data = _build(loader, node, (), lines)
+            data = _build(loader, node, (), lines, _Budget(MAX_YAML_VALUES, source))
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"{source}:{mark.line + 1}" if mark is not None else source
@@ -101,6 +187,10 @@ def parse_yaml(text: str, source: str = "<string>") -> tuple[Any, SourceMap]:
         ) from None
     except yaml.YAMLError as exc:
         raise InputError(source, f"malformed YAML: {exc}") from None
+    except ValueError as exc:  # e.g. an integer of more than 4300 digits
+        raise InputError(source, f"unreadable value: {exc}") from None
+    except RecursionError:  # the composer nests by recursion: [[[[...]]]] a few thousand deep
+        raise InputError(source, f"YAML nested deeper than {_MAX_DEPTH} levels") from None
     finally:
         loader.dispose()
     return data, SourceMap(source, lines)
@@ -113,14 +203,9 @@ def loads_world(text: str, source: str = "<string>") -> World:
 
 
 def _read(path: FilePath) -> str:
-    try:
-        return path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(str(path), "no such world file", "give a bundled name or a path") from None
-    except UnicodeDecodeError as exc:
-        raise InputError(str(path), f"not UTF-8 text ({exc.reason})") from None
-    except OSError as exc:
-        raise InputError(str(path), f"cannot read the file ({exc.strerror})") from None
+    return read_input_text(
+        path, "world file", missing="no such world file", hint="give a bundled name or a path"
+    )
 
 
 def _looks_like_path(text: str) -> bool:

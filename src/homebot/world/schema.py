@@ -33,6 +33,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from homebot.errors import InputError, did_you_mean
+from homebot.limits import MAX_COORD, MAX_EXTENT, MAX_SIZE
 from homebot.world.model import (
     Category,
     CategoryTree,
@@ -178,12 +179,18 @@ class _Reader:
             raise self.error(path, f"bad name {text!r}", _NAME_HINT)
         return text
 
-    def number(self, value: object, path: KeyPath) -> float:
+    def number(self, value: object, path: KeyPath, limit: float = MAX_COORD) -> float:
+        """A finite number of at most ``limit`` in size (coordinates: metres from the origin)."""
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise self.error(path, f"expected a number, got {_kind_of(value)}")
-        out = float(value)
+        try:
+            out = float(value)
+        except OverflowError:  # an integer of hundreds of digits
+            out = math.inf
         if not math.isfinite(out):
-            raise self.error(path, f"expected a finite number, got {out}")
+            raise self.error(path, "expected a finite number", f"at most {limit:g} in size")
+        if abs(out) > limit:
+            raise self.error(path, f"{out:g} is out of range", f"at most {limit:g} in size")
         return out
 
     def boolean(self, value: object, path: KeyPath) -> bool:
@@ -191,11 +198,18 @@ class _Reader:
             raise self.error(path, f"expected true or false, got {_kind_of(value)}")
         return value
 
-    def vector(self, value: object, path: KeyPath, sizes: Sequence[int], what: str) -> list[float]:
+    def vector(
+        self,
+        value: object,
+        path: KeyPath,
+        sizes: Sequence[int],
+        what: str,
+        limit: float = MAX_COORD,
+    ) -> list[float]:
         if not isinstance(value, list) or len(value) not in sizes:
             want = " or ".join(str(n) for n in sizes)
             raise self.error(path, f"expected {what} ({want} numbers), got {_kind_of(value)}")
-        return [self.number(v, path + (i,)) for i, v in enumerate(value)]
+        return [self.number(v, path + (i,), limit) for i, v in enumerate(value)]
 
     def rect(self, value: object, path: KeyPath) -> Rect:
         x1, y1, x2, y2 = self.vector(value, path, (4,), "a rect [x1, y1, x2, y2]")
@@ -274,6 +288,27 @@ def _categories(r: _Reader, raw: object) -> tuple[list[Category], list[KeyPath]]
     return cats, paths
 
 
+def _check_extent(r: _Reader, rooms: Mapping[str, Room]) -> None:
+    """A world's rooms span at most :data:`~homebot.limits.MAX_EXTENT` metres a side.
+
+    The occupancy grid covers the rooms' bounding box; bounding it here means
+    every world that loads can be rasterised, driven in and exported.
+    """
+    if not rooms:
+        return
+    rects = [room.rect for room in rooms.values()]
+    for axis, lo, hi in (
+        ("x", min(q.x1 for q in rects), max(q.x2 for q in rects)),
+        ("y", min(q.y1 for q in rects), max(q.y2 for q in rects)),
+    ):
+        if hi - lo > MAX_EXTENT:
+            raise r.error(
+                ("rooms",),
+                f"the rooms span {hi - lo:g} m along {axis}, more than {MAX_EXTENT:g} m",
+                "a home fits in a grid of that size; are the coordinates in metres?",
+            )
+
+
 def world_from_data(data: object, smap: SourceMap | None = None) -> World:
     """Validate parsed YAML data and build the frozen :class:`World`.
 
@@ -298,6 +333,8 @@ def world_from_data(data: object, smap: SourceMap | None = None) -> World:
         name = r.name(d["name"], path + ("name",))
         names.add(name, "room", path)
         rooms[name] = Room(name, r.rect(d["rect"], path + ("rect",)))
+
+    _check_extent(r, rooms)
 
     doors: list[Door] = []
     for i, item in enumerate(r.seq(top.get("doors", []), ("doors",))):
@@ -327,7 +364,7 @@ def world_from_data(data: object, smap: SourceMap | None = None) -> World:
         )
         name = r.name(d["name"], path + ("name",))
         names.add(name, "location", path)
-        height = r.number(d["height"], path + ("height",))
+        height = r.number(d["height"], path + ("height",), MAX_SIZE)
         if height < 0:
             raise r.error(path + ("height",), f"height {height} is negative")
         locations[name] = Location(
@@ -356,7 +393,7 @@ def world_from_data(data: object, smap: SourceMap | None = None) -> World:
             location=r.ref(d["location"], path + ("location",), "location", locations),
         )
         if "size" in d:  # absent keys keep the model's defaults
-            w, dp, h = r.vector(d["size"], path + ("size",), (3,), "a size [w, d, h]")
+            w, dp, h = r.vector(d["size"], path + ("size",), (3,), "a size [w, d, h]", MAX_SIZE)
             if min(w, dp, h) <= 0:
                 raise r.error(path + ("size",), "sizes must be positive")
             obj = replace(obj, size=(w, dp, h))

@@ -83,6 +83,7 @@ class _Checker:
                     self.err(
                         t.pos, f"unknown parent type {parent!r}", did_you_mean(parent, self.types)
                     )
+        self._type_cycles()
         for c in self.d.constants:
             if c.type not in self.types:
                 self.err(c.pos, f"unknown type {c.type!r}", did_you_mean(c.type, self.types))
@@ -113,6 +114,35 @@ class _Checker:
             if a.name in acts:
                 self.err(a.pos, f"action {a.name!r} is declared twice (first at {acts[a.name]})")
             acts[a.name] = a.pos
+
+    def _type_cycles(self) -> None:
+        """A type may not be its own ancestor (``type a < b``, ``type b < a``)."""
+        parents = {t.name: t.parents for t in self.d.types}
+        for t in self.d.types:
+            path = self._path_up(t.parents, t.name, parents)
+            if path is not None:
+                loop = " < ".join([t.name, *path])
+                self.err(t.pos, f"type cycle {loop}", "a type cannot be below itself")
+
+    @staticmethod
+    def _path_up(
+        start: tuple[str, ...], goal: str, parents: dict[str, tuple[str, ...]]
+    ) -> list[str] | None:
+        """The chain of parents from ``start`` up to ``goal``, or ``None`` (breadth first)."""
+        came: dict[str, str | None] = {s: None for s in start}
+        todo = list(start)
+        while todo:
+            cur = todo.pop(0)
+            if cur == goal:
+                chain = [cur]
+                while (prev := came[chain[-1]]) is not None:
+                    chain.append(prev)
+                return chain[::-1]
+            for nxt in parents.get(cur, ()):
+                if nxt not in came:
+                    came[nxt] = cur
+                    todo.append(nxt)
+        return None
 
     # ---- actions ------------------------------------------------------------
     def _action(self, a: ActionDecl) -> None:

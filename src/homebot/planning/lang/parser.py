@@ -16,6 +16,7 @@ from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from homebot.errors import InputError
+from homebot.limits import MAX_INPUT_BYTES, MAX_NESTING, read_input_text
 from homebot.planning.atoms import Atom
 from homebot.planning.lang.ast import (
     ActionDecl,
@@ -59,17 +60,43 @@ def _parser() -> Lark:
 
 def load_domain_text(path: str | Path) -> str:
     """Read a domain file; a missing file is an :class:`InputError`."""
-    p = Path(path)
-    try:
-        return p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(str(p), "no such domain file", "check the path") from None
-    except OSError as exc:
-        raise InputError(str(p), f"cannot read: {exc.strerror}") from None
+    return read_input_text(Path(path), "domain file", missing="no such domain file")
+
+
+def _check_nesting(text: str, file: str) -> None:
+    """Refuse brackets nested deeper than :data:`~homebot.limits.MAX_NESTING`.
+
+    The tree is built and transformed by recursion; an atom nested a few
+    hundred deep would end in a ``RecursionError`` instead of a message.
+    """
+    depth = 0
+    line, col = 1, 0
+    comment = False
+    for ch in text:
+        col += 1
+        if ch == "\n":
+            line, col, comment = line + 1, 0, False
+        elif comment:
+            continue
+        elif ch == "#":
+            comment = True
+        elif ch == "(":
+            depth += 1
+            if depth > MAX_NESTING:
+                raise InputError(
+                    f"{file}:{line}:{col}",
+                    f"brackets nested deeper than {MAX_NESTING} levels",
+                    "atoms nest at most one level, as in assume(isPlaced(O, L))",
+                )
+        elif ch == ")":
+            depth = max(0, depth - 1)
 
 
 def parse_domain(text: str, file: str = "<domain>") -> Domain:
     """Parse domain source text (no type checking: see ``check_domain``)."""
+    if len(text) > MAX_INPUT_BYTES:
+        raise InputError(file, f"more than {MAX_INPUT_BYTES} characters of domain text")
+    _check_nesting(text, file)
     try:
         tree = _parser().parse(text)
     except UnexpectedInput as exc:

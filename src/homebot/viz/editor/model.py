@@ -19,6 +19,7 @@ import math
 from typing import Any
 
 from homebot.errors import InputError
+from homebot.limits import MAX_COORD
 from homebot.maps.semantic import (
     ENTITY_TYPES,
     MapDoor,
@@ -107,10 +108,13 @@ def entities_to_map(data: object) -> tuple[SemanticMap, IndexMap]:
 
 def _number(value: object, where: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise InputError(where, f"expected a number, got {value!r}")
-    v = float(value)
-    if not math.isfinite(v):
-        raise InputError(where, "expected a finite number")
+        raise InputError(where, f"expected a number, got {type(value).__name__}")
+    try:
+        v = float(value)
+    except OverflowError:
+        v = math.inf
+    if not math.isfinite(v) or abs(v) > MAX_COORD:
+        raise InputError(where, "expected a finite number", f"at most {MAX_COORD:g} in size")
     return v
 
 
