@@ -502,7 +502,10 @@ def _grid_survives(grid: Any) -> None:
     from homebot.maps.grid import save_map
     from homebot.maps.segment import propose_semantic_map
 
-    propose_semantic_map(grid)  # what the editor's "propose" does with a loaded map
+    try:
+        propose_semantic_map(grid)  # what the editor's "propose" does with a loaded map
+    except HomebotError:
+        pass  # a clean refusal (a rotated map cannot be segmented): the editor shows it
     grid.bounds  # noqa: B018 - the properties every consumer reads
     grid.world_to_cell(0.0, 0.0)
     grid.is_free(0.0, 0.0)

@@ -43,8 +43,15 @@ def home(tmp_path: Path) -> dict[str, Path]:
     }
 
 
+def page_client(app: Any) -> TestClient:
+    """A client that talks to ``app`` as its own page does: served address and session token."""
+    return TestClient(
+        app, base_url="http://127.0.0.1:8000", headers={"X-Homebot-Token": app.state.token}
+    )
+
+
 def _client(home: dict[str, Path], **kw: Any) -> TestClient:
-    return TestClient(create_app(home["grid"], home["text"], **kw))
+    return page_client(create_app(home["grid"], home["text"], **kw))
 
 
 def test_page_state_and_grid_image(home: dict[str, Path]) -> None:
@@ -77,7 +84,7 @@ def test_proposal_from_the_grid(home: dict[str, Path]) -> None:
     ents = _client(home).get("/api/proposal").json()["entities"]
     assert sum(e["type"] == "room" for e in ents) == 7
     assert sum(e["type"] == "door" for e in ents) == 7
-    no_grid = TestClient(create_app(None, home["text"]))
+    no_grid = page_client(create_app(None, home["text"]))
     assert no_grid.get("/api/proposal").status_code == 409
     assert no_grid.get("/api/state").json()["grid"] is None
 
@@ -151,7 +158,9 @@ def test_bad_saves_change_nothing(
 
 
 def test_too_large_request_is_refused(home: dict[str, Path]) -> None:
-    r = _client(home).post("/api/save", content=b" " * 5_000_001)
+    r = _client(home).post(
+        "/api/save", content=b" " * 5_000_001, headers={"Content-Type": "application/json"}
+    )
     assert r.status_code == 413
 
 

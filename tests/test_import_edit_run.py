@@ -25,7 +25,10 @@ def test_import_edit_save_run(tmp_path: Path) -> None:
     imported = import_map(map_txt, grid_yaml=grid, facts_yaml=facts)
     assert {r.name for r in imported.rooms} == {r.name for r in home.rooms}
     out = tmp_path / "edited.yaml"
-    client = TestClient(create_app(grid, map_txt, facts_path=facts, world_path=out))
+    app = create_app(grid, map_txt, facts_path=facts, world_path=out)
+    client = TestClient(
+        app, base_url="http://127.0.0.1:8000", headers={"X-Homebot-Token": app.state.token}
+    )
     entities = client.get("/api/state").json()["entities"]
     assert len(entities) == len(home.rooms) + len(home.doors) + len(home.locations)
     r = client.post("/api/save", json={"entities": entities, "world": True})

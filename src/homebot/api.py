@@ -218,6 +218,7 @@ def bench(
     domain: str | None = None,
     limit: int | None = None,
     progress: bool = False,
+    resume: bool = False,
 ) -> Any:
     """Run every scenario × planner × seed of a suite; see :func:`homebot.eval.bench.bench`.
 
@@ -238,6 +239,7 @@ def bench(
         limit=limit,
         progress=progress,
         domain=domain,
+        resume=resume,
     )
 
 

@@ -491,6 +491,9 @@ def bench(
     limit: Annotated[
         int | None, typer.Option(min=1, help="only the first N episodes (1 or more)")
     ] = None,
+    resume: Annotated[
+        bool, typer.Option(help="finish the interrupted run in --out (its rows are kept)")
+    ] = False,
 ) -> None:
     """Run every scenario × planner × seed of a suite and summarise."""
     from homebot.api import bench as run_bench
@@ -508,6 +511,7 @@ def bench(
         domain=domain,
         limit=limit,
         progress=True,
+        resume=resume,
     )
     s = res.summary
     t = _table(

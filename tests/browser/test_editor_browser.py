@@ -52,8 +52,8 @@ def server(tmp_path: Path) -> Iterator[tuple[str, Path]]:
     world = load_world("kejia_home")
     save_map(rasterise(world, 0.05), tmp_path / "home.yaml")
     text = tmp_path / "home.txt"
-    app = create_app(tmp_path / "home.yaml", text)
     port = _free_port()
+    app = create_app(tmp_path / "home.yaml", text, port=port)
     config = uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning")
     srv = uvicorn.Server(config)
     thread = threading.Thread(target=srv.run, daemon=True)

@@ -16,6 +16,7 @@ from typing import Any
 
 from homebot.errors import InputError
 from homebot.eval.episode import EpisodeSpec, Row
+from homebot.eval.journal import Journal
 from homebot.eval.metrics import by_level, by_planner, summarise
 from homebot.eval.results import write_rows
 from homebot.eval.runner import Progress, run_local
@@ -111,6 +112,7 @@ def bench(
     limit: int | None = None,
     progress: bool | Progress = False,
     domain: str | None = None,
+    resume: bool = False,
 ) -> BenchResult:
     """Run every scenario × planner × seed of ``suite``.
 
@@ -126,6 +128,9 @@ def bench(
         limit: run only the first ``limit`` episodes.
         progress: ``True`` for a progress bar on stderr, or a callable per finished row.
         domain: run every scenario with this domain (a bundled name or a ``.hbd`` path).
+        resume: continue the interrupted run in ``out``: its finished rows are kept
+            and their episodes skipped (see :mod:`homebot.eval.journal`). Without
+            it, an ``out`` that holds results is refused.
 
     Returns:
         The rows (sorted), the output folder and the summary.
@@ -136,20 +141,35 @@ def bench(
     s, eps = episodes_of(
         suite, planners, seeds=seeds, level=level, backend=backend, limit=limit, domain=domain
     )
-    bar = _Bar(len(eps), s.name) if progress is True else None
-    callback: Progress | None = bar if bar is not None else (progress or None)  # type: ignore[assignment]
+    if resume and out is None:
+        raise InputError("--resume", "needs the folder of the run to finish", "add --out DIR")
+    journal = Journal.open(out, s.name, eps, resume=resume) if out is not None else None
+    done = dict(journal.done) if journal is not None else {}
+    todo = [e for e in eps if e.key not in done]
+    bar = _Bar(len(todo), s.name) if progress is True else None
+    shown: Progress | None = bar if bar is not None else (progress or None)  # type: ignore[assignment]
+
+    def callback(row: Row) -> None:
+        if journal is not None:
+            journal.append(row)  # on disk before anything else happens
+        if shown is not None:
+            shown(row)
+
     t0 = time.perf_counter()
     try:
         if ray_address is not None:
             from homebot.eval.ray_runner import run_ray
 
-            rows = run_ray(eps, ray_address, callback)
+            fresh = run_ray(todo, ray_address, callback) if todo else []
         else:
-            rows = run_local(eps, workers, callback)
+            fresh = run_local(todo, workers, callback) if todo else []
     finally:
         if bar is not None:
             bar.close()
+        if journal is not None:
+            journal.close()
     wall = time.perf_counter() - t0
+    rows = sorted([*done.values(), *fresh], key=lambda r: (r.scenario, r.planner, r.seed))
     total = summarise(rows)
     summary: dict[str, Any] = {
         "suite": s.name,
@@ -159,7 +179,8 @@ def bench(
         "level": level,
         "backend": backend or "scenario",
         "wall_time": round(wall, 3),
-        "episodes_per_hour": round(len(rows) / wall * 3600.0, 1) if wall > 0 else 0.0,
+        "resumed": len(done),
+        "episodes_per_hour": round(len(fresh) / wall * 3600.0, 1) if wall > 0 else 0.0,
         "total": total.as_dict(),
         "by_planner": {k: v.as_dict() for k, v in by_planner(rows).items()},
         "by_level": {f"{p}/{lv}": v.as_dict() for (p, lv), v in by_level(rows).items()},

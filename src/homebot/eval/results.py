@@ -17,7 +17,7 @@ from homebot.errors import InputError
 from homebot.eval.episode import ROW_FIELDS, Row
 from homebot.world.io import atomic_write_text
 
-__all__ = ["RESULTS_FILE", "write_rows", "read_rows", "rows_to_csv"]
+__all__ = ["RESULTS_FILE", "write_rows", "read_rows", "rows_to_csv", "rows_from_csv"]
 
 RESULTS_FILE = "results.csv"
 _TYPES = {f.name: f.type for f in fields(Row)}
@@ -68,6 +68,12 @@ def read_rows(path: str | os.PathLike[str]) -> list[Row]:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
         raise InputError(str(p), f"cannot read the results ({exc.strerror})") from None
+    return rows_from_csv(text, str(p))
+
+
+def rows_from_csv(text: str, source: str = "<results>") -> list[Row]:
+    """The rows of a results file's text (errors name ``source:LINE``)."""
+    p = source
     reader = csv.DictReader(io.StringIO(text))
     missing = [c for c in ROW_FIELDS if c not in (reader.fieldnames or [])]
     if missing:

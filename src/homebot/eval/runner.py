@@ -9,8 +9,14 @@ every failure into a row. Two more guards sit here:
   ``hang``, the pool is torn down (its processes killed) and a new pool goes
   on with the other in-flight episodes resubmitted (they are deterministic,
   so running them again gives the same row);
-* a worker process that dies (a segfault in a C library) breaks the pool:
-  the in-flight episodes are recorded as ``crashed`` and a new pool goes on.
+* a worker process that dies (a segfault in a C library, the OOM killer)
+  breaks the pool. Each worker says which episode it starts (a queue), so
+  the episode that was running in the dead worker is known: it is run once
+  more, and recorded ``crashed`` only if its worker dies again; the other
+  in-flight episodes are simply resubmitted to the new pool.
+
+Workers die with the batch: each sets ``PR_SET_PDEATHSIG`` (Linux), so a
+parent killed with ``kill -9`` leaves no orphaned workers running.
 
 ``workers=1`` runs in this process (no pool), which is what tests and the
 determinism check use. Results come back sorted by (scenario, planner, seed).
@@ -18,17 +24,24 @@ determinism check use. Results come back sorted by (scenario, planner, seed).
 
 from __future__ import annotations
 
+import ctypes
 import gc
 import multiprocessing
 import os
+import signal
+import sys
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
+from typing import Any
 
 from homebot.eval.episode import EpisodeSpec, Row, _row, run_one
 
-__all__ = ["run_local", "Progress", "warm_up", "GRACE"]
+__all__ = ["run_local", "Progress", "warm_up", "GRACE", "ATTEMPTS"]
+
+ATTEMPTS = 2
+"""Runs of an episode whose worker process died, before it is recorded ``crashed``."""
 
 Progress = Callable[[Row], None]
 """Called once per finished episode (in the parent), e.g. to advance a progress bar."""
@@ -64,11 +77,45 @@ def _sorted(rows: list[Row]) -> list[Row]:
 
 
 def _kill(pool: ProcessPoolExecutor) -> None:
-    procs = list(getattr(pool, "_processes", {}).values())  # no public handle on the workers
-    for p in procs:
+    for p in _processes(pool).values():
         if p.is_alive():
             p.kill()
     pool.shutdown(wait=False, cancel_futures=True)
+
+
+def _processes(pool: ProcessPoolExecutor) -> dict[int, multiprocessing.process.BaseProcess]:
+    return dict(getattr(pool, "_processes", None) or {})  # no public handle on the workers
+
+
+_PR_SET_PDEATHSIG = 1
+_started: Any = None  # the worker's end of the "episode started" queue
+
+
+def _init_worker(started: Any, parent: int) -> None:
+    """In each worker: die with the parent, and keep the queue for :func:`_work`."""
+    global _started
+    _started = started
+    if sys.platform.startswith("linux"):
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):  # pragma: no cover - no prctl: orphans are possible
+            pass
+    if os.getppid() != parent:  # the parent died before the signal was armed
+        os._exit(1)
+
+
+def _work(spec: EpisodeSpec) -> Row:
+    """Run one episode in a worker, first telling the parent which worker runs it."""
+    if _started is not None:
+        _started.put((spec.key, os.getpid()))
+    return run_one(spec)
+
+
+def _drain(started: Any, running: dict[tuple[str, str, int], int]) -> None:
+    while not started.empty():
+        key, pid = started.get()
+        running[key] = pid
 
 
 def _context() -> multiprocessing.context.BaseContext:
@@ -112,24 +159,39 @@ def run_local(
     warm_up()
     queue = list(reversed(episodes))
     ctx = _context()
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+    started = ctx.SimpleQueue()
+
+    def new_pool() -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=ctx,
+            initializer=_init_worker,
+            initargs=(started, os.getpid()),
+        )
+
+    pool = new_pool()
     inflight: dict[Future[Row], tuple[EpisodeSpec, float]] = {}
+    running: dict[tuple[str, str, int], int] = {}  # episode → pid of the worker running it
+    deaths: dict[tuple[str, str, int], int] = {}  # episode → workers that died running it
     try:
         while queue or inflight:
             while queue and len(inflight) < workers:
                 spec = queue.pop()
-                inflight[pool.submit(run_one, spec)] = (spec, time.monotonic())
+                inflight[pool.submit(_work, spec)] = (spec, time.monotonic())
             finished, _ = wait(list(inflight), timeout=1.0, return_when=FIRST_COMPLETED)
             broken = False
             for fut in finished:
-                spec, _t0 = inflight.pop(fut)
+                spec, _t0 = inflight[fut]
                 try:
-                    done(fut.result())
+                    row = fut.result()
                 except BrokenProcessPool:
-                    broken = True
-                    done(_row(spec, "crashed", "the worker process died"))
+                    broken = True  # decided below, with the other episodes in flight
+                    continue
                 except Exception as exc:  # noqa: BLE001 - e.g. an unpicklable result
-                    done(_row(spec, "crashed", f"{type(exc).__name__}: {exc}"))
+                    row = _row(spec, "crashed", f"{type(exc).__name__}: {exc}")
+                del inflight[fut]
+                running.pop(spec.key, None)
+                done(row)
             now = time.monotonic()
             hung = [
                 f
@@ -137,18 +199,38 @@ def run_local(
                 if now - t0 > spec.scenario.limits.wall_time + grace
             ]
             if hung or broken:
+                procs = _processes(pool)
+                # the worker that died has its own exit code; the pool ends the others
+                # with SIGTERM (or they are still alive when we look)
+                dead = {p for p, proc in procs.items() if proc.exitcode not in (None, -15)}
+                _kill(pool)
+                _drain(started, running)
+                pids = {running.get(sp.key) for sp, _t in inflight.values()}
+                if broken and not dead & pids:  # unknown: charge every episode in flight
+                    dead = {pid for pid in pids if pid is not None}
                 for f in hung:
                     spec, _t0 = inflight.pop(f)
+                    running.pop(spec.key, None)
                     limit = spec.scenario.limits.wall_time
                     done(_row(spec, "hang", f"no result within {limit + grace:g} s wall clock"))
-                if broken:  # the others in flight died with the pool
-                    for spec, _t0 in list(inflight.values()):
-                        done(_row(spec, "crashed", "the worker process died"))
-                    inflight.clear()
-                queue.extend(spec for spec, _t0 in inflight.values())  # rerun, deterministic
+                retry: list[EpisodeSpec] = []
+                for spec, _t0 in inflight.values():
+                    pid = running.pop(spec.key, None)
+                    if broken and pid is not None and pid in dead:
+                        deaths[spec.key] = deaths.get(spec.key, 0) + 1
+                        if deaths[spec.key] >= ATTEMPTS:
+                            done(
+                                _row(
+                                    spec,
+                                    "crashed",
+                                    f"the worker process died ({deaths[spec.key]} times)",
+                                )
+                            )
+                            continue
+                    retry.append(spec)  # deterministic: running it again gives the same row
                 inflight.clear()
-                _kill(pool)
-                pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+                queue.extend(reversed(retry))
+                pool = new_pool()
     finally:
         if inflight:
             _kill(pool)

@@ -16,10 +16,19 @@ Endpoints (all JSON unless noted):
 
 The server holds no state besides the paths: the browser's list is the
 working copy, and the files are the saved one.
+
+Every request passes :class:`~homebot.viz.editor.guard.Gate` first: the
+``Host`` must be the served address, and every POST must come from the page
+itself (its ``Origin``, the per-session token the page carries, JSON) with a
+body of at most :data:`MAX_BODY_BYTES`, counted while it is read. Validation
+and saving run in a worker thread, so the event loop keeps answering while
+a big map is checked. Temporary files that a killed save left beside the
+edited files are removed at start.
 """
 
 import io
 import json
+import secrets
 import threading
 from pathlib import Path
 from typing import Any
@@ -31,12 +40,23 @@ from homebot.maps.editor_format import format_map_text, read_map_text
 from homebot.maps.grid import OccupancyGrid, load_map
 from homebot.maps.import_world import read_facts, world_from_semantic
 from homebot.maps.semantic import SemanticMap, validate
+from homebot.viz.editor.guard import Gate, allowed_hosts
 from homebot.viz.editor.model import entities_to_map, map_to_entities, problems_json
 from homebot.world.check import check_world
 from homebot.world.io import atomic_write_text, dumps_world
 from homebot.world.schema import SourceMap
 
-__all__ = ["MAX_BODY_BYTES", "create_app", "serve_editor", "default_world_path"]
+__all__ = [
+    "MAX_BODY_BYTES",
+    "TOKEN_PLACEHOLDER",
+    "create_app",
+    "serve_editor",
+    "default_world_path",
+    "remove_stale_temp_files",
+]
+
+#: Where the page template carries the session token.
+TOKEN_PLACEHOLDER = "__HOMEBOT_TOKEN__"
 
 #: Requests larger than this are refused with 413.
 MAX_BODY_BYTES = 5_000_000
@@ -49,12 +69,35 @@ def default_world_path(semantic_path: Path) -> Path:
     return semantic_path.with_name(semantic_path.stem + ".world.yaml")
 
 
+def remove_stale_temp_files(*targets: Path) -> list[Path]:
+    """Remove the temporary files an interrupted atomic write of ``targets`` left behind.
+
+    :mod:`homebot.fileio` writes ``.NAME.XXXX.tmp`` beside ``NAME``; a save
+    killed between creating and renaming it leaves one. Only those of the
+    given targets are touched. Returns what was removed.
+    """
+    removed: list[Path] = []
+    for target in targets:
+        if not target.parent.is_dir():
+            continue
+        for tmp in target.parent.glob(f".{target.name}.*.tmp"):
+            try:
+                tmp.unlink()
+                removed.append(tmp)
+            except OSError:
+                pass
+    return removed
+
+
 def create_app(
     grid_path: str | Path | None,
     semantic_path: str | Path,
     *,
     world_path: str | Path | None = None,
     facts_path: str | Path | None = None,
+    host: str = "127.0.0.1",
+    port: int = 8000,
+    token: str | None = None,
 ) -> Any:
     """Build the editor app.
 
@@ -65,6 +108,9 @@ def create_app(
         world_path: where "save world" writes; default :func:`default_world_path`.
         facts_path: a facts file (see :mod:`homebot.maps.import_world`) used when
             saving a world, or ``None`` for an empty home.
+        host: the address the server is reached at (its ``Host`` header).
+        port: the port it listens on.
+        token: the session token (default: a fresh random one, ``app.state.token``).
 
     Returns:
         A :class:`fastapi.FastAPI` application.
@@ -73,8 +119,9 @@ def create_app(
         InputError: an unreadable grid, text file or facts file.
     """
     from fastapi import FastAPI, Request
-    from fastapi.responses import FileResponse, JSONResponse, Response
+    from fastapi.responses import HTMLResponse, JSONResponse, Response
     from fastapi.staticfiles import StaticFiles
+    from starlette.concurrency import run_in_threadpool
 
     sem = Path(semantic_path)
     world_out = Path(world_path) if world_path is not None else default_world_path(sem)
@@ -88,21 +135,30 @@ def create_app(
         raise InputError(str(sem), "its folder does not exist")
     lock = threading.Lock()
     png = _grid_png(grid) if grid is not None else b""
+    remove_stale_temp_files(sem, world_out)
+    session = token or secrets.token_urlsafe(32)
+    page = (_STATIC / "index.html").read_text(encoding="utf-8").replace(TOKEN_PLACEHOLDER, session)
 
-    app = FastAPI(title="homebot map editor", docs_url=None, redoc_url=None)
+    app = FastAPI(title="homebot map editor", docs_url=None, redoc_url=None, openapi_url=None)
+    app.state.token = session
+    app.add_middleware(
+        Gate, hosts=allowed_hosts(host, port), token=session, max_body=MAX_BODY_BYTES
+    )
     app.mount("/static", StaticFiles(directory=_STATIC), name="static")
 
     def fail(status: int, error: str, problems: list[dict[str, Any]] | None = None) -> Any:
         return JSONResponse({"error": error, "problems": problems or []}, status_code=status)
 
     async def body(request: Request) -> Any:
-        raw = await request.body()
+        raw = await request.body()  # bounded and depth-checked by the Gate
         if len(raw) > MAX_BODY_BYTES:
             raise _Refused(413, f"request larger than {MAX_BODY_BYTES} bytes")
         try:
             data = json.loads(raw)
         except (ValueError, UnicodeDecodeError):
             raise _Refused(400, "the request is not JSON") from None
+        except RecursionError:
+            raise _Refused(422, "the JSON nests too deep") from None
         if not isinstance(data, dict) or "entities" not in data:
             raise _Refused(400, 'expected {"entities": [...]}')
         return data
@@ -117,7 +173,7 @@ def create_app(
 
     @app.get("/")
     def index() -> Any:
-        return FileResponse(_STATIC / "index.html", media_type="text/html")
+        return HTMLResponse(page, headers={"Cache-Control": "no-store"})
 
     @app.get("/api/state")
     def state() -> Any:
@@ -143,11 +199,14 @@ def create_app(
 
         return {"entities": map_to_entities(propose_semantic_map(grid))}
 
+    def problems_of(entities: Any) -> Any:
+        smap, index = entities_to_map(entities)
+        return {"problems": problems_json(validate(smap), index)}
+
     @app.post("/api/validate")
     async def check(request: Request) -> Any:
         data = await body(request)
-        smap, index = entities_to_map(data["entities"])
-        return {"problems": problems_json(validate(smap), index)}
+        return await run_in_threadpool(problems_of, data["entities"])
 
     @app.post("/api/save")
     async def save(request: Request) -> Any:
@@ -155,7 +214,10 @@ def create_app(
         want_world = data.get("world", False)
         if not isinstance(want_world, bool):
             return fail(400, "world: expected true or false")
-        smap, index = entities_to_map(data["entities"])
+        return await run_in_threadpool(save_checked, data["entities"], want_world)
+
+    def save_checked(entities: Any, want_world: bool) -> Any:
+        smap, index = entities_to_map(entities)
         problems = problems_json(validate(smap), index)
         if problems:
             return fail(422, f"{len(problems)} problem(s); nothing saved", problems)
@@ -230,5 +292,7 @@ def serve_editor(
     """Serve the editor until interrupted (``homebot edit [MAP.yaml] --semantic FILE``)."""
     import uvicorn
 
-    app = create_app(grid_path, semantic_path, world_path=world_path, facts_path=facts_path)
+    app = create_app(
+        grid_path, semantic_path, world_path=world_path, facts_path=facts_path, host=host, port=port
+    )
     uvicorn.run(app, host=host, port=port, log_level="warning")

@@ -289,8 +289,11 @@ function status(text, error) {
   $("status").textContent = text;
   $("status").className = error ? "error" : "";
 }
+// every write carries the session token the server put in the page
+const TOKEN = document.querySelector('meta[name="homebot-token"]').content;
 async function post(url, data) {
-  const r = await fetch(url, { method: "POST", headers: { "Content-Type": "application/json" },
+  const r = await fetch(url, { method: "POST",
+                               headers: { "Content-Type": "application/json", "X-Homebot-Token": TOKEN },
                                body: JSON.stringify(data) });
   return [r.status, await r.json()];
 }
