@@ -21,6 +21,7 @@ from homebot.planning.planner import get_planner
 from homebot.sim.backend import Backend
 from homebot.sim.capability import check_backend_can_run
 from homebot.sim.faults import Faults
+from homebot.sim.port import RobotPort
 from homebot.sim.recording import TruthRecorder
 from homebot.sim.symbolic import SymbolicBackend
 from homebot.tasks.goals import make_task
@@ -186,7 +187,8 @@ def run_episode(
     recorder = TruthRecorder(backend, pace=pace)
     trace = Trace(command=ep.command, frames=[str(f) for f in frames], world=ep.world.name)
     trace.truth = recorder.records
-    executive = Executive(domain, planner, recorder, search_budget(ep.budget, ep.faults))
+    # the executive gets actions and observations only: no handle on the truth
+    executive = Executive(domain, planner, RobotPort(recorder), search_budget(ep.budget, ep.faults))
     if follow is not None:
         follow(trace, recorder)
     result = executive.run(task, beliefs, trace)

@@ -39,6 +39,7 @@ from homebot.planning.lang.ast import Domain
 from homebot.planning.planner import Limits as PlanLimits
 from homebot.planning.planner import get_planner
 from homebot.sim.faults import realise
+from homebot.sim.port import RobotPort
 from homebot.tasks.goals import make_task
 
 __all__ = ["EpisodeSpec", "Row", "ROW_FIELDS", "TIMING_FIELDS", "run_one", "seeds_for"]
@@ -207,7 +208,8 @@ def _run(spec: EpisodeSpec) -> Row:
         planning=PlanLimits(timeout=lim.planning_timeout),
     )
     trace = Trace(command=s.command or "", frames=[str(f) for f in frames])
-    result = Executive(domain, get_planner(spec.planner), backend, budget).run(task, beliefs, trace)
+    port = RobotPort(backend)  # the executive never holds the backend, so never the truth
+    result = Executive(domain, get_planner(spec.planner), port, budget).run(task, beliefs, trace)
     m = result.trace.metrics
     plans = result.trace.plans
     sim_time = round(float(m.get("sim_time", 0.0)), 3)

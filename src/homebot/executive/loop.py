@@ -24,7 +24,7 @@ from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, Plan, validate_plan
 from homebot.planning.planner import Limits, Planner
 from homebot.planning.semantics import Model, model_for
-from homebot.sim.backend import ActionContext, Backend
+from homebot.sim.backend import ActionContext, Robot
 from homebot.tasks.goals import Hypothesis, SubGoal, Task, next_location
 
 __all__ = ["Budget", "Executive", "RunResult"]
@@ -62,7 +62,7 @@ class Executive:
     """Runs a :class:`Task` on a backend, planning from beliefs only."""
 
     def __init__(
-        self, domain: Domain, planner: Planner, backend: Backend, budget: Budget | None = None
+        self, domain: Domain, planner: Planner, backend: Robot, budget: Budget | None = None
     ) -> None:
         self.domain = domain
         self.planner = planner

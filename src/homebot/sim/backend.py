@@ -17,7 +17,7 @@ from homebot.outcome import Outcome
 from homebot.planning.plan import GroundAction
 from homebot.world.model import World
 
-__all__ = ["GroundAction", "ActionContext", "Backend"]
+__all__ = ["GroundAction", "ActionContext", "Backend", "Robot"]
 
 
 @dataclass(frozen=True)
@@ -65,4 +65,24 @@ class Backend(Protocol):
 
     def snapshot(self) -> dict[str, Any]:
         """A JSON-able picture of the current state (robot pose, held objects)."""
+        ...
+
+
+@runtime_checkable
+class Robot(Protocol):
+    """What the executive may use of a backend: its name, clock and actions (no truth).
+
+    :class:`homebot.sim.port.RobotPort` is the one implementation handed to
+    the executive in episodes and sessions.
+    """
+
+    name: str
+
+    @property
+    def time(self) -> float:
+        """Simulated seconds since the episode started."""
+        ...
+
+    def execute(self, action: GroundAction, context: ActionContext) -> Outcome:
+        """Carry out one action and report its outcome and observations."""
         ...
