@@ -55,18 +55,28 @@ class _Hang(BaseException):
 
 @contextmanager
 def _guard() -> Iterator[None]:
+    """Raise :class:`_Hang` after :data:`HANG_SECONDS` of CPU time (or 12 times that of wall).
+
+    CPU time, so that a loaded machine (eight developers on two cores) does
+    not turn a slow case into a "hang"; the wall-clock cap still catches a
+    case blocked without using the CPU.
+    """
     seconds = HANG_SECONDS  # read at each case, so a test can shorten it
 
     def alarm(signum: int, frame: Any) -> None:
         raise _Hang()
 
-    old = signal.signal(signal.SIGALRM, alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
+    old_prof = signal.signal(signal.SIGPROF, alarm)
+    old_alarm = signal.signal(signal.SIGALRM, alarm)
+    signal.setitimer(signal.ITIMER_PROF, seconds)
+    signal.setitimer(signal.ITIMER_REAL, 12 * seconds)
     try:
         yield
     finally:
+        signal.setitimer(signal.ITIMER_PROF, 0.0)
         signal.setitimer(signal.ITIMER_REAL, 0.0)
-        signal.signal(signal.SIGALRM, old)
+        signal.signal(signal.SIGPROF, old_prof)
+        signal.signal(signal.SIGALRM, old_alarm)
 
 
 def run_case(load: Callable[[], Any], then: Callable[[Any], None]) -> str:
@@ -91,7 +101,7 @@ def run_case(load: Callable[[], Any], then: Callable[[Any], None]) -> str:
                     "accepted-then-crashed", f"{type(exc).__name__}: {str(exc)[:300]}"
                 ) from exc
     except _Hang:
-        raise Crash("hang", f"over {HANG_SECONDS:g} s") from None
+        raise Crash("hang", f"over {HANG_SECONDS:g} s of CPU") from None
     return "accepted"
 
 
@@ -315,7 +325,8 @@ def _world_survives(world: Any) -> None:
         raise AssertionError("the world does not survive write → read")
     if problems:
         return  # `world check` refuses it (exit 1): nothing more may be asked of it
-    rasterise(world, 0.05)
+    # 10 cm cells: a quarter of the default's; that 5 cm fits too is tests/test_loader_limits.py's
+    rasterise(world, 0.1)
     make_beliefs(world).problem(())
 
 
@@ -719,7 +730,8 @@ def run_target(name: str, cases: int, batch: int = 10) -> dict[str, Any]:
 
     Returns:
         ``{"cases", "accepted", "rejected", "crashes", "cpu_s", "max_case_s"}``, where
-        ``crashes`` lists ``(kind, detail, seed)``.
+        ``crashes`` lists ``(kind, detail, seed)`` and ``max_case_s`` is the slowest
+        case's CPU time.
     """
     import time
 
@@ -749,7 +761,7 @@ def run_target(name: str, cases: int, batch: int = 10) -> dict[str, Any]:
     def one(seed: int) -> None:
         for i in range(min(batch, cases - tally["cases"])):
             case = make(random.Random(seed + i))
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             try:
                 outcome = target(case)
             except Crash as exc:
@@ -757,7 +769,7 @@ def run_target(name: str, cases: int, batch: int = 10) -> dict[str, Any]:
             else:
                 tally[outcome] += 1
             tally["cases"] += 1
-            tally["max_case_s"] = max(tally["max_case_s"], time.perf_counter() - t0)
+            tally["max_case_s"] = max(tally["max_case_s"], time.process_time() - t0)
 
     c0 = time.process_time()
     one()

@@ -6,7 +6,8 @@
   uninterrupted run;
 * a folder holding a previous run is refused without ``--resume``;
 * a worker killed under an episode costs that episode one more run, and is
-  recorded against it alone (``crashed`` only when its worker dies twice).
+  recorded against it alone (``crashed`` only when its worker dies twice);
+  the episode in flight beside it runs on undisturbed.
 """
 
 from __future__ import annotations
@@ -168,6 +169,9 @@ class _Suicide(Planner):
         assert _MARKS is not None
         kills = len(list(_MARKS.glob("kill-*")))
         if kills < self.times:
+            until = time.monotonic() + 60  # die while the neighbour is in the middle of its run
+            while not list(_MARKS.glob("witness-*")) and time.monotonic() < until:
+                time.sleep(0.01)
             (_MARKS / f"kill-{kills}-{os.getpid()}").touch()
             os.kill(os.getpid(), signal.SIGKILL)
         return get_planner("asp")._plan(domain, problem, limits)
@@ -176,6 +180,18 @@ class _Suicide(Planner):
 class _Always(_Suicide):
     name = "always"
     times = 99
+
+
+class _Witness(Planner):
+    """The neighbour: notes the worker it plans in, and is slow enough to be in flight."""
+
+    name = "witness"
+
+    def _plan(self, domain, problem, limits):  # type: ignore[no-untyped-def]
+        assert _MARKS is not None
+        (_MARKS / f"witness-{os.getpid()}").touch()
+        time.sleep(0.5)
+        return get_planner("asp")._plan(domain, problem, limits)
 
 
 def _with_planner(spec: EpisodeSpec, planner: str) -> EpisodeSpec:
@@ -188,7 +204,7 @@ def test_a_killed_worker_costs_its_own_episode_one_retry(
 ) -> None:
     global _MARKS
     _MARKS = tmp_path
-    fakes = {"suicide": _Suicide, "always": _Always}
+    fakes = {"suicide": _Suicide, "always": _Always, "witness": _Witness}
     monkeypatch.setattr(
         episode_mod,
         "get_planner",
@@ -196,12 +212,15 @@ def test_a_killed_worker_costs_its_own_episode_one_retry(
     )
     _, eps = episodes_of("smoke", limit=4)
     victim = _with_planner(eps[0], killer)
-    rows = run_local([victim, *eps[1:]], workers=2)
+    neighbour = _with_planner(eps[1], "witness")
+    rows = run_local([victim, neighbour, *eps[2:]], workers=2)
     by = {(r.scenario, r.planner, r.seed): r for r in rows}
     assert len(rows) == 4
-    healthy = [by[e.key] for e in eps[1:]]
+    healthy = [by[neighbour.key]] + [by[e.key] for e in eps[2:]]
     assert [r.status for r in healthy] == [run_one(e).status for e in eps[1:]]
     assert all(r.status != "crashed" for r in healthy)  # the neighbour is not blamed
+    # ... nor run again: every plan of the neighbour came from one worker process
+    assert len(list(tmp_path.glob("witness-*"))) == 1
     row = by[victim.key]
     kills = len(list(tmp_path.glob("kill-*")))
     if killer == "suicide":  # died once, then ran to its end in a new worker

@@ -1,22 +1,20 @@
-"""Batch evaluation on this machine: episodes in a process pool, isolated and guarded.
+"""Batch evaluation on this machine: episodes in worker processes, isolated and guarded.
 
 Each episode runs through :func:`homebot.eval.episode.run_one`, which turns
-every failure into a row. Two more guards sit here:
+every failure into a row. The pool here is a few lines of our own (one
+process and one pipe per worker) rather than ``concurrent.futures``, because
+its failures must stay with the episode that caused them:
 
-* at most ``workers`` episodes are in flight, each submitted when a worker
-  is free, so its submission time is its start time; an episode that has not
-  come back within its wall-clock limit plus a grace period is recorded as
-  ``hang``, the pool is torn down (its processes killed) and a new pool goes
-  on with the other in-flight episodes resubmitted (they are deterministic,
-  so running them again gives the same row);
-* a worker process that dies (a segfault in a C library, the OOM killer)
-  breaks the pool. Each worker says which episode it starts (a queue), so
-  the episode that was running in the dead worker is known: it is run once
-  more, and recorded ``crashed`` only if its worker dies again; the other
-  in-flight episodes are simply resubmitted to the new pool.
-
-Workers die with the batch: each sets ``PR_SET_PDEATHSIG`` (Linux), so a
-parent killed with ``kill -9`` leaves no orphaned workers running.
+* at most ``workers`` episodes are in flight, each sent when a worker is
+  free, so its sending time is its start time; an episode that has not come
+  back within its wall-clock limit plus a grace period is recorded as
+  ``hang`` and *its* worker is killed and replaced; the others run on;
+* a worker process that dies (a segfault in a C library, the OOM killer,
+  ``kill -9``) costs only the episode it was running: that episode runs once
+  more in a fresh worker, and is recorded ``crashed`` only if its worker dies
+  again (:data:`ATTEMPTS`); the episodes in the other workers never notice;
+* workers die with the batch: each sets ``PR_SET_PDEATHSIG`` (Linux), so a
+  parent killed with ``kill -9`` leaves no orphaned workers running.
 
 ``workers=1`` runs in this process (no pool), which is what tests and the
 determinism check use. Results come back sorted by (scenario, planner, seed).
@@ -32,8 +30,7 @@ import signal
 import sys
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from concurrent.futures.process import BrokenProcessPool
+from multiprocessing.connection import Connection, wait
 from typing import Any
 
 from homebot.eval.episode import EpisodeSpec, Row, _row, run_one
@@ -76,25 +73,11 @@ def _sorted(rows: list[Row]) -> list[Row]:
     return sorted(rows, key=lambda r: (r.scenario, r.planner, r.seed))
 
 
-def _kill(pool: ProcessPoolExecutor) -> None:
-    for p in _processes(pool).values():
-        if p.is_alive():
-            p.kill()
-    pool.shutdown(wait=False, cancel_futures=True)
-
-
-def _processes(pool: ProcessPoolExecutor) -> dict[int, multiprocessing.process.BaseProcess]:
-    return dict(getattr(pool, "_processes", None) or {})  # no public handle on the workers
-
-
 _PR_SET_PDEATHSIG = 1
-_started: Any = None  # the worker's end of the "episode started" queue
 
 
-def _init_worker(started: Any, parent: int) -> None:
-    """In each worker: die with the parent, and keep the queue for :func:`_work`."""
-    global _started
-    _started = started
+def _die_with(parent: int) -> None:
+    """In a worker: be killed when the parent dies (Linux), or leave now if it already has."""
     if sys.platform.startswith("linux"):
         try:
             libc = ctypes.CDLL(None, use_errno=True)
@@ -105,17 +88,52 @@ def _init_worker(started: Any, parent: int) -> None:
         os._exit(1)
 
 
-def _work(spec: EpisodeSpec) -> Row:
-    """Run one episode in a worker, first telling the parent which worker runs it."""
-    if _started is not None:
-        _started.put((spec.key, os.getpid()))
-    return run_one(spec)
+def _worker_main(conn: Connection, parent: int) -> None:
+    """A worker: run the episodes the parent sends, one at a time, until told to stop."""
+    _die_with(parent)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    while True:
+        try:
+            spec = conn.recv()
+        except (EOFError, OSError):
+            return
+        if spec is None:
+            return
+        row = run_one(spec)
+        try:
+            conn.send(row)
+        except (EOFError, OSError):
+            return
 
 
-def _drain(started: Any, running: dict[tuple[str, str, int], int]) -> None:
-    while not started.empty():
-        key, pid = started.get()
-        running[key] = pid
+class _Worker:
+    """One worker process, its pipe and the episode it is running."""
+
+    def __init__(self, ctx: Any) -> None:
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_worker_main, args=(child, os.getpid()), daemon=True)
+        self.proc.start()
+        child.close()
+        self.spec: EpisodeSpec | None = None
+        self.t0 = 0.0
+
+    def send(self, spec: EpisodeSpec) -> None:
+        self.spec, self.t0 = spec, time.monotonic()
+        self.conn.send(spec)
+
+    def kill(self) -> None:
+        if self.proc.is_alive():
+            self.proc.kill()
+        self.proc.join(timeout=10)
+        self.conn.close()
+
+    def stop(self) -> None:
+        try:
+            self.conn.send(None)
+        except (EOFError, OSError):
+            pass
+        self.proc.join(timeout=10)
+        self.kill()
 
 
 def _context() -> multiprocessing.context.BaseContext:
@@ -152,88 +170,60 @@ def run_local(
             progress(row)
 
     if workers == 1:
-        for spec in episodes:
-            done(run_one(spec))
+        for one in episodes:
+            done(run_one(one))
         return _sorted(rows)
 
     warm_up()
-    queue = list(reversed(episodes))
+    queue = list(reversed(episodes))  # popped from the end: the first episode first
     ctx = _context()
-    started = ctx.SimpleQueue()
-
-    def new_pool() -> ProcessPoolExecutor:
-        return ProcessPoolExecutor(
-            max_workers=workers,
-            mp_context=ctx,
-            initializer=_init_worker,
-            initargs=(started, os.getpid()),
-        )
-
-    pool = new_pool()
-    inflight: dict[Future[Row], tuple[EpisodeSpec, float]] = {}
-    running: dict[tuple[str, str, int], int] = {}  # episode → pid of the worker running it
+    pool = [_Worker(ctx) for _ in range(min(workers, len(episodes)))]
     deaths: dict[tuple[str, str, int], int] = {}  # episode → workers that died running it
     try:
-        while queue or inflight:
-            while queue and len(inflight) < workers:
-                spec = queue.pop()
-                inflight[pool.submit(_work, spec)] = (spec, time.monotonic())
-            finished, _ = wait(list(inflight), timeout=1.0, return_when=FIRST_COMPLETED)
-            broken = False
-            for fut in finished:
-                spec, _t0 = inflight[fut]
-                try:
-                    row = fut.result()
-                except BrokenProcessPool:
-                    broken = True  # decided below, with the other episodes in flight
+        while queue or any(w.spec is not None for w in pool):
+            for w in pool:
+                if w.spec is None and queue:
+                    w.send(queue.pop())
+            busy = [w for w in pool if w.spec is not None]
+            wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout=1.0)
+            now = time.monotonic()
+            for k, w in enumerate(pool):
+                current = w.spec
+                if current is None:
                     continue
+                spec = current
+                row: Row | None = None
+                died = False
+                try:
+                    if w.conn.poll():
+                        row = w.conn.recv()
+                except (EOFError, OSError):
+                    died = True
                 except Exception as exc:  # noqa: BLE001 - e.g. an unpicklable result
                     row = _row(spec, "crashed", f"{type(exc).__name__}: {exc}")
-                del inflight[fut]
-                running.pop(spec.key, None)
-                done(row)
-            now = time.monotonic()
-            hung = [
-                f
-                for f, (spec, t0) in inflight.items()
-                if now - t0 > spec.scenario.limits.wall_time + grace
-            ]
-            if hung or broken:
-                procs = _processes(pool)
-                # the worker that died has its own exit code; the pool ends the others
-                # with SIGTERM (or they are still alive when we look)
-                dead = {p for p, proc in procs.items() if proc.exitcode not in (None, -15)}
-                _kill(pool)
-                _drain(started, running)
-                pids = {running.get(sp.key) for sp, _t in inflight.values()}
-                if broken and not dead & pids:  # unknown: charge every episode in flight
-                    dead = {pid for pid in pids if pid is not None}
-                for f in hung:
-                    spec, _t0 = inflight.pop(f)
-                    running.pop(spec.key, None)
-                    limit = spec.scenario.limits.wall_time
+                if row is not None:
+                    w.spec = None
+                    done(row)
+                    continue
+                limit = spec.scenario.limits.wall_time
+                if died or not w.proc.is_alive():
+                    deaths[spec.key] = deaths.get(spec.key, 0) + 1
+                    if deaths[spec.key] >= ATTEMPTS:
+                        times = deaths[spec.key]
+                        done(_row(spec, "crashed", f"the worker process died ({times} times)"))
+                    else:
+                        queue.append(spec)  # next in line, in a fresh worker
+                elif now - w.t0 > limit + grace:
                     done(_row(spec, "hang", f"no result within {limit + grace:g} s wall clock"))
-                retry: list[EpisodeSpec] = []
-                for spec, _t0 in inflight.values():
-                    pid = running.pop(spec.key, None)
-                    if broken and pid is not None and pid in dead:
-                        deaths[spec.key] = deaths.get(spec.key, 0) + 1
-                        if deaths[spec.key] >= ATTEMPTS:
-                            done(
-                                _row(
-                                    spec,
-                                    "crashed",
-                                    f"the worker process died ({deaths[spec.key]} times)",
-                                )
-                            )
-                            continue
-                    retry.append(spec)  # deterministic: running it again gives the same row
-                inflight.clear()
-                queue.extend(reversed(retry))
-                pool = new_pool()
+                else:
+                    continue
+                w.spec = None
+                w.kill()
+                pool[k] = _Worker(ctx)
     finally:
-        if inflight:
-            _kill(pool)
-        else:
-            pool.shutdown(wait=True)
+        for w in pool:
+            if w.spec is None:
+                w.stop()
+            else:
+                w.kill()
     return _sorted(rows)
