@@ -738,9 +738,10 @@ def run_target(name: str, cases: int, batch: int = 10) -> dict[str, Any]:
     from hypothesis import HealthCheck, given, settings
 
     target, make = TARGETS[name]
-    if name == "command":
-        _home()  # the language model loads once, outside the per-case clock
-        command_case("bring me a beer")
+    if name == "command":  # the language model loads once, outside the per-case clock
+        from homebot.language import parse_command
+
+        parse_command("bring me a beer", _home()[0])
     tally: dict[str, Any] = {
         "cases": 0,
         "accepted": 0,

@@ -111,8 +111,11 @@ def test_map_resolution_and_export_resolution_are_bounded(
         load_map(tmp_path / "m.yaml")
     line = _one_line(capsys, ["map", "export", "kejia_home", str(tmp_path / "o.yaml"),
                               "--resolution", "1e-320"])  # fmt: skip
-    assert "more than the 64000000" in line
+    assert "resolution" in line
     assert not (tmp_path / "o.yaml").exists()
+    for res in (1e-320, 1e-5):  # the library refuses before allocating, whatever calls it
+        with pytest.raises(InputError, match="more than the 64000000"):
+            rasterise(load_world("kejia_home"), res)
 
 
 def _png_claiming(width: int, height: int) -> bytes:

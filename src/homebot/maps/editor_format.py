@@ -182,7 +182,8 @@ def format_map_text(smap: SemanticMap) -> str:
 def read_map_text(path: str | Path) -> SemanticMap:
     """Read and check a map-editor text file; errors name ``path:line``."""
     p = Path(path)
-    return parse_map_text(read_input_text(p, "map text file"), str(p))
+    text = read_input_text(p, "map text file", missing="cannot read: no such file")
+    return parse_map_text(text, str(p))
 
 
 def write_map_text(smap: SemanticMap, path: str | Path) -> None:
