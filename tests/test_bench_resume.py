@@ -27,7 +27,7 @@ import homebot.eval.episode as episode_mod
 from homebot.errors import InputError
 from homebot.eval.bench import bench, episodes_of
 from homebot.eval.episode import EpisodeSpec, Row, run_one
-from homebot.eval.journal import RUN_FILE
+from homebot.eval.journal import JOURNAL_FILE
 from homebot.eval.results import RESULTS_FILE, read_rows, rows_to_csv
 from homebot.eval.runner import run_local
 from homebot.planning.planner import Planner, get_planner
@@ -151,7 +151,7 @@ def test_kill_9_of_the_parent_then_resume_gives_every_row_once(
     rows = read_rows(results)
     assert Counter(_keys(rows)).most_common(1)[0][1] == 1 and len(rows) == N
     assert _comparable(rows) == _comparable(reference)
-    assert (out / RUN_FILE).exists()
+    assert (out / JOURNAL_FILE).exists()
 
 
 # ---- a worker killed under an episode ---------------------------------------------------

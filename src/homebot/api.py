@@ -223,6 +223,7 @@ def bench(
     domain: str | None = None,
     limit: int | None = None,
     progress: bool = False,
+    traces: str = "failed",
     resume: bool = False,
 ) -> Any:
     """Run every scenario × planner × seed of a suite; see :func:`homebot.eval.bench.bench`.
@@ -244,6 +245,7 @@ def bench(
         limit=limit,
         progress=progress,
         domain=domain,
+        traces=traces,
         resume=resume,
     )
 

@@ -5,7 +5,7 @@ when it is killed. :class:`Journal` appends each row to ``results.csv`` the
 moment it comes back — one ``write`` of one whole line, flushed and
 ``fsync``'d — so the file holds a header and complete rows, plus at most one
 torn last line, which reading drops (and truncates away before appending).
-Beside it, ``run.json`` names the run (suite and the key of every episode),
+Beside it, ``journal.json`` names the run (suite and the key of every episode),
 so ``--resume`` continues only the run that wrote the folder:
 
 * without ``resume``, a folder that already holds results is refused with a
@@ -32,10 +32,10 @@ from homebot.eval.episode import ROW_FIELDS, EpisodeSpec, Row
 from homebot.eval.results import RESULTS_FILE, rows_from_csv
 from homebot.fileio import atomic_write_text
 
-__all__ = ["Journal", "RUN_FILE", "run_fingerprint"]
+__all__ = ["Journal", "JOURNAL_FILE", "run_fingerprint"]
 
-RUN_FILE = "run.json"
-"""What run wrote a results folder (its suite and episode keys)."""
+JOURNAL_FILE = "journal.json"
+"""What run wrote a results file (suite, episode keys); ``run.json`` is the run record."""
 
 Key = tuple[str, str, int]
 
@@ -90,7 +90,7 @@ class Journal:
         out = Path(folder)
         out.mkdir(parents=True, exist_ok=True)
         path = out / RESULTS_FILE
-        run_file = out / RUN_FILE
+        run_file = out / JOURNAL_FILE
         fingerprint = run_fingerprint(suite, episodes)
         previous = _read_fingerprint(run_file)
         has_rows = path.exists() and path.stat().st_size > 0
