@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-import homebot.eval.episode as episode_mod
+import homebot.pipeline as pipeline_mod
 from homebot.errors import InputError
 from homebot.eval.bench import bench, episodes_of
 from homebot.eval.episode import EpisodeSpec, Row, run_one
@@ -206,7 +206,7 @@ def test_a_killed_worker_costs_its_own_episode_one_retry(
     _MARKS = tmp_path
     fakes = {"suicide": _Suicide, "always": _Always, "witness": _Witness}
     monkeypatch.setattr(
-        episode_mod,
+        pipeline_mod,  # the one episode path makes every episode's planner
         "get_planner",
         lambda name: fakes[name]() if name in fakes else get_planner(name),
     )

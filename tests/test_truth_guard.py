@@ -8,7 +8,8 @@ Two checks, each shown to catch a mutant that breaks the rule:
   ``__import__``, with a computed name refused outright), and no read of an
   attribute called ``truth`` or ``snapshot``;
 * **at run time**, through the real episode paths (``homebot.eval.episode``
-  and ``homebot.session``): everything the executive holds, the task and
+  and ``homebot.session``, both via ``homebot.pipeline.execute``):
+  everything the executive holds, the task and
   beliefs it is given, and every domain and problem the planner is handed
   are walked over their public attributes, and none reaches a
   :class:`~homebot.world.model.World`, a backend, or a module of the truth.
@@ -30,7 +31,7 @@ from typing import Any
 import pytest
 
 import homebot
-import homebot.eval.episode as episode_mod
+import homebot.pipeline as pipeline_mod
 import homebot.session as session_mod
 from homebot.eval.episode import EpisodeSpec, run_one
 from homebot.eval.suites import expand, load_suite
@@ -332,7 +333,7 @@ def test_at_run_time_nothing_the_belief_side_holds_reaches_the_truth(
 ) -> None:
     log: list[str] = []
     monkeypatch.setattr(GuardedExecutive, "log", log)
-    monkeypatch.setattr(episode_mod, "Executive", GuardedExecutive)
+    monkeypatch.setattr(pipeline_mod, "Executive", GuardedExecutive)
     rows = [run_one(spec) for spec in _specs(3, backend)]
     assert all(r.status != "crashed" for r in rows), [r.reason for r in rows]
     assert log.count("ran") == 3 and log.count("planned") >= 3
@@ -342,7 +343,7 @@ def test_at_run_time_nothing_the_belief_side_holds_reaches_the_truth(
 def test_the_session_path_hands_the_executive_a_port_too(monkeypatch: pytest.MonkeyPatch) -> None:
     log: list[str] = []
     monkeypatch.setattr(GuardedExecutive, "log", log)
-    monkeypatch.setattr(session_mod, "Executive", GuardedExecutive)
+    monkeypatch.setattr(pipeline_mod, "Executive", GuardedExecutive)
     from homebot.world.io import load_world
 
     result, _backend = session_mod.run_episode(
@@ -370,7 +371,7 @@ def test_the_runtime_guard_catches_a_raw_backend_and_an_executive_that_reads_the
         RobotPort(raw).truth  # type: ignore[attr-defined]  # noqa: B018
     # the mutant, run through the real episode path: it cannot get at the truth
     monkeypatch.setattr(GuardedExecutive, "log", [])
-    monkeypatch.setattr(episode_mod, "Executive", TruthReadingExecutive)
+    monkeypatch.setattr(pipeline_mod, "Executive", TruthReadingExecutive)
     row = run_one(_specs(1, "symbolic")[0])
     assert row.status == "crashed"
     assert "'RobotPort' object has no attribute 'truth'" in row.reason
