@@ -21,6 +21,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
+from homebot.errors import UnknownNameError
 from homebot.executive.loop import Budget, Executive, RunResult
 from homebot.executive.trace import Trace
 from homebot.knowledge.policies import make_beliefs
@@ -149,7 +150,14 @@ def execute(
         from homebot.planning.problem import goal_from_text
 
         frames: tuple[Frame, ...] = ()
-        task = goal_task(goal_from_text(inputs.goal))
+        goal = goal_from_text(inputs.goal)
+        known = {pr.name for pr in domain.predicates}
+        for atom in sorted(goal):
+            if atom.pred not in known:
+                raise UnknownNameError(
+                    f"--goal {atom}", f"{domain.name} predicate", atom.pred, known
+                )
+        task = goal_task(goal)
     else:
         frames = frames_of(inputs)
         task, beliefs = make_task(frames, beliefs)
@@ -168,6 +176,9 @@ def execute(
     if follow is not None:
         follow(trace, recorder)
     result = executive.run(task, beliefs, trace)
+    from homebot.sim.compile_note import note_done
+
+    note_done()  # after a first kinematic run that compiled: how long it took
     result.trace.metrics["backend"] = inputs.backend
     result.trace.metrics["backend_seed"] = inputs.backend_seed
     return result, backend

@@ -72,7 +72,12 @@ def episodes_of(
     from homebot.planning.planner import check_planner
 
     for p in planners:
-        check_planner(p)  # a name, a plug-in or package.module:Class
+        if p.startswith("agent:"):  # a closed-loop agent (homebot.agents), scored alike
+            from homebot.agents import check_agent
+
+            check_agent(p)
+        else:
+            check_planner(p)  # a name, a plug-in or package.module:Class
     seed_list: tuple[int, ...] | None
     if seeds is None:
         seed_list = None
@@ -159,6 +164,7 @@ def bench(
     progress: bool | Progress = False,
     traces: str = "failed",
     domain: str | None = None,
+    record: bool = False,
     resume: bool = False,
 ) -> BenchResult:
     """Run every scenario × planner × seed of ``suite``.
@@ -179,6 +185,8 @@ def bench(
         traces: with ``out``, which episodes' traces to keep in ``out/traces``:
             ``failed`` (the default), ``all`` or ``none``.
         domain: run every scenario with this domain (a bundled name or a ``.hbd`` path).
+        record: with ``out``, also write every kept trace as a ROS 2 recording
+            (``traces/<row>.mcap``, :mod:`homebot.viz.mcap_record`).
 
         resume: continue the interrupted run in ``out``: its finished rows are kept
             and their episodes skipped (see :mod:`homebot.eval.journal`). Without
@@ -205,6 +213,8 @@ def bench(
         eps = _prepare_folder(
             out_dir, suite, s, eps, planners, traces, seeds, level, backend, limit, domain
         )
+        if record:
+            eps = [replace(e, record=True) for e in eps]
     todo = [e for e in eps if e.key not in done]
     bar = _Bar(len(todo), s.name) if progress is True else None
     shown: Progress | None = bar if bar is not None else (progress or None)  # type: ignore[assignment]
