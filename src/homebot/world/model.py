@@ -13,9 +13,12 @@ import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from enum import StrEnum
-from typing import TypeVar
+from typing import TYPE_CHECKING, TypeVar
 
 from homebot.errors import UnknownNameError
+
+if TYPE_CHECKING:
+    from homebot.world.gridmap import WorldMap
 
 __all__ = [
     "Rect",
@@ -113,10 +116,24 @@ class DoorState(StrEnum):
 
 @dataclass(frozen=True)
 class Room:
-    """A room: a named rectangle."""
+    """A room: a named rectangle, or a polygon (traced from a real map) inside ``rect``.
+
+    Attributes:
+        name: the room's name.
+        rect: the room, or the bounding box of its polygon.
+        polygon: the room's outline (counter-clockwise, three corners or more), or
+            ``()`` when the rectangle is the room (see :mod:`homebot.world.shapes`).
+    """
 
     name: str
     rect: Rect
+    polygon: tuple[tuple[float, float], ...] = ()
+
+    def contains(self, x: float, y: float, margin: float = 0.0) -> bool:
+        """Whether the point lies in the room."""
+        from homebot.world.shapes import contains
+
+        return contains(self.rect, self.polygon, x, y, margin)
 
 
 @dataclass(frozen=True)
@@ -280,6 +297,8 @@ class World:
     robot_pose: Pose
     categories: CategoryTree
     speaker: str = ""
+    grid_map: WorldMap | None = None
+    """The occupancy map the world keeps (the truth of walls), or ``None``."""
 
     # ---- look-ups -------------------------------------------------------
     def room(self, name: str) -> Room:
@@ -305,7 +324,7 @@ class World:
     def room_at(self, x: float, y: float) -> str | None:
         """The room containing the point, or ``None``."""
         for r in self.rooms:
-            if r.rect.contains(x, y):
+            if r.contains(x, y):
                 return r.name
         return None
 
