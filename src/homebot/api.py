@@ -226,6 +226,7 @@ def bench(
     progress: bool = False,
     traces: str = "failed",
     record: bool = False,
+    resume: bool = False,
 ) -> Any:
     """Run every scenario × planner × seed of a suite; see :func:`homebot.eval.bench.bench`.
 
@@ -251,6 +252,7 @@ def bench(
         domain=domain,
         traces=traces,
         record=record,
+        resume=resume,
     )
 
 

@@ -689,6 +689,9 @@ def bench(
     record: Annotated[
         bool, typer.Option("--record", help="with --out, also write kept traces as .mcap")
     ] = False,
+    resume: Annotated[
+        bool, typer.Option(help="finish the interrupted run in --out (its rows are kept)")
+    ] = False,
 ) -> None:
     """Run every scenario × planner × seed of a suite and summarise.
 
@@ -714,6 +717,7 @@ def bench(
         progress=True,
         traces=traces,
         record=record,
+        resume=resume,
     )
     s = res.summary
     t = _table(

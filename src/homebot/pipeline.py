@@ -30,6 +30,7 @@ from homebot.planning.domain import load_domain
 from homebot.planning.planner import get_planner
 from homebot.sim.backend import Backend
 from homebot.sim.faults import Faults
+from homebot.sim.port import RobotPort
 from homebot.sim.recording import TruthRecorder
 from homebot.world.model import World
 
@@ -170,7 +171,8 @@ def execute(
     trace.world = inputs.declared.name
     trace.truth = recorder.records
     budget = episode_budget(inputs.budget, inputs.faults)
-    executive = Executive(domain, planner, recorder, budget)
+    # the executive gets actions and observations only: no handle on the truth
+    executive = Executive(domain, planner, RobotPort(recorder), budget)
     if follow is not None:
         follow(trace, recorder)
     result = executive.run(task, beliefs, trace)

@@ -1,16 +1,20 @@
-"""Batch evaluation on this machine: episodes in a process pool, isolated and guarded.
+"""Batch evaluation on this machine: episodes in worker processes, isolated and guarded.
 
 Each episode runs through :func:`homebot.eval.episode.run_one`, which turns
-every failure into a row. Two more guards sit here:
+every failure into a row. The pool here is a few lines of our own (one
+process and one pipe per worker) rather than ``concurrent.futures``, because
+its failures must stay with the episode that caused them:
 
-* at most ``workers`` episodes are in flight, each submitted when a worker
-  is free, so its submission time is its start time; an episode that has not
-  come back within its wall-clock limit plus a grace period is recorded as
-  ``hang``, the pool is torn down (its processes killed) and a new pool goes
-  on with the other in-flight episodes resubmitted (they are deterministic,
-  so running them again gives the same row);
-* a worker process that dies (a segfault in a C library) breaks the pool:
-  the in-flight episodes are recorded as ``crashed`` and a new pool goes on.
+* at most ``workers`` episodes are in flight, each sent when a worker is
+  free, so its sending time is its start time; an episode that has not come
+  back within its wall-clock limit plus a grace period is recorded as
+  ``hang`` and *its* worker is killed and replaced; the others run on;
+* a worker process that dies (a segfault in a C library, the OOM killer,
+  ``kill -9``) costs only the episode it was running: that episode runs once
+  more in a fresh worker, and is recorded ``crashed`` only if its worker dies
+  again (:data:`ATTEMPTS`); the episodes in the other workers never notice;
+* workers die with the batch: each sets ``PR_SET_PDEATHSIG`` (Linux), so a
+  parent killed with ``kill -9`` leaves no orphaned workers running.
 
 ``workers=1`` runs in this process (no pool), which is what tests and the
 determinism check use. Results come back sorted by (scenario, planner, seed).
@@ -18,17 +22,23 @@ determinism check use. Results come back sorted by (scenario, planner, seed).
 
 from __future__ import annotations
 
+import ctypes
 import gc
 import multiprocessing
 import os
+import signal
+import sys
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from concurrent.futures.process import BrokenProcessPool
+from multiprocessing.connection import Connection, wait
+from typing import Any
 
 from homebot.eval.episode import EpisodeSpec, Row, _row, run_one
 
-__all__ = ["run_local", "Progress", "warm_up", "GRACE"]
+__all__ = ["run_local", "Progress", "warm_up", "GRACE", "ATTEMPTS"]
+
+ATTEMPTS = 2
+"""Runs of an episode whose worker process died, before it is recorded ``crashed``."""
 
 Progress = Callable[[Row], None]
 """Called once per finished episode (in the parent), e.g. to advance a progress bar."""
@@ -63,12 +73,67 @@ def _sorted(rows: list[Row]) -> list[Row]:
     return sorted(rows, key=lambda r: (r.scenario, r.planner, r.seed))
 
 
-def _kill(pool: ProcessPoolExecutor) -> None:
-    procs = list(getattr(pool, "_processes", {}).values())  # no public handle on the workers
-    for p in procs:
-        if p.is_alive():
-            p.kill()
-    pool.shutdown(wait=False, cancel_futures=True)
+_PR_SET_PDEATHSIG = 1
+
+
+def _die_with(parent: int) -> None:
+    """In a worker: be killed when the parent dies (Linux), or leave now if it already has."""
+    if sys.platform.startswith("linux"):
+        try:
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):  # pragma: no cover - no prctl: orphans are possible
+            pass
+    if os.getppid() != parent:  # the parent died before the signal was armed
+        os._exit(1)
+
+
+def _worker_main(conn: Connection, parent: int) -> None:
+    """A worker: run the episodes the parent sends, one at a time, until told to stop."""
+    _die_with(parent)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    while True:
+        try:
+            spec = conn.recv()
+        except (EOFError, OSError):
+            return
+        if spec is None:
+            return
+        row = run_one(spec)
+        try:
+            conn.send(row)
+        except (EOFError, OSError):
+            return
+
+
+class _Worker:
+    """One worker process, its pipe and the episode it is running."""
+
+    def __init__(self, ctx: Any) -> None:
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_worker_main, args=(child, os.getpid()), daemon=True)
+        self.proc.start()
+        child.close()
+        self.spec: EpisodeSpec | None = None
+        self.t0 = 0.0
+
+    def send(self, spec: EpisodeSpec) -> None:
+        self.spec, self.t0 = spec, time.monotonic()
+        self.conn.send(spec)
+
+    def kill(self) -> None:
+        if self.proc.is_alive():
+            self.proc.kill()
+        self.proc.join(timeout=10)
+        self.conn.close()
+
+    def stop(self) -> None:
+        try:
+            self.conn.send(None)
+        except (EOFError, OSError):
+            pass
+        self.proc.join(timeout=10)
+        self.kill()
 
 
 def _context() -> multiprocessing.context.BaseContext:
@@ -105,53 +170,60 @@ def run_local(
             progress(row)
 
     if workers == 1:
-        for spec in episodes:
-            done(run_one(spec))
+        for one in episodes:
+            done(run_one(one))
         return _sorted(rows)
 
     warm_up()
-    queue = list(reversed(episodes))
+    queue = list(reversed(episodes))  # popped from the end: the first episode first
     ctx = _context()
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
-    inflight: dict[Future[Row], tuple[EpisodeSpec, float]] = {}
+    pool = [_Worker(ctx) for _ in range(min(workers, len(episodes)))]
+    deaths: dict[tuple[str, str, int], int] = {}  # episode → workers that died running it
     try:
-        while queue or inflight:
-            while queue and len(inflight) < workers:
-                spec = queue.pop()
-                inflight[pool.submit(run_one, spec)] = (spec, time.monotonic())
-            finished, _ = wait(list(inflight), timeout=1.0, return_when=FIRST_COMPLETED)
-            broken = False
-            for fut in finished:
-                spec, _t0 = inflight.pop(fut)
-                try:
-                    done(fut.result())
-                except BrokenProcessPool:
-                    broken = True
-                    done(_row(spec, "crashed", "the worker process died"))
-                except Exception as exc:  # noqa: BLE001 - e.g. an unpicklable result
-                    done(_row(spec, "crashed", f"{type(exc).__name__}: {exc}"))
+        while queue or any(w.spec is not None for w in pool):
+            for w in pool:
+                if w.spec is None and queue:
+                    w.send(queue.pop())
+            busy = [w for w in pool if w.spec is not None]
+            wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout=1.0)
             now = time.monotonic()
-            hung = [
-                f
-                for f, (spec, t0) in inflight.items()
-                if now - t0 > spec.scenario.limits.wall_time + grace
-            ]
-            if hung or broken:
-                for f in hung:
-                    spec, _t0 = inflight.pop(f)
-                    limit = spec.scenario.limits.wall_time
+            for k, w in enumerate(pool):
+                current = w.spec
+                if current is None:
+                    continue
+                spec = current
+                row: Row | None = None
+                died = False
+                try:
+                    if w.conn.poll():
+                        row = w.conn.recv()
+                except (EOFError, OSError):
+                    died = True
+                except Exception as exc:  # noqa: BLE001 - e.g. an unpicklable result
+                    row = _row(spec, "crashed", f"{type(exc).__name__}: {exc}")
+                if row is not None:
+                    w.spec = None
+                    done(row)
+                    continue
+                limit = spec.scenario.limits.wall_time
+                if died or not w.proc.is_alive():
+                    deaths[spec.key] = deaths.get(spec.key, 0) + 1
+                    if deaths[spec.key] >= ATTEMPTS:
+                        times = deaths[spec.key]
+                        done(_row(spec, "crashed", f"the worker process died ({times} times)"))
+                    else:
+                        queue.append(spec)  # next in line, in a fresh worker
+                elif now - w.t0 > limit + grace:
                     done(_row(spec, "hang", f"no result within {limit + grace:g} s wall clock"))
-                if broken:  # the others in flight died with the pool
-                    for spec, _t0 in list(inflight.values()):
-                        done(_row(spec, "crashed", "the worker process died"))
-                    inflight.clear()
-                queue.extend(spec for spec, _t0 in inflight.values())  # rerun, deterministic
-                inflight.clear()
-                _kill(pool)
-                pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+                else:
+                    continue
+                w.spec = None
+                w.kill()
+                pool[k] = _Worker(ctx)
     finally:
-        if inflight:
-            _kill(pool)
-        else:
-            pool.shutdown(wait=True)
+        for w in pool:
+            if w.spec is None:
+                w.stop()
+            else:
+                w.kill()
     return _sorted(rows)
