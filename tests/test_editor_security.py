@@ -182,8 +182,19 @@ def test_a_50_mb_body_is_refused_before_it_is_read(server: tuple[str, Any, Path]
     assert not text.exists()
 
 
-def test_a_get_is_answered_while_a_big_validate_runs(server: tuple[str, Any, Path]) -> None:
+def test_a_get_is_answered_while_a_big_validate_runs(
+    server: tuple[str, Any, Path], monkeypatch: pytest.MonkeyPatch
+) -> None:
     addr, app, _text = server
+    import homebot.viz.editor.app as editor_app
+
+    real = editor_app.validate
+
+    def slow_validate(smap: Any) -> Any:  # a validate that surely outlasts the GET
+        time.sleep(2.0)
+        return real(smap)
+
+    monkeypatch.setattr(editor_app, "validate", slow_validate)
     n = 2400
     ents: list[dict[str, Any]] = []
     for i in range(n):
