@@ -74,7 +74,9 @@ def test_a_map_yaml_alias_bomb_in_the_origin_is_one_short_line(
 
 
 def test_deep_yaml_nesting_is_an_error_not_a_crash() -> None:
-    with pytest.raises(InputError, match="nesting deeper than 64"):
+    # homebot's own limit (64 levels) or, from PyYAML 6.0.5 on, the scanner's, which
+    # meets the unclosed brackets first: either way one clean error naming the file
+    with pytest.raises(InputError, match=r"deep\.yaml.*nesting (deeper than 64|depth)"):
         parse_yaml("a: " + "[" * 100_000, "deep.yaml")
 
 
