@@ -104,7 +104,9 @@ def test_closed_door_noticed_and_route_changed(kejia_home: World) -> None:
     ]
     assert removed, "the beliefs must record the door closed"
     later = [a for p in result.trace.plans[1:] for a in p]
-    assert any("dining_room" in a for a in later)  # the new route goes around
+    # the new plan opens the door (the optimal way since the planner may open doors in
+    # route mode) or goes around through the dining room
+    assert any(a == "open(living_room_corridor1)" or "dining_room" in a for a in later)
     assert backend.holders == {"beer1": "jamie"}
 
 
@@ -248,7 +250,15 @@ def test_conflict_with_a_later_step_is_caught_before_it_runs(kejia_home: World) 
         "moveIn(living_room,corridor1,living_room_corridor1)"
     )
     started = [e.data["action"] for e in result.trace.events if e.kind == "action_start"]
-    assert "moveIn(living_room,corridor1,living_room_corridor1)" not in started
+    # the step through the closed door never starts while the door is believed closed:
+    # only after the new plan's open of that door (or not at all, on a detour)
+    through = [
+        i
+        for i, a in enumerate(started)
+        if a == "moveIn(living_room,corridor1,living_room_corridor1)"
+    ]
+    opened = [i for i, a in enumerate(started) if a == "open(living_room_corridor1)"]
+    assert all(opened and i > opened[0] for i in through)
     assert result.status == "success"
     assert backend.holders == {"beer1": "jamie"}
 
