@@ -14,7 +14,6 @@ bench generated under ``worlds/`` (:mod:`homebot.eval.folder`).
 from __future__ import annotations
 
 import json
-import re
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,9 +28,6 @@ from homebot.world.model import World
 
 __all__ = ["TraceSource", "BenchSource", "LiveSource", "open_source", "resolve_world"]
 
-_GENERATED = re.compile(r"^home_(\d+)r_(\d+)o_s(\d+)$")
-
-
 def resolve_world(name: str, folders: tuple[Path, ...] = ()) -> World:
     """The world a trace names: a file in ``folders``, a bundled world, or a generated home.
 
@@ -44,11 +40,11 @@ def resolve_world(name: str, folders: tuple[Path, ...] = ()) -> World:
         for cand in (folder / f"{name}.yaml", folder / WORLDS_DIR / f"{name}.yaml"):
             if cand.is_file():
                 return load_world(cand)
-    m = _GENERATED.match(name)
-    if m:
-        from homebot.eval.homes import generate_home
+    from homebot.eval.scenario import home_by_name
 
-        return generate_home(int(m.group(1)), int(m.group(2)), int(m.group(3)))
+    home = home_by_name(name)
+    if home is not None:
+        return home
     try:
         return load_world(name)
     except InputError:
