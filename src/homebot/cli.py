@@ -79,6 +79,7 @@ BACKENDS_HELP = "symbolic | mujoco | kinematic"
 PLANNERS_HELP = "asp | fd | up"
 BELIEFS_HELP = "map_and_people | map_only | omniscient"
 SUITES_HELP = "smoke | standard"
+AGENTS_HELP = "asp_replan | random"
 
 WorldOpt = Annotated[str, typer.Option("--world", "-w", help="bundled world name or YAML path")]
 JsonOpt = Annotated[bool, typer.Option("--json", help="print JSON")]
@@ -668,6 +669,10 @@ def bench(
         list[str] | None,
         typer.Option(help=f"planner(s) to compare: {PLANNERS_HELP}{_PLUGIN}"),
     ] = None,
+    agent: Annotated[
+        list[str] | None,
+        typer.Option(help=f"closed-loop agent(s), scored like planners: {AGENTS_HELP}{_PLUGIN}"),
+    ] = None,
     workers: Annotated[int, typer.Option(min=1, help="local worker processes (1 or more)")] = 1,
     ray: Annotated[str | None, typer.Option(help="address of a Ray cluster")] = None,
     out_dir: Annotated[
@@ -689,6 +694,12 @@ def bench(
     traces: Annotated[
         str, typer.Option(help="with --out, keep the traces of: failed, all or none episodes")
     ] = "failed",
+    record: Annotated[
+        bool, typer.Option("--record", help="with --out, also write kept traces as .mcap")
+    ] = False,
+    resume: Annotated[
+        bool, typer.Option(help="finish the interrupted run in --out (its rows are kept)")
+    ] = False,
 ) -> None:
     """Run every scenario × planner × seed of a suite and summarise.
 
@@ -702,6 +713,7 @@ def bench(
     res = run_bench(
         suite,
         planner or (),
+        agents=agent or (),
         workers=workers,
         ray_address=ray,
         out=out_dir,
@@ -712,6 +724,8 @@ def bench(
         limit=limit,
         progress=True,
         traces=traces,
+        record=record,
+        resume=resume,
     )
     s = res.summary
     t = _table(
@@ -791,6 +805,16 @@ def report(
     out.print(f"wrote {make_report(directory)}")
 
 
+@app.command()
+def schema(
+    name: Annotated[str, typer.Argument(help="world | scenario | suite | trace")],
+) -> None:
+    """Print the JSON Schema of a file kind (shipped in homebot/data/schemas/)."""
+    from homebot.schemas import schema_text
+
+    sys.stdout.write(schema_text(name))
+
+
 # ---- maps / editor --------------------------------------------------------------------
 @map_app.command("export")
 def map_export(
@@ -807,6 +831,23 @@ def map_export(
 
     save_map(rasterise(_world(world), resolution), out_yaml)
     out.print(f"wrote {out_yaml}")
+
+
+@map_app.command("segment")
+def map_segment(
+    map_yaml: Annotated[Path, typer.Argument(help="map_server YAML of the 2D map")],
+    out_txt: Annotated[Path, typer.Option("--out", help="map-editor text file to write")],
+    png: Annotated[Path | None, typer.Option("--png", help="picture of the rooms to write")] = None,
+) -> None:
+    """Propose rooms and doors from a 2D map (the editor's text format, polygons where needed)."""
+    from homebot.maps.segment_map import segment_map_file
+
+    seg = segment_map_file(map_yaml, out_txt, png)
+    out.print(f"wrote {out_txt}: {len(seg.rooms)} rooms, {len(seg.doors)} doors")
+    for line in seg.decisions:
+        out.print(f"decide: {line}")
+    if png is not None:
+        out.print(f"wrote {png}")
 
 
 @map_app.command("topo")

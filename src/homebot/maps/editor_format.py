@@ -8,6 +8,15 @@ furniture only, an optional surface height::
     furniture.cupboard	   -8.450    2.950   -7.750    4.100
     door.living_room_kitchen:kitchen,living_room,left	   -5.550    0.800   -5.300    2.050
 
+**Polygon rooms** (homebot's extension, for rooms traced from real maps that
+no rectangle fits): ``room.NAME:polygon``, a tab, then the corners
+``x1 y1 x2 y2 x3 y3 ...`` (three corners or more, in order, not closed)::
+
+    room.hall:polygon	    0.000    0.000    6.000    0.000    6.000    2.000    2.000    5.000
+
+A polygon room's rectangle is its bounding box; rectangle rooms are written
+exactly as before, so files without polygons read the same everywhere.
+
 Blank lines and lines starting with ``#`` are ignored. Reading is strict:
 every problem is an :class:`~homebot.errors.InputError` naming ``file:line``
 (an unknown type, a door naming a room that does not exist, ``x2 < x1``, a
@@ -28,6 +37,7 @@ from pathlib import Path
 
 from homebot.errors import InputError
 from homebot.fileio import atomic_write_text
+from homebot.limits import MAX_COORD, read_input_text
 from homebot.maps.semantic import (
     ENTITY_TYPES,
     SIDES,
@@ -39,6 +49,7 @@ from homebot.maps.semantic import (
     door_side,
     validate,
 )
+from homebot.world import shapes
 from homebot.world.model import Rect
 
 __all__ = [
@@ -80,9 +91,19 @@ def parse_map_text(text: str, source: str = "<map>") -> SemanticMap:
         name, colon, extra = rest.partition(":")
         if not name:
             raise InputError(where, f"{kind} without a name", f"write {kind}.NAME")
+        values = [_number(v, where, i) for i, v in enumerate(numbers)]
+        if kind == "room" and colon:
+            if extra != "polygon":
+                raise InputError(
+                    where,
+                    f"only doors take ':rooms' (got {head!r})",
+                    "a polygon room is room.NAME:polygon",
+                )
+            rect, corners = _polygon(values, where)
+            rooms.append(MapRoom(name, rect, lineno, corners))
+            continue
         if colon and kind != "door":
             raise InputError(where, f"only doors take ':rooms' (got {head!r})")
-        values = [_number(v, where, i) for i, v in enumerate(numbers)]
         max_values = 5 if kind == "furniture" else 4
         if not 4 <= len(values) <= max_values:
             raise InputError(
@@ -116,6 +137,27 @@ def parse_map_text(text: str, source: str = "<map>") -> SemanticMap:
     return smap
 
 
+def _polygon(values: list[float], where: str) -> tuple[Rect, tuple[tuple[float, float], ...]]:
+    """The bounding box and corners of a polygon room's numbers."""
+    if len(values) < 6 or len(values) % 2:
+        raise InputError(
+            where,
+            f"a polygon room needs x y pairs of three corners or more, got {len(values)} numbers",
+            "x1 y1 x2 y2 x3 y3 ...",
+        )
+    pts = tuple((values[i], values[i + 1]) for i in range(0, len(values), 2))
+    area = shapes.polygon_area(pts)
+    if abs(area) < 1e-6:
+        raise InputError(where, "the polygon has no area", "list the corners in order")
+    import shapely
+
+    if not shapely.Polygon(pts).is_valid:
+        raise InputError(where, "the polygon crosses itself", "list the corners in order")
+    if area < 0:
+        pts = pts[::-1]
+    return shapes.bounding_rect(pts), pts
+
+
 def _split(line: str, where: str) -> tuple[str, list[str]]:
     if "\t" in line:
         head, _, tail = line.partition("\t")
@@ -133,6 +175,8 @@ def _number(text: str, where: str, index: int) -> float:
         raise InputError(where, f"number {index + 1} is not a number: {text!r}") from None
     if not math.isfinite(v):
         raise InputError(where, f"number {index + 1} is not finite: {text!r}")
+    if abs(v) > MAX_COORD:
+        raise InputError(where, f"number {index + 1} is out of range", f"at most {MAX_COORD:g}")
     return v
 
 
@@ -168,7 +212,10 @@ def format_map_text(smap: SemanticMap) -> str:
     for kind, _, e in smap.entities():
         head = f"{kind}.{e.name}"
         tail = _fmt(e.rect)
-        if isinstance(e, MapDoor):
+        if isinstance(e, MapRoom) and e.polygon:
+            head += ":polygon"
+            tail = "".join(f"{x:9.3f}{y:9.3f}" for x, y in e.polygon)
+        elif isinstance(e, MapDoor):
             head += f":{e.rooms[0]},{e.rooms[1]}" + (f",{e.side}" if e.side else "")
         elif isinstance(e, MapFurniture) and e.height is not None:
             tail += f"{e.height:9.3f}"
@@ -179,12 +226,7 @@ def format_map_text(smap: SemanticMap) -> str:
 def read_map_text(path: str | Path) -> SemanticMap:
     """Read and check a map-editor text file; errors name ``path:line``."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(str(p), f"cannot read: {exc.strerror or exc}") from None
-    except UnicodeDecodeError:
-        raise InputError(str(p), "not a UTF-8 text file") from None
+    text = read_input_text(p, "map text file", missing="cannot read: no such file")
     return parse_map_text(text, str(p))
 
 

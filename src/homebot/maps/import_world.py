@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from homebot.errors import InputError, UnknownNameError, did_you_mean
+from homebot.limits import read_input_text
 from homebot.maps.editor_format import atomic_write_text, read_map_text, write_map_text
 from homebot.maps.grid import OccupancyGrid, load_map
 from homebot.maps.semantic import Problem, SemanticMap, semantic_from_world, validate
@@ -74,12 +75,7 @@ def furniture_kind(name: str) -> str:
 def read_facts(path: str | Path) -> tuple[dict[str, Any], SourceMap]:
     """Read a facts file: its data (a mapping) and where each key came from."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputError(str(p), f"cannot read the facts file ({exc.strerror or exc})") from None
-    except UnicodeDecodeError:
-        raise InputError(str(p), "not UTF-8 text") from None
+    text = read_input_text(p, "facts file")
     data, smap = parse_yaml(text, str(p))
     if data is None:
         data = {}
@@ -176,12 +172,15 @@ def world_from_semantic(
             }
         )
     centres = {r.name: r.rect.center for r in smap.rooms}
-    people = []
-    for person in facts.get("people", []) or []:
-        if isinstance(person, dict) and "pose" not in person:
+    people: Any = facts.get("people", []) or []
+    if isinstance(people, list):  # anything else is reported by the world schema
+        people = [
             # an unknown room keeps a placeholder pose, so the room is what gets reported
-            person = {**person, "pose": list(centres.get(str(person.get("room")), (0.0, 0.0)))}
-        people.append(person)
+            {**p, "pose": list(centres.get(str(p.get("room")), (0.0, 0.0)))}
+            if isinstance(p, dict) and "pose" not in p
+            else p
+            for p in people
+        ]
     first = smap.rooms[0].name if smap.rooms else ""
     robot = facts.get("robot", {"room": first})
     if isinstance(robot, dict) and "pose" not in robot:
@@ -264,7 +263,9 @@ def import_map(
 ) -> World:
     """Read a map-editor text file (+ grid, + facts) and build the world.
 
-    With a grid, entities outside the map are an error (naming the text line).
+    With a grid, entities outside the map are an error (naming the text line),
+    and the world keeps the grid (:attr:`~homebot.world.model.World.grid_map`;
+    its file names the map relative to itself when written).
     """
     smap = read_map_text(map_txt)
     if grid_yaml is not None:
@@ -276,7 +277,15 @@ def import_map(
     src = None
     if facts_yaml is not None:
         facts, src = read_facts(facts_yaml)
-    return world_from_semantic(smap, facts, name=_stem_name(Path(map_txt)), source=src)
+    world = world_from_semantic(smap, facts, name=_stem_name(Path(map_txt)), source=src)
+    if grid_yaml is not None:  # the world keeps its map: the truth of walls
+        from dataclasses import replace
+
+        from homebot.world.gridmap import load_world_map
+
+        gm = load_world_map(str(Path(grid_yaml).resolve()), ".", f"{grid_yaml}")
+        world = replace(world, grid_map=replace(gm, path=str(grid_yaml)))
+    return world
 
 
 def _stem_name(path: Path) -> str:

@@ -65,8 +65,9 @@ def _room_outline(room: Any) -> list[list[float]]:
 
 
 def world_grid(world: World) -> OccupancyGrid | None:
-    """The occupancy grid a world carries (a real map), or ``None``."""
-    grid = getattr(world, "grid", None)
+    """The occupancy grid a world keeps (a real map: ``world.grid_map``), or ``None``."""
+    kept = getattr(world, "grid_map", None)
+    grid = getattr(kept, "grid", None)
     return grid if isinstance(grid, OccupancyGrid) else None
 
 
@@ -196,7 +197,11 @@ def _timeline(events: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
         else:
             details = {k: v for k, v in ev.items() if k not in ("t", "kind")}
             text = ", ".join(f"{k}={v}" for k, v in details.items())[:300]
-        out.append({"t": t, "kind": kind, "text": text})
+        entry: dict[str, Any] = {"t": t, "kind": kind, "text": text}
+        if kind == "assumption":
+            entry["change"] = str(ev.get("change", ""))
+            entry["atom"] = str(ev.get("atom", ""))
+        out.append(entry)
     return out
 
 

@@ -7,28 +7,26 @@ changes them.
 
 Bench folders are what ``homebot bench --out DIR`` writes: ``results.csv``
 (one row per episode), ``summary.json``, and the kept traces under
-``traces/`` (see :func:`homebot.eval.trace_files.trace_path`); worlds the
-bench generated may be kept under ``worlds/``.
+``traces/`` (:func:`homebot.eval.episode.trace_file`), and the worlds the
+bench generated under ``worlds/`` (:mod:`homebot.eval.folder`).
 """
 
 from __future__ import annotations
 
 import json
-import re
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from homebot.errors import InputError
-from homebot.eval.trace_files import TRACES_DIR, WORLDS_DIR, row_id
+from homebot.eval.episode import row_id as replay_id
+from homebot.eval.episode import trace_file
+from homebot.eval.folder import TRACES_DIR, WORLDS_DIR
 from homebot.viz.replay import replay_document
 from homebot.world.model import World
 
 __all__ = ["TraceSource", "BenchSource", "LiveSource", "open_source", "resolve_world"]
-
-_GENERATED = re.compile(r"^home_(\d+)r_(\d+)o_s(\d+)$")
-
 
 def resolve_world(name: str, folders: tuple[Path, ...] = ()) -> World:
     """The world a trace names: a file in ``folders``, a bundled world, or a generated home.
@@ -42,11 +40,11 @@ def resolve_world(name: str, folders: tuple[Path, ...] = ()) -> World:
         for cand in (folder / f"{name}.yaml", folder / WORLDS_DIR / f"{name}.yaml"):
             if cand.is_file():
                 return load_world(cand)
-    m = _GENERATED.match(name)
-    if m:
-        from homebot.eval.homes import generate_home
+    from homebot.eval.scenario import home_by_name
 
-        return generate_home(int(m.group(1)), int(m.group(2)), int(m.group(3)))
+    home = home_by_name(name)
+    if home is not None:
+        return home
     try:
         return load_world(name)
     except InputError:
@@ -131,8 +129,11 @@ class BenchSource:
             kept = {p.stem for p in (self.folder / TRACES_DIR).glob("*.json")}
             rows = []
             for rec in csv.DictReader(text.splitlines()):
-                rid = row_id(rec.get("scenario", ""), rec.get("planner", ""), rec.get("seed", ""))
-                rows.append({**rec, "id": rid, "has_trace": rid in kept})
+                key = (rec.get("scenario", ""), rec.get("planner", ""), rec.get("seed", ""))
+                rid = trace_file(*key)[: -len(".json")]  # type: ignore[arg-type]
+                rows.append(
+                    {**rec, "id": rid, "replay": replay_id(*key), "has_trace": rid in kept}  # type: ignore[arg-type]
+                )
             self._rows = rows
         return self._rows
 
