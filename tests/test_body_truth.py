@@ -192,3 +192,46 @@ def test_door_points_keep_the_papers_point_when_free(kejia_home: World) -> None:
                 assert p == q
                 kept += 1
     assert kept >= 8
+
+
+# ---- a cup behind a taller box -----------------------------------------------------------
+def _cup_behind_box(kejia_home: World, room: Rect) -> World:
+    """A table with a cup behind a cereal box, seen from the south (where moveTo stops)."""
+    table = Location("table", "table", "kitchen", Rect(6.4, 2.1, 7.6, 2.9), 0.75)
+    cup = Object("cup1", "cup", "table", size=(0.08, 0.08, 0.1), offset=(0.0, 0.25))
+    box = Object("box1", "bread", "table", size=(0.4, 0.1, 0.45), offset=(0.0, 0.0))
+    cats = kejia_home.categories
+    start = Pose(7.0, 0.8, math.pi / 2)
+    rooms = (Room("kitchen", room),)
+    return World("cup", rooms, (), (table,), (cup, box), (), "kitchen", start, cats)
+
+
+def test_find_looks_from_another_side_for_what_a_taller_object_hides(kejia_home: World) -> None:
+    from homebot.sim.lookout import hidden_objects
+
+    w = _cup_behind_box(kejia_home, Rect(4.0, 0.0, 10.0, 5.0))
+    b = KinematicBackend(w, seed=0)
+    assert _act(b, "moveTo(table,kitchen)").ok
+    arrived = b.body.pose
+    # from where moveTo stops the box hides the cup; from some other side it does not
+    assert hidden_objects(w, "table", [arrived]) == ["cup1"]
+    assert not [p for p in physical_problems(w) if "hidden" in p.message]
+    out = _act(b, "findObj(cup1,table)")
+    assert out.status is Status.SUCCESS, out.reason
+    assert out.details["base"][-1]["phase"] == "look_around" and out.details["base"][-1]["ok"]
+    assert math.hypot(b.body.pose.x - arrived.x, b.body.pose.y - arrived.y) > 0.5
+    assert out.duration > 9.0  # the walk round the table took time
+    assert _act(b, "pickup(cup1,table,gripper)").ok
+
+
+def test_an_object_hidden_from_every_side_is_reported_and_not_found(kejia_home: World) -> None:
+    # the table stands in an alcove: walls on three sides, only the south side is free
+    w = _cup_behind_box(kejia_home, Rect(6.35, 0.0, 7.65, 2.95))
+    hits = [p for p in physical_problems(w) if p.where == "object cup1" and "hidden" in p.message]
+    assert hits and hits[0].severity == "warning"
+    assert "behind box1" in hits[0].message and "(7.00, 2.75, 0.80)" in hits[0].message
+    b = KinematicBackend(w, seed=0)
+    assert _act(b, "moveTo(table,kitchen)").ok
+    out = _act(b, "findObj(cup1,table)")
+    assert out.status is Status.NOT_FOUND
+    assert "base" not in out.details  # no other side to look from

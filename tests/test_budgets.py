@@ -105,7 +105,11 @@ def test_the_conflict_budget_ends_a_search_the_same_way_every_time() -> None:
         assert isinstance(r, NoPlan) and r.reason is NoPlanReason.SEARCH_LIMIT
         assert r.message == small[0].message and "1 conflicts" in r.message
     full = planner.plan(domain, problem, Limits())
-    assert isinstance(full, Plan) and len(full.steps) == 7
+    # the search the budget cut short ends in a plan when it may run (its length is the
+    # generated home's business)
+    assert isinstance(full, Plan) and len(full.steps) >= 2
+    again = planner.plan(domain, problem, Limits())
+    assert isinstance(again, Plan) and again.steps == full.steps
     assert Limits().timeout is None  # no wall-clock limit unless asked for
 
 

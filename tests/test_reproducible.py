@@ -69,7 +69,7 @@ def test_bench_rows_replay_identically(
     smoke12: tuple[Path, BenchResult], capsys: pytest.CaptureFixture[str]
 ) -> None:
     folder, result = smoke12
-    assert len(result.rows) == 12
+    assert len(result.rows) == len(episodes_of("smoke", limit=18)[1])
     _replays_identically(folder, result.rows, capsys)
     # a row by its number in results.csv names the same row
     code, doc = _json_of(capsys, ["replay", str(folder), "3", "--json"])

@@ -24,9 +24,10 @@ def test_cli_import_and_help_stay_light() -> None:
 def test_world_check_loads_no_language_or_backend() -> None:
     code = (
         "import sys; from homebot.cli import main; main(['world', 'check', 'kejia_home']);"
-        "print('HEAVY', [m for m in ('spacy', 'numba', 'homebot.sim.kinematic', 'homebot.session')"
+        "print('HEAVY', [m for m in ('spacy', 'homebot.sim.kinematic', 'homebot.session')"
         " if m in sys.modules])"
     )
+    # (numba may load: since #11 world check runs the body's own costmap, a compiled EDT)
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert "HEAVY []" in r.stdout, r.stdout[-300:]
 

@@ -209,9 +209,17 @@ def test_every_call_can_keep_its_pddl_files(
 @pytest.mark.parametrize("seed", [1, 3])
 def test_as_short_as_the_asp_planner_on_generated_homes(kejia_domain: Domain, seed: int) -> None:
     world = generate_home(8 + seed, 40, seed)
-    objects = sorted(o.name for o in world.objects)
     person = sorted(p.name for p in world.people)[0]
-    goal = [A(f"isHeld({objects[0]},{person})"), A(f"isHeld({objects[-1]},{person})")]
+    # two objects in two rooms, neither the robot's nor the person's: a long plan whatever
+    # the generator puts where (the robot drives to both rooms and back to the person)
+    near = {world.robot_room, world.person(person).room}
+    rooms: dict[str, str] = {}
+    for o in sorted(world.objects, key=lambda o: o.name):
+        room = world.location(o.location).room
+        if room not in near and room not in rooms.values():
+            rooms[o.name] = room
+    first, second = list(rooms)[:2]
+    goal = [A(f"isHeld({first},{person})"), A(f"isHeld({second},{person})")]
     problem = make_beliefs(world, "omniscient").problem(goal)
     fd = get_planner("fd").plan(kejia_domain, problem)
     asp = get_planner("asp").plan(kejia_domain, problem)

@@ -18,13 +18,28 @@ SIZES = (4, 7, 20, 50)
 SEEDS = range(20)
 
 
-@pytest.mark.parametrize("n_rooms", SIZES)
-def test_check_world_passes_for_twenty_seeds(n_rooms: int) -> None:
-    for seed in SEEDS:
+def _passes_check_world(n_rooms: int, seeds: range) -> None:
+    for seed in seeds:
         world = generate_home(n_rooms, 30, seed)
         assert check_world(world) == [], (n_rooms, seed)
         assert len(world.rooms) == n_rooms
         assert len(world.objects) == 30
+
+
+@pytest.mark.parametrize("n_rooms", SIZES[:3])
+def test_check_world_passes_for_twenty_seeds(n_rooms: int) -> None:
+    _passes_check_world(n_rooms, SEEDS)
+
+
+def test_check_world_passes_for_fifty_rooms() -> None:
+    # a generated home is checked for the robot's feasibility as it is made (#11), which
+    # costs ~0.7 s CPU at 50 rooms: a few seeds here, twenty in the slow run
+    _passes_check_world(50, range(4))
+
+
+@pytest.mark.slow
+def test_check_world_passes_for_twenty_seeds_of_fifty_rooms() -> None:
+    _passes_check_world(50, SEEDS)
 
 
 def _connected(world: World) -> bool:
@@ -154,11 +169,21 @@ def test_people_and_robot() -> None:
             assert p.distance(q) >= 0.9
 
 
-def test_scales_to_fifty_rooms_and_a_thousand_objects() -> None:
-    w = generate_home(50, 1000, 0)
-    assert len(w.rooms) == 50 and len(w.objects) == 1000
-    assert len(w.names) == 50 + len(w.doors) + len(w.locations) + 1000 + len(w.people)
+def _scales(n_rooms: int, n_objects: int) -> None:
+    w = generate_home(n_rooms, n_objects, 0)
+    assert len(w.rooms) == n_rooms and len(w.objects) == n_objects
+    assert len(w.names) == n_rooms + len(w.doors) + len(w.locations) + n_objects + len(w.people)
     assert check_world(w) == []
+
+
+def test_scales_to_fifty_rooms_and_two_hundred_objects() -> None:
+    _scales(50, 200)
+
+
+@pytest.mark.slow
+def test_scales_to_fifty_rooms_and_a_thousand_objects() -> None:
+    # each object is placed where the arm reaches it and the camera sees it (#11): ~8 s
+    _scales(50, 1000)
 
 
 def test_generated_world_round_trips_through_a_file(tmp_path: Path) -> None:

@@ -549,7 +549,8 @@ def generate_home(n_rooms: int, n_objects: int, seed: int, *, name: str | None =
     locations: list[Location] = []
     for room, (_n, room_type) in zip(rooms, named, strict=True):
         locations += _furnish(room, room_type, [d for d in doors if room.name in d.rooms], rng)
-    from homebot.sim.feasible import physical_problems, reach_test  # the body's own geometry
+    from homebot.eval.home_sight import unhide
+    from homebot.sim.feasible import physical_problems, reach_test, sight_test  # body geometry
 
     def spot(i: int, taken: list[Pose]) -> Pose:
         here = rooms[i].name
@@ -603,6 +604,8 @@ def generate_home(n_rooms: int, n_objects: int, seed: int, *, name: str | None =
         cx, cy = loc.rect.center
         return test(loc, (cx + dx, cy + dy, loc.height + h / 2.0))
 
-    return replace(
+    home = replace(
         home, objects=tuple(_place_objects(n_objects, cat, tree, placements, rng, reach))
     )
+    # and where the camera sees them: what a taller object hides from every side moves
+    return unhide(home, placements, reach, sight_test(home))

@@ -14,9 +14,11 @@ fix it:
 * **warnings** (a task that needs this thing is physically impossible, and
   the body will fail it with the same reason): a placement surface no free
   base pose reaches the top of; an object out of reach from every free base
-  pose; a piece of furniture with no free place to stand at; a person no one
-  can hand things to from a free pose in their own room with a clear line;
-  the robot starting within its inflation of an obstacle.
+  pose; an object no sweep of the camera from any free side of its furniture
+  shows (hidden behind a taller one); a piece of furniture with no free place
+  to stand at; a person no one can hand things to from a free pose in their
+  own room with a clear line; the robot starting within its inflation of an
+  obstacle.
 """
 
 from __future__ import annotations
@@ -41,13 +43,15 @@ from homebot.nav.standoff import (
 )
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.body import PERSON_RADIUS, NavConfig
+from homebot.sim.camera import camera_pose
+from homebot.sim.lookout import hidden_objects, view_poses
 from homebot.sim.sight import clear_line
 from homebot.skills.geometry import Vec3, object_point
 from homebot.skills.stance import first_reaching
 from homebot.world.check import Problem, check_world
 from homebot.world.model import DoorState, Location, Pose, World
 
-__all__ = ["physical_problems", "check_all", "reach_test", "RESOLUTION"]
+__all__ = ["physical_problems", "check_all", "reach_test", "sight_test", "viewpoints", "RESOLUTION"]
 
 RESOLUTION = 0.05
 """Grid resolution (m) of the check: the body's."""
@@ -230,6 +234,48 @@ def _objects(
             )
 
 
+def viewpoints(
+    costmap: Costmap,
+    loc: Location,
+    free: Callable[[Pose], bool],
+    near: Callable[[float, float], bool],
+) -> list[Pose]:
+    """Where findObj looks at ``loc`` from: the standoff moveTo drives to, then one free
+    pose on each side (:func:`homebot.sim.lookout.view_poses`)."""
+    d = costmap.inflation + STANDOFF_MARGIN
+    first = furniture_standoff(costmap, loc, near)
+    return ([first] if first is not None else []) + view_poses(loc.rect, d, free)
+
+
+def _hidden(
+    world: World,
+    costmap: Costmap,
+    free: Callable[[Pose], bool],
+    near: Callable[[float, float], bool],
+    spec: KejiaSpec,
+) -> Iterator[Problem]:
+    eye = camera_pose(Pose(0.0, 0.0, 0.0), 0.0, 0.0, spec=spec).position[2]
+    for loc in world.locations:
+        on = world.objects_on(loc.name)
+        if not on:
+            continue
+        for name in hidden_objects(world, loc.name, viewpoints(costmap, loc, free, near), spec):
+            o = world.object(name)
+            p = object_point(world, o)
+            taller = [x.name for x in on if x.name != name and x.size[2] > o.size[2]]
+            if loc.height >= eye:
+                behind = f" (its top, {loc.height:.2f} m high, is above the camera at {eye:.2f} m)"
+            else:
+                behind = f" (behind {', '.join(taller)})" if taller else ""
+            yield Problem(
+                f"object {name}",
+                f"at ({p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f}) on {loc.name} is hidden from the "
+                f"camera from every free side of {loc.name}{behind}; move it to where a "
+                "free side sees it, or move what stands in front of it",
+                "warning",
+            )
+
+
 def _people_problems(world: World, costmap: Costmap) -> Iterator[Problem]:
     for person in world.people:
         p = person.pose
@@ -264,6 +310,25 @@ def reach_test(world: World, spec: KejiaSpec = DEFAULT_SPEC) -> Callable[[Locati
     return test
 
 
+def sight_test(world: World, spec: KejiaSpec = DEFAULT_SPEC) -> Callable[[World, str], list[str]]:
+    """``test(variant, location)``: the objects on ``location`` that no sweep from any of
+    its viewpoints shows, in ``variant`` (``world`` with objects moved: the same rooms,
+    furniture and people) — :func:`physical_problems`' hidden-object test, for a
+    generator that moves hidden objects to where the camera sees them."""
+    costmap, _ = _maps(world, spec)
+    people = _people(world)
+    free = _free(costmap, people)
+    near = _near_person(costmap, people)
+    views: dict[str, list[Pose]] = {}
+
+    def test(variant: World, location: str) -> list[str]:
+        if location not in views:
+            views[location] = viewpoints(costmap, variant.location(location), free, near)
+        return hidden_objects(variant, location, views[location], spec)
+
+    return test
+
+
 def physical_problems(world: World, spec: KejiaSpec = DEFAULT_SPEC) -> list[Problem]:
     """Every physical feasibility problem of ``world`` for the robot ``spec``.
 
@@ -277,6 +342,7 @@ def physical_problems(world: World, spec: KejiaSpec = DEFAULT_SPEC) -> list[Prob
     problems += _start(world, costmap, footprint)
     problems += _locations(world, costmap, free, _near_person(costmap, people), spec)
     problems += _objects(world, costmap, free, spec)
+    problems += _hidden(world, costmap, free, _near_person(costmap, people), spec)
     problems += _people_problems(world, costmap)
     return problems
 

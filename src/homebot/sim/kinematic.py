@@ -42,6 +42,7 @@ from homebot.knowledge.observations import (
     RobotAt,
 )
 from homebot.nav.result import NavResult
+from homebot.nav.standoff import STANDOFF_MARGIN
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
 from homebot.robot.joints import JointTrajectory
@@ -50,6 +51,7 @@ from homebot.sim.backend import ActionContext
 from homebot.sim.body import KinematicBody, NavConfig
 from homebot.sim.camera import camera_pose, people_seen
 from homebot.sim.faults import DoorEvent, Faults, PersonMove, apply_person_moves
+from homebot.sim.lookout import look_around
 from homebot.sim.symbolic import Durations, SymbolicBackend
 from homebot.skills import SKILLS
 from homebot.skills.geometry import object_point
@@ -540,14 +542,32 @@ class KinematicBackend(SymbolicBackend):
         look = look_at_location(
             self, motion, loc, looked_for=obj, until=lambda seen: bool(matching(seen)), looks=9
         )
+        moves: list[dict[str, object]] = []
+        eye = camera_pose(
+            self.body.pose, 0.0, 0.0, elevator=motion.body.elevator, spec=self.spec
+        ).position[2]
+        top = w.location(loc).height
+        if not matching(list(look.objects)) and top < eye:
+            # part of the top may lie hidden behind something from this side: look from
+            # the other sides (where the robot ends up is still beside loc)
+            look, moves = look_around(
+                self,
+                motion,
+                loc,
+                obj,
+                look,
+                lambda seen: bool(matching(seen)),
+                self.body.costmap.inflation + STANDOFF_MARGIN,
+            )
         self.upper = motion.body
         dt = motion.duration
+        now = motion.t  # the drives round the furniture already ran the body's clock
         obs: list[Observation] = list(look.objects)
         searched = look.searched
         if searched is None and look.objects:
             # the centre of the top was hidden (by an object on it), but seeing what stands
             # there means the camera saw the top: the search counts
-            searched = LocationSearched(self._t(dt), loc, tuple(o.obj for o in look.objects), obj)
+            searched = LocationSearched(now, loc, tuple(o.obj for o in look.objects), obj)
         if searched is not None:
             obs.append(searched)
         seen: list[ObjectSeen] = list(look.objects)
@@ -555,21 +575,19 @@ class KinematicBackend(SymbolicBackend):
         if not match and kind is not None and obj not in context.bindings:
             match, obs = self._mistake([s.obj for s in seen if s.obj not in taken], obs, kind)
         details: dict[str, Any] = {"motion": look.motion}
+        if moves:
+            details["base"] = moves
         if not match:
             what = kind or target
             if searched is not None:
                 return Outcome(
                     Status.NOT_FOUND, f"no {what} seen on {loc}", tuple(obs), dt, details
                 )
-            eye = camera_pose(
-                self.body.pose, 0.0, 0.0, elevator=motion.body.elevator, spec=self.spec
-            ).position[2]
-            top = w.location(loc).height
             if top >= eye:
                 # no looking again from anywhere helps: as far as the robot can ever tell,
                 # nothing is there, so the search counts (and the executive looks elsewhere)
                 why = f"cannot see the top of {loc}: it is {top:.2f} m high, the camera {eye:.2f} m"
-                obs.append(LocationSearched(self._t(dt), loc, (), obj))
+                obs.append(LocationSearched(now, loc, (), obj))
                 return Outcome(Status.NOT_FOUND, why, tuple(obs), dt, details)
             return Outcome(
                 Status.NOT_FOUND, f"cannot see the top of {loc}", tuple(obs), dt, details

@@ -118,10 +118,13 @@ def reaching_stances(
     ax = arm.shoulder_xyz[0]
     stretch = arm.l1 + arm.l2 + arm.l3 + 0.01
     for st in stances(rect, (target[0], target[1]), standoff):
-        room = approach_room(st.pose, rect, spec)
-        # a necessary condition first (the stretched arm, at the best shift, reaches the
-        # point's horizontal distance): most far stances end here without the IK
+        # necessary conditions first (the stretched arm, at the best shift, reaches the
+        # point's horizontal distance): most far stances end here without the IK, and
+        # the cheapest test — with no limit to the approach — before the rays
         tx, ty, _ = to_base(st.pose, target)
+        if math.hypot(tx - ax - max(tx - ax, -0.3), ty) > stretch:
+            continue
+        room = approach_room(st.pose, rect, spec)
         s = min(max(tx - ax, -0.3), room)
         if math.hypot(tx - ax - s, ty) > stretch or not free(st.pose):
             continue
