@@ -2,7 +2,9 @@
 
 Run: ``PYTHONPATH=src python benchmarks/agreement.py`` (default: every episode
 of ``smoke`` plus the first 300 of ``standard``, uncertainty level ``none``)
-or ``... agreement.py SUITE[:N] ... [--level L] [--workers W] [--json FILE]``.
+or ``... agreement.py SUITE[:N] ... [--level L] [--workers W] [--json FILE]``;
+``--level ''`` keeps each scenario's own uncertainty level, and the figures are
+then also given per level (``by_level``: episodes, symbolic and kinematic successes).
 
 Every episode runs on both backends with the same seed. An episode *agrees*
 when both end with the same success (both succeed, or both fail). Each
@@ -79,11 +81,22 @@ def main(argv: list[str] | None = None) -> int:
             )
         total += len(sym)
         agree += n_agree
+        levels = {e.scenario.name: e.scenario.level for e in eps}
+        by_level: dict[str, dict[str, int]] = {}
+        for s in sym:
+            k = key[(s.scenario, s.planner, s.seed)]
+            row = by_level.setdefault(
+                levels.get(s.scenario, "?"), {"episodes": 0, "sym": 0, "kin": 0}
+            )
+            row["episodes"] += 1
+            row["sym"] += int(s.success)
+            row["kin"] += int(k.success)
         per[item] = {
             "episodes": len(sym),
             "agree": n_agree,
             "symbolic_success": sum(r.success for r in sym),
             "kinematic_success": sum(r.success for r in kin),
+            "by_level": by_level,
         }
         print(f"{item}: {json.dumps(per[item])}", file=sys.stderr, flush=True)
     for d in disagreements:

@@ -108,6 +108,22 @@ def test_save_text_and_world(home: dict[str, Path]) -> None:
     assert check_world(world) == []
 
 
+def test_live_problems_and_the_world_save_include_the_robots_feasibility(
+    home: dict[str, Path],
+) -> None:
+    # a 0.4 m door: a plausible map, but the robot cannot pass (world check's physics, #11)
+    narrow = [dict(e) for e in ROOMS]
+    narrow[2]["rect"] = [2.875, 1.3, 3.125, 1.7]
+    c = _client(home)
+    problems = c.post("/api/validate", json={"entities": narrow}).json()["problems"]
+    door = [p for p in problems if p["name"] == "door d1"]
+    assert door and door[0]["type"] == "error" and "widen it" in door[0]["message"]
+    r = c.post("/api/save", json={"entities": narrow, "world": True})
+    assert r.status_code == 422 and "door d1" in r.text
+    assert not (home["dir"] / "home.world.yaml").exists()
+    assert c.post("/api/validate", json={"entities": ROOMS}).json()["problems"] == []
+
+
 def test_save_the_kejia_home_through_the_editor(home: dict[str, Path]) -> None:
     world = load_world("kejia_home")
     from homebot.maps.semantic import semantic_from_world
