@@ -17,6 +17,7 @@ from homebot.sim.backend import ActionContext  # noqa: E402
 from homebot.sim.laser import Laser  # noqa: E402
 from homebot.sim.mujoco.backend3d import MujocoBackend  # noqa: E402
 from homebot.sim.mujoco.camera3d import MIN_PIXELS  # noqa: E402
+from homebot.skills.perceive import look_at_location  # noqa: E402
 from homebot.world.model import DoorState, Object, Pose, World  # noqa: E402
 
 
@@ -86,15 +87,21 @@ def test_the_rendered_camera_finds_the_beer_and_not_behind_a_box(kejia_home: Wor
     )
     hidden = replace(kejia_home, objects=(*kejia_home.objects, box))
     b2 = _at_cupboard(hidden)
-    out2 = b2.execute(GroundAction("findObj", ("beer1", "cupboard")), ActionContext())
-    assert "beer1" not in {o.obj for o in out2.observations if isinstance(o, ObjectSeen)}
-    assert out2.status is Status.NOT_FOUND
+    # one sweep of the top from where the robot stands (findObj's first look)
+    look = look_at_location(b2, b2._motion(), "cupboard", "beer1", until=lambda s: False, looks=9)
+    assert "beer1" not in {o.obj for o in look.objects}
     # the frame shows why: hardly a pixel of the beer, plenty of the box
     f = b2.camera.last
     assert f is not None
     beer_px = int((f.geom == b2.scene.object_geoms["beer1"]).sum())
     box_px = int((f.geom == b2.scene.object_geoms["box1"]).sum())
     assert beer_px < MIN_PIXELS <= box_px
+    # findObj then looks from another free side of the cupboard (#11)
+    b3 = _at_cupboard(hidden)
+    out3 = b3.execute(GroundAction("findObj", ("beer1", "cupboard")), ActionContext())
+    assert [m["phase"] for m in out3.details["base"]][:1] == ["look_around"]
+    assert out3.status is Status.SUCCESS, out3.reason  # the box hides it from one side only
+    assert "beer1" in {o.obj for o in out3.observations if isinstance(o, ObjectSeen)}
 
 
 def test_pickup_lifts_and_putdown_leaves_it_resting(kejia_home: World) -> None:
