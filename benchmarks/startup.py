@@ -1,17 +1,26 @@
-"""Start-up time of the ``homebot`` command (#19: ``--help``, non-language commands ≤ 0.5 s).
+"""Start-up time of the ``homebot`` command, in fresh processes (#19 and #13).
 
-Measures, each as the best of N runs in fresh processes:
+Targets (wall time, on a quiet machine):
 
-* ``python -X importtime -c "import homebot.cli"``: the import cost (the
-  cumulative microseconds of ``homebot.cli``), and the five heaviest imports;
-* ``homebot --help``, ``homebot world check kejia_home`` and ``homebot schema world``:
-  wall time and CPU time (user + system of the child, which a loaded machine
-  does not inflate the way it does wall time).
+* ``homebot --help`` and non-language commands (``run --help``,
+  ``world check kejia_home``, ``schema world``): ≤ 0.5 s (#19);
+* ``homebot parse "..."``: ≤ 2 s (#13), spaCy included.
 
-Prints the figures and whether each is within the 0.5 s target; it asserts
-nothing (speed is reported, never tested).
+Every command is run ``--runs`` times, each in a fresh process, and the
+median (and the minimum) of its wall time and of its CPU time (user + system
+of the child) is printed. CPU time is the figure to read on a loaded machine:
+other processes stretch wall time, not the CPU a command needs. Also printed:
+``python -X importtime -c "import homebot.cli"`` (the cumulative import of
+``homebot.cli`` and its heaviest imports) and the load average before and
+after. It asserts nothing: speed is reported, never tested (the tests check
+*what* is imported, :file:`tests/test_startup_lazy.py`).
 
-    python benchmarks/startup.py [--runs 5]
+Each command runs as ``python -c "from homebot.cli import entry; entry()"``,
+which is what the installed ``homebot`` script does. Started through a pyenv
+shim (``~/.pyenv/shims/homebot``, a bash script that runs ``pyenv exec``) a
+command pays ~0.1 s CPU more; the row marked ``(PATH)`` times that.
+
+    python benchmarks/startup.py [--runs 7]
 """
 
 from __future__ import annotations
@@ -20,17 +29,26 @@ import argparse
 import os
 import re
 import resource
+import shutil
+import statistics
 import subprocess
 import sys
 import time
 
-TARGET = 0.5
-COMMANDS = (["--help"], ["world", "check", "kejia_home"], ["schema", "world"])
-CLI = "import sys; from homebot.cli import main; sys.exit(main(sys.argv[1:]))"
+ENTRY = "from homebot.cli import entry; entry()"
+PARSE_COMMAND = "go to the kitchen, take the cup from the kitchen table and bring it to jamie"
+COMMANDS: tuple[tuple[list[str], float], ...] = (
+    (["--help"], 0.5),
+    (["run", "--help"], 0.5),
+    (["world", "check", "kejia_home"], 0.5),
+    (["schema", "world"], 0.5),
+    (["parse", PARSE_COMMAND], 2.0),
+)
+"""(arguments, target in seconds)."""
 
 
 def import_time() -> tuple[float, list[tuple[int, str]]]:
-    """Seconds to import homebot.cli and the five heaviest imports (cumulative µs, name)."""
+    """Seconds to import homebot.cli (-X importtime) and the heaviest imports (µs, name)."""
     r = subprocess.run(
         [sys.executable, "-X", "importtime", "-c", "import homebot.cli"],
         capture_output=True,
@@ -48,7 +66,7 @@ def import_time() -> tuple[float, list[tuple[int, str]]]:
 
 
 def import_cpu() -> float:
-    """CPU seconds this process spends importing homebot.cli (in a fresh process)."""
+    """CPU seconds a fresh process spends importing homebot.cli."""
     code = (
         "import time; t = time.process_time(); import homebot.cli; print(time.process_time() - t)"
     )
@@ -56,44 +74,56 @@ def import_cpu() -> float:
     return float(r.stdout.strip())
 
 
-def timed(argv: list[str]) -> tuple[float, float]:
-    """(wall, cpu) seconds of one ``homebot ARGV`` in a fresh process."""
+def timed(cmd: list[str]) -> tuple[float, float]:
+    """(wall, cpu) seconds of one fresh process running ``cmd``."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    subprocess.run(
-        [sys.executable, "-c", CLI, *argv],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        check=False,
-        env=dict(os.environ),
-    )
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return wall, cpu
 
 
+def row(label: str, cmd: list[str], target: float, runs: int) -> None:
+    """Time ``cmd`` ``runs`` times and print one line."""
+    timed(cmd)  # warm the file cache; not counted
+    walls, cpus = zip(*(timed(cmd) for _ in range(runs)), strict=True)
+    wall, cpu = statistics.median(walls), statistics.median(cpus)
+    verdict = f"cpu {'ok' if cpu <= target else 'OVER'}, wall {'ok' if wall <= target else 'OVER'}"
+    print(
+        f"{label:<36} {wall:6.3f} {min(walls):6.3f}  {cpu:6.3f} {min(cpus):6.3f}"
+        f"  {target:4.1f}  {verdict}"
+    )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--runs", type=int, default=7, help="fresh processes per command")
     args = ap.parse_args()
-    imp = min(import_time()[0] for _ in range(args.runs))
+    load0 = os.getloadavg()[0]
+    imp = statistics.median(import_time()[0] for _ in range(args.runs))
     _, top = import_time()
-    cpu_imp = min(import_cpu() for _ in range(args.runs))
+    cpu_imp = statistics.median(import_cpu() for _ in range(args.runs))
     print(
-        f"import homebot.cli: {imp * 1000:.0f} ms wall (-X importtime), "
-        f"{cpu_imp * 1000:.0f} ms CPU (best of {args.runs})"
+        f"import homebot.cli: {imp * 1000:.0f} ms (-X importtime, wall), "
+        f"{cpu_imp * 1000:.0f} ms CPU (medians of {args.runs})"
     )
     for us, name in top:
         print(f"    {us / 1000:7.1f} ms  {name}")
-    print(f"{'command':<34} {'wall s':>7} {'cpu s':>7}  target {TARGET} s (cpu)")
-    for argv in COMMANDS:
-        runs = [timed(argv) for _ in range(args.runs)]
-        wall = min(w for w, _ in runs)
-        cpu = min(c for _, c in runs)
-        ok = "ok" if cpu <= TARGET else "OVER"
-        print(f"homebot {' '.join(argv):<26} {wall:7.3f} {cpu:7.3f}  {ok}")
-    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} CPUs")
+    print(f"\n{'':<36} {'wall s':>13}  {'cpu s':>13}  target")
+    print(f"{'homebot ...':<36} {'median':>6} {'min':>6}  {'median':>6} {'min':>6}  {'s':>4}")
+    for argv, target in COMMANDS:
+        shown = " ".join(argv) if argv[0] != "parse" else 'parse "go to the kitchen, ..."'
+        row(shown, [sys.executable, "-c", ENTRY, *argv], target, args.runs)
+    on_path = shutil.which("homebot")
+    if on_path:
+        row("--help  (PATH)", [on_path, "--help"], 0.5, args.runs)
+        print(f"    (PATH) = {on_path}")
+    print(
+        f"\nload average {load0:.1f} before, {os.getloadavg()[0]:.1f} after, "
+        f"on {os.cpu_count()} CPUs; targets are wall times on a quiet machine"
+    )
 
 
 if __name__ == "__main__":
