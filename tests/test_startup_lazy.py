@@ -72,7 +72,8 @@ def test_help_imports_nothing_heavy() -> None:
 
 def test_world_check_needs_no_language_no_backend() -> None:
     mods = _modules_after(_cli("world", "check", "kejia_home"))
-    assert _loaded(mods, (*HEAVY, *RUN_MACHINERY)) == []
+    # pydantic neither: typer's coercion of plain values is replaced (homebot.cli_coerce)
+    assert _loaded(mods, (*HEAVY, *RUN_MACHINERY, "pydantic", "pydantic_core")) == []
 
 
 def test_parse_loads_spacy_without_its_cli_or_the_run_machinery() -> None:

@@ -917,6 +917,21 @@ def _fail(line: str) -> int:
     return 2
 
 
+def _command() -> Any:
+    """The click command typer builds from :data:`app`, with pydantic-free coercion of plain values.
+
+    What ``app(...)`` runs, plus :func:`homebot.cli_coerce.install` (start-up: no
+    pydantic import for ``str``/``Path``/number parameters).
+    """
+    import typer.main
+
+    from homebot.cli_coerce import install
+
+    command = typer.main.get_command(app)
+    install(command)
+    return command
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; returns the exit code (0 ok, 1 task failed, 2 bad input).
 
@@ -925,7 +940,7 @@ def main(argv: list[str] | None = None) -> int:
     """
     click_errors = click_exception_types()
     try:
-        rv = app(args=argv, standalone_mode=False, prog_name="homebot")
+        rv = _command()(args=argv, standalone_mode=False, prog_name="homebot")
     except _Exit as e:
         return e.code
     except HomebotError as e:
