@@ -16,9 +16,10 @@ after. It asserts nothing: speed is reported, never tested (the tests check
 *what* is imported, :file:`tests/test_startup_lazy.py`).
 
 Each command runs as ``python -c "from homebot.cli import entry; entry()"``,
-which is what the installed ``homebot`` script does. Started through a pyenv
-shim (``~/.pyenv/shims/homebot``, a bash script that runs ``pyenv exec``) a
-command pays ~0.1 s CPU more; the row marked ``(PATH)`` times that.
+which is what the installed ``homebot`` script does; the last row times that
+script itself (the one beside this Python). Typed in a shell through a pyenv
+shim (``~/.pyenv/shims/homebot``, a bash script that runs ``pyenv exec``), a
+command pays ~0.1 s CPU (~0.3 s wall) more, which is pyenv's, not homebot's.
 
     python benchmarks/startup.py [--runs 7]
 """
@@ -116,10 +117,10 @@ def main() -> None:
     for argv, target in COMMANDS:
         shown = " ".join(argv) if argv[0] != "parse" else 'parse "go to the kitchen, ..."'
         row(shown, [sys.executable, "-c", ENTRY, *argv], target, args.runs)
-    on_path = shutil.which("homebot")
-    if on_path:
-        row("--help  (PATH)", [on_path, "--help"], 0.5, args.runs)
-        print(f"    (PATH) = {on_path}")
+    script = shutil.which("homebot", path=os.path.dirname(sys.executable))
+    if script:
+        row("--help  (console script)", [script, "--help"], 0.5, args.runs)
+        print(f"    console script = {script}")
     print(
         f"\nload average {load0:.1f} before, {os.getloadavg()[0]:.1f} after, "
         f"on {os.cpu_count()} CPUs; targets are wall times on a quiet machine"

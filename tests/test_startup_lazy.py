@@ -11,6 +11,8 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 HEAVY = (
     "spacy",
     "thinc",
@@ -93,6 +95,7 @@ def test_parse_loads_spacy_without_its_cli_or_the_run_machinery() -> None:
     assert _loaded(mods, ("homebot.session", "homebot.planning", "homebot.sim")) == []
 
 
+@pytest.mark.slow  # imports spaCy and then all of spaCy's CLI: ~3 s CPU
 def test_spacy_stays_whole_after_the_lazy_import() -> None:
     # spacy.info and spaCy's CLI still work in a process that imported spaCy lazily
     code = (
