@@ -10,7 +10,10 @@ Needs Debian's chromium (``/usr/bin/chromium``) and Playwright. Figures:
   drawn frame.
 * ``play_10x``: the demo played at 10× for ``--play-seconds`` of wall time:
   frames drawn, frames whose gap exceeded 50 ms (``dropped``: at 60 Hz that is
-  three missed refreshes) and the longest gap.
+  three missed refreshes) and the longest gap; ``max_render_ms`` /
+  ``mean_render_ms``: the page's own work per frame (drawing and panels), the
+  part that does not depend on what else the machine runs: under 16.7 ms a
+  frame fits a 60 Hz refresh.
 * ``bench_load_s``: wall time from opening a bench folder of ``--episodes``
   rows to the table drawn with every row (``bench_rows``). Without ``--bench``
   the folder is made once with the real bench (symbolic backend, the
@@ -116,6 +119,8 @@ def main() -> int:
             "frames": stats["frames"],
             "dropped": stats["dropped"],
             "max_gap_ms": round(stats["maxGap"] * 1000, 1),
+            "max_render_ms": round(stats["maxRenderMs"], 2),
+            "mean_render_ms": round(stats["renderMsTotal"] / max(1, stats["renders"]), 3),
             "sim_s_played": round(stats["t"], 1),
         }
         server.should_exit = True

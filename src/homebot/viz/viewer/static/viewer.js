@@ -5,7 +5,7 @@
 
 const V = (window.viewer = {
   kind: "", doc: null, t: 0, playing: false, speed: 10, live: false, done: true,
-  stats: { frames: 0, dropped: 0, maxGap: 0, renders: 0 },
+  stats: { frames: 0, dropped: 0, maxGap: 0, renders: 0, maxRenderMs: 0, renderMsTotal: 0 },
   benchRows: [], sortKey: "scenario", sortDir: 1,
 });
 
@@ -172,6 +172,7 @@ function prepare(doc) {
     V.states.push(next);
     cur = next;
   }
+  V.stateT = V.states.map((s) => s.t);
   V.scanT = doc.scans.map((s) => s.t);
   V.evT = doc.timeline.map((e) => e.t);
   const sc = doc.scene;
@@ -182,7 +183,8 @@ function prepare(doc) {
   V.ox = pad - x1 * V.scale + (cv.width - 2 * pad - (x2 - x1) * V.scale) / 2;
   V.oy = pad + y2 * V.scale + (cv.height - 2 * pad - (y2 - y1) * V.scale) / 2;
   V.gridImg = null;
-  if (sc.grid) { const im = new Image(); im.onload = () => render(); im.src = sc.grid.png; V.gridImg = im; }
+  V.staticReady = false; V.trail = null;
+  if (sc.grid) { const im = new Image(); im.onload = () => { V.staticReady = false; render(); }; im.src = sc.grid.png; V.gridImg = im; }
 }
 
 const X = (x) => V.ox + x * V.scale;
@@ -210,8 +212,7 @@ function poseAt(t) {
 }
 
 function stateAt(t) {
-  let i = -1;
-  for (let k = 0; k < V.states.length; k++) { if (V.states[k].t <= t + 1e-9) i = k; else break; }
+  const i = bsearch(V.stateT, t);
   return i >= 0 ? V.states[i] : { objects: {}, people: {}, doors: {}, robot: {} };
 }
 
@@ -252,11 +253,16 @@ function nearest(x, y) {
 // ---------------------------------------------------------------- drawing
 const DOOR = { open: "#43a047", closed: "#e53935", locked: "#7f0000" };
 
-function draw(t, pose, state) {
-  const cv = $("map"), g = cv.getContext("2d");
+function drawStatic() {
+  // The map, rooms and furniture never change during a run: drawn once into an
+  // offscreen canvas (again when the grid image arrives), then blitted per frame.
+  const cv = $("map");
+  const st = V.staticCanvas || (V.staticCanvas = document.createElement("canvas"));
+  st.width = cv.width; st.height = cv.height;
+  const g = st.getContext("2d");
   const sc = V.doc.scene;
-  g.clearRect(0, 0, cv.width, cv.height);
-  if (V.gridImg && V.gridImg.complete && sc.grid) {
+  g.clearRect(0, 0, st.width, st.height);
+  if (V.gridImg && V.gridImg.complete && V.gridImg.naturalWidth && sc.grid) {
     const [a, b, c, d] = sc.grid.bounds;
     g.drawImage(V.gridImg, X(a), Y(d), (c - a) * V.scale, (d - b) * V.scale);
   }
@@ -268,13 +274,7 @@ function draw(t, pose, state) {
     const top = r.outline.reduce((m, p) => (p[1] > m[1] || (p[1] === m[1] && p[0] < m[0]) ? p : m), r.outline[0]);
     g.fillText(r.name, X(top[0]) + 4, Y(top[1]) + 13);
   }
-  for (const d of sc.doors) {
-    const st = state.doors[d.name] || d.state;
-    const [a, b, c, e] = d.rect;
-    g.fillStyle = DOOR[st] || "#999";
-    g.fillRect(X(a), Y(e), Math.max(2, (c - a) * V.scale), Math.max(2, (e - b) * V.scale));
-  }
-  g.fillStyle = "#d7b98e"; g.strokeStyle = "#8d6e63"; g.font = "10px sans-serif";
+  g.strokeStyle = "#8d6e63"; g.font = "10px sans-serif";
   for (const f of sc.furniture) {
     const [a, b, c, e] = f.rect;
     g.fillStyle = "#d7b98e";
@@ -283,15 +283,39 @@ function draw(t, pose, state) {
     g.fillStyle = "#5d4037";
     g.fillText(f.name, X(a) + 1, Y(b) - 2);
   }
+  V.staticReady = true;
+}
+
+function trailPath(n) {
+  // The trail up to pose n as one Path2D, extended as playback moves forward
+  // (a seek backwards starts it again), so a frame never re-walks the whole run.
+  const P = V.doc.poses;
+  if (!V.trail || V.trailN > n) { V.trail = new Path2D(); V.trail.moveTo(X(P[0][1]), Y(P[0][2])); V.trailN = 0; }
+  for (let i = V.trailN + 1; i <= n; i++) V.trail.lineTo(X(P[i][1]), Y(P[i][2]));
+  V.trailN = n;
+  return V.trail;
+}
+
+function draw(t, pose, state) {
+  const cv = $("map"), g = cv.getContext("2d");
+  const sc = V.doc.scene;
+  if (!V.staticReady) drawStatic();
+  g.clearRect(0, 0, cv.width, cv.height);
+  g.drawImage(V.staticCanvas, 0, 0);
+  g.font = "10px sans-serif";
+  for (const d of sc.doors) {
+    const st = state.doors[d.name] || d.state;
+    const [a, b, c, e] = d.rect;
+    g.fillStyle = DOOR[st] || "#999";
+    g.fillRect(X(a), Y(e), Math.max(2, (c - a) * V.scale), Math.max(2, (e - b) * V.scale));
+  }
   // trail
   const P = V.doc.poses;
   const n = bsearch(V.pt, t);
   if (n > 0) {
-    g.strokeStyle = "rgba(30,136,229,0.55)"; g.lineWidth = 2; g.beginPath();
-    g.moveTo(X(P[0][1]), Y(P[0][2]));
-    for (let i = 1; i <= n; i++) g.lineTo(X(P[i][1]), Y(P[i][2]));
-    if (pose) g.lineTo(X(pose[0]), Y(pose[1]));
-    g.stroke();
+    g.strokeStyle = "rgba(30,136,229,0.55)"; g.lineWidth = 2;
+    g.stroke(trailPath(n));
+    if (pose) { g.beginPath(); g.moveTo(X(P[n][1]), Y(P[n][2])); g.lineTo(X(pose[0]), Y(pose[1])); g.stroke(); }
   }
   // laser: the last scan at or before t (within 2 s)
   const si = bsearch(V.scanT, t);
@@ -413,14 +437,16 @@ function updateRobot(t, pose, state) {
   const [x, y, yaw] = pose;
   const held = Object.entries(state.objects).filter(([, o]) => o[0] === "held:robot").map(([k]) => k);
   const near = nearest(x, y);
-  $("robot-info").innerHTML =
+  const html =
     `at (<span id="rx">${x.toFixed(2)}</span>, <span id="ry">${y.toFixed(2)}</span>) heading ${(yaw * 180 / Math.PI).toFixed(0)}°` +
     ` in <span id="room">${esc(roomAt(x, y))}</span>` + (near ? `, near <span id="near">${esc(near)}</span>` : `<span id="near"></span>`) +
     (held.length ? `, holding ${esc(held.join(", "))}` : "");
+  if (html !== V.robotHtml) { $("robot-info").innerHTML = html; V.robotHtml = html; }
 }
 
 function render() {
   if (!V.doc) return;
+  const t0 = performance.now();
   const t = V.t;
   const pose = poseAt(t);
   const state = stateAt(t);
@@ -433,6 +459,10 @@ function render() {
   $("clock").textContent = `${t.toFixed(1)} / ${(V.doc.duration || 0).toFixed(1)} s`;
   $("slider").value = String(t);
   V.stats.renders++;
+  // the page's own cost of a frame (load-independent, unlike the gap between frames)
+  const ms = performance.now() - t0;
+  V.stats.maxRenderMs = Math.max(V.stats.maxRenderMs, ms);
+  V.stats.renderMsTotal += ms;
 }
 
 // ---------------------------------------------------------------- controls
