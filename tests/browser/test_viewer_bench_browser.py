@@ -2,40 +2,14 @@
 
 from __future__ import annotations
 
-import os
-import socket
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-import pytest
 
-CHROMIUM = Path("/usr/bin/chromium")
-ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
-ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts"
-
-pytestmark = pytest.mark.browser
-
-if not CHROMIUM.exists() and os.environ.get("CI") != "true":
-    pytest.skip("no /usr/bin/chromium (apt-get install chromium)", allow_module_level=True)
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port: int = s.getsockname()[1]
-        return port
-
-
-def test_filter_to_failures_and_open_one(tmp_path: Path) -> None:
-    from playwright.sync_api import sync_playwright
-
+def test_filter_to_failures_and_open_one(
+    tmp_path: Path, browser: Any, free_port: Callable[[], int], artifacts: Path
+) -> None:
     from homebot.eval.bench import bench
     from homebot.viz.viewer.live import start_server
     from homebot.viz.viewer.sources import BenchSource
@@ -45,46 +19,35 @@ def test_filter_to_failures_and_open_one(tmp_path: Path) -> None:
     failed = [r for r in result.rows if r.status != "success"]
     assert failed, "the smoke suite's first 30 episodes should include a failure"
     source = BenchSource(tmp_path)
-    port = _free_port()
+    port = free_port()
     server, _ = start_server(source, "127.0.0.1", port, timeout=30)
-    assert CHROMIUM.exists(), "CI must install chromium (apt-get install -y chromium)"
     try:
-        with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=ARGS, headless=True)
-            try:
-                page = browser.new_page(viewport={"width": 1400, "height": 1000})
-                page.goto(f"http://127.0.0.1:{port}/")
-                rows = page.locator("#bench-table tbody tr")
-                page.wait_for_function(
-                    "document.querySelectorAll('#bench-table tbody tr').length > 0"
-                )
-                assert rows.count() == len(result.rows)
-                page.select_option("#f-status", "failed")
-                assert rows.count() == len(failed)
-                statuses = page.locator("#bench-table tbody tr td:nth-child(4)").all_inner_texts()
-                assert all(s != "success" for s in statuses)
-                # sort by sim time, descending after two clicks
-                page.click("#bench-table th[data-key='sim_time']")
-                page.click("#bench-table th[data-key='sim_time']")
-                cells = page.locator("#bench-table tbody tr td:nth-child(9)").all_inner_texts()
-                times = [float(t) for t in cells]
-                assert times == sorted(times, reverse=True)
-                ARTIFACTS.mkdir(exist_ok=True)
-                page.screenshot(path=str(ARTIFACTS / "viewer_bench_failures.png"), full_page=True)
-                first = page.locator("#bench-table tbody tr.has-trace").first
-                scenario = first.locator("td").first.inner_text()
-                first.click()
-                page.wait_for_function(
-                    "window.viewer.doc && !document.getElementById('run-view').hidden"
-                )
-                doc: dict[str, Any] = page.evaluate("viewer.doc")
-                row = next(r for r in failed if r.scenario == scenario)
-                assert doc["outcome"]["status"] == row.status
-                assert page.locator("#outcome").inner_text().startswith(row.status)
-                page.screenshot(path=str(ARTIFACTS / "viewer_bench_replay.png"), full_page=True)
-                page.click("#back")
-                page.wait_for_function("!document.getElementById('bench-view').hidden")
-            finally:
-                browser.close()
+        page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        page.goto(f"http://127.0.0.1:{port}/")
+        rows = page.locator("#bench-table tbody tr")
+        page.wait_for_function("document.querySelectorAll('#bench-table tbody tr').length > 0")
+        assert rows.count() == len(result.rows)
+        page.select_option("#f-status", "failed")
+        assert rows.count() == len(failed)
+        statuses = page.locator("#bench-table tbody tr td:nth-child(4)").all_inner_texts()
+        assert all(s != "success" for s in statuses)
+        # sort by sim time, descending after two clicks
+        page.click("#bench-table th[data-key='sim_time']")
+        page.click("#bench-table th[data-key='sim_time']")
+        cells = page.locator("#bench-table tbody tr td:nth-child(9)").all_inner_texts()
+        times = [float(t) for t in cells]
+        assert times == sorted(times, reverse=True)
+        page.screenshot(path=str(artifacts / "viewer_bench_failures.png"), full_page=True)
+        first = page.locator("#bench-table tbody tr.has-trace").first
+        scenario = first.locator("td").first.inner_text()
+        first.click()
+        page.wait_for_function("window.viewer.doc && !document.getElementById('run-view').hidden")
+        doc: dict[str, Any] = page.evaluate("viewer.doc")
+        row = next(r for r in failed if r.scenario == scenario)
+        assert doc["outcome"]["status"] == row.status
+        assert page.locator("#outcome").inner_text().startswith(row.status)
+        page.screenshot(path=str(artifacts / "viewer_bench_replay.png"), full_page=True)
+        page.click("#back")
+        page.wait_for_function("!document.getElementById('bench-view').hidden")
     finally:
         server.should_exit = True

@@ -7,10 +7,8 @@ absent and not in CI; with CI=true a missing browser is a failure.
 from __future__ import annotations
 
 import json
-import os
-import socket
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -18,29 +16,6 @@ import pytest
 
 from homebot.session import DEMO_COMMAND, Episode, run_episode
 from homebot.world.io import load_world
-
-CHROMIUM = Path("/usr/bin/chromium")
-ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
-ARTIFACTS = Path(__file__).resolve().parents[2] / "test-artifacts"
-
-pytestmark = pytest.mark.browser
-
-if not CHROMIUM.exists() and os.environ.get("CI") != "true":
-    pytest.skip("no /usr/bin/chromium (apt-get install chromium)", allow_module_level=True)
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port: int = s.getsockname()[1]
-        return port
 
 
 @pytest.fixture(scope="module")
@@ -53,38 +28,23 @@ def demo_trace(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return path
 
 
-@pytest.fixture()
-def browser() -> Iterator[Any]:
-    from playwright.sync_api import sync_playwright
-
-    assert CHROMIUM.exists(), "CI must install chromium (apt-get install -y chromium)"
-    with sync_playwright() as pw:
-        b = pw.chromium.launch(executable_path=str(CHROMIUM), args=ARGS, headless=True)
-        try:
-            yield b
-        finally:
-            b.close()
-
-
-def _serve(source: Any) -> tuple[str, Any]:
+def _serve(source: Any, port: int) -> tuple[str, Any]:
     from homebot.viz.viewer.live import start_server
 
-    port = _free_port()
     server, _ = start_server(source, "127.0.0.1", port, timeout=30)
     return f"http://127.0.0.1:{port}/", server
 
 
-def _shot(page: Any, name: str) -> None:
-    ARTIFACTS.mkdir(exist_ok=True)
-    page.screenshot(path=str(ARTIFACTS / name), full_page=True)
+def _shot(page: Any, folder: Path, name: str) -> None:
+    page.screenshot(path=str(folder / name), full_page=True)
 
 
 def test_replay_shows_the_failed_findobj_at_the_kitchen_table(
-    demo_trace: Path, browser: Any
+    demo_trace: Path, browser: Any, free_port: Callable[[], int], artifacts: Path
 ) -> None:
     from homebot.viz.viewer.sources import TraceSource
 
-    url, server = _serve(TraceSource(demo_trace))
+    url, server = _serve(TraceSource(demo_trace), free_port())
     try:
         page = browser.new_page(viewport={"width": 1400, "height": 1000})
         page.goto(url)
@@ -108,7 +68,7 @@ def test_replay_shows_the_failed_findobj_at_the_kitchen_table(
         # the kitchen-table assumption is gone, the cupboard one made in its place
         held = page.locator("#assumptions").inner_text()
         assert "assume(isPlaced(o_a3_1,cupboard))" in held and "kitchen_table" not in held
-        _shot(page, "viewer_failed_findobj.png")
+        _shot(page, artifacts, "viewer_failed_findobj.png")
         # a moment earlier the step is still running and nothing was dropped yet
         page.evaluate(f"viewer.seek({t_fail} - 0.3)")
         now = page.locator("#timeline div.now").all_inner_texts()
@@ -124,12 +84,14 @@ def test_replay_shows_the_failed_findobj_at_the_kitchen_table(
         server.should_exit = True
 
 
-def test_live_run_updates_the_page_as_it_goes(browser: Any) -> None:
+def test_live_run_updates_the_page_as_it_goes(
+    browser: Any, free_port: Callable[[], int], artifacts: Path
+) -> None:
     from homebot.viz.viewer.live import run_live
 
     world = load_world("kejia_home")
     ep = Episode(world=world, command=DEMO_COMMAND, backend="symbolic")
-    port = _free_port()
+    port = free_port()
     box: dict[str, Any] = {}
     seen: list[int] = []
 
@@ -164,6 +126,6 @@ def test_live_run_updates_the_page_as_it_goes(browser: Any) -> None:
         # the page saw the run grow: more than one distinct count of steps while it ran
         assert len(set(seen)) >= 3, seen
         assert page.locator("#outcome").inner_text().startswith("success")
-        _shot(page, "viewer_live_end.png")
+        _shot(page, artifacts, "viewer_live_end.png")
     finally:
         server.should_exit = True
