@@ -1,4 +1,4 @@
-"""The fuzz harness over every input homebot reads (CI scale: 10,000 cases).
+"""The fuzz harness over every input homebot reads (CI scale: 10,000 cases, slow).
 
 0 tracebacks, 0 hangs over 10 s, 0 accepted-then-crashed and 0 messages that
 are not one short line, over world YAML, facts, the map editor's text format,
@@ -19,7 +19,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from fuzz_targets import TARGETS, Crash, run_case, run_target  # noqa: E402
 from homebot.errors import InputError  # noqa: E402
 
-#: Cases per target in the default run: 10,000 in all, weighted to the cheap targets.
+#: Cases per target at CI scale (the ``slow`` run): 10,000 in all, weighted to the cheap targets.
 CI_CASES = {
     "world": 2500,
     "facts": 1500,
@@ -35,14 +35,28 @@ def test_ci_scale_covers_every_target_with_ten_thousand_cases() -> None:
     assert sum(CI_CASES.values()) >= 10_000
 
 
-@pytest.mark.parametrize("name", sorted(CI_CASES))
-def test_fuzz_target(name: str) -> None:
-    tally = run_target(name, CI_CASES[name])
-    assert tally["cases"] == CI_CASES[name]
+#: The default run's share of that: a tenth of each target, the same generators and checks.
+QUICK_CASES = {name: n // 10 for name, n in CI_CASES.items()}
+
+
+def _fuzz(name: str, cases: int) -> None:
+    tally = run_target(name, cases)
+    assert tally["cases"] == cases
     shown = "; ".join(f"seed {seed}: {detail}" for _kind, detail, seed in tally["crashes"][:5])
     assert not tally["crashes"], f"{len(tally['crashes'])} broken cases: {shown}"
     # both sides are reached: the generators are not all garbage, nor all valid
     assert tally["accepted"] > 0 and tally["rejected"] > 0
+
+
+@pytest.mark.parametrize("name", sorted(QUICK_CASES))
+def test_fuzz_target_quick(name: str) -> None:
+    _fuzz(name, QUICK_CASES[name])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(CI_CASES))
+def test_fuzz_target(name: str) -> None:
+    _fuzz(name, CI_CASES[name])
 
 
 def test_the_harness_sees_a_traceback_a_late_crash_a_long_message_and_a_hang() -> None:

@@ -57,6 +57,7 @@ def _homebot(py: Path, *args: str) -> subprocess.CompletedProcess[str]:
     )  # fmt: skip
 
 
+@pytest.mark.slow  # builds a virtual environment and installs a package into it
 def test_third_party_planner_and_backend_via_entry_points(
     plugin_python: Path, tmp_path: Path
 ) -> None:

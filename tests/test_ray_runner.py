@@ -12,7 +12,7 @@ import ray  # a dependency of the test extra: the test fails, never skips, witho
 from homebot.eval.bench import bench, episodes_of
 from homebot.eval.runner import run_local
 
-pytestmark = pytest.mark.ray
+pytestmark = [pytest.mark.ray, pytest.mark.slow]  # a local Ray instance takes ~10 s to start
 
 
 _TIMEOUT = 180  # seconds: the whole Ray test fails rather than hangs
