@@ -151,7 +151,7 @@ function setDoc(doc, reset) {
   buildMarks(doc);
   if (reset) V.t = 0;
   V.t = Math.min(V.t, doc.duration || 0);
-  V.lastIdx = -2; V.lastStep = -2; V.lastLook = -2; V.lastAssume = -2;
+  V.lastIdx = -2; V.lastStep = -2; V.lastLook = -2; V.lastAssume = -2; V.robotBuilt = false;
   render();
 }
 
@@ -433,15 +433,24 @@ function updateAssumptions(t) {
 }
 
 function updateRobot(t, pose, state) {
-  if (!pose) { $("robot-info").textContent = "no poses in this trace"; return; }
+  const box = $("robot-info");
+  if (!pose) { box.textContent = "no poses in this trace"; V.robotBuilt = false; return; }
+  if (!V.robotBuilt) { // the structure once; each frame only changes the texts that moved
+    box.innerHTML = 'at (<span id="rx"></span>, <span id="ry"></span>) heading <span id="rh"></span>°' +
+      ' in <span id="room"></span><span id="near-at">, near </span><span id="near"></span><span id="held"></span>';
+    V.robotBuilt = true;
+  }
   const [x, y, yaw] = pose;
   const held = Object.entries(state.objects).filter(([, o]) => o[0] === "held:robot").map(([k]) => k);
   const near = nearest(x, y);
-  const html =
-    `at (<span id="rx">${x.toFixed(2)}</span>, <span id="ry">${y.toFixed(2)}</span>) heading ${(yaw * 180 / Math.PI).toFixed(0)}°` +
-    ` in <span id="room">${esc(roomAt(x, y))}</span>` + (near ? `, near <span id="near">${esc(near)}</span>` : `<span id="near"></span>`) +
-    (held.length ? `, holding ${esc(held.join(", "))}` : "");
-  if (html !== V.robotHtml) { $("robot-info").innerHTML = html; V.robotHtml = html; }
+  const set = (id, text) => { const el = $(id); if (el.textContent !== text) el.textContent = text; };
+  set("rx", x.toFixed(2));
+  set("ry", y.toFixed(2));
+  set("rh", (yaw * 180 / Math.PI).toFixed(0));
+  set("room", roomAt(x, y));
+  set("near", near);
+  $("near-at").hidden = !near;
+  set("held", held.length ? `, holding ${held.join(", ")}` : "");
 }
 
 function render() {
