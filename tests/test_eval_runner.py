@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import signal
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -16,6 +15,7 @@ from homebot.eval.episode import EpisodeSpec, Row, run_one
 from homebot.eval.report import report
 from homebot.eval.results import read_rows, write_rows
 from homebot.eval.runner import run_local
+from homebot.planning.plan import NoPlan, NoPlanReason
 from homebot.planning.planner import Planner, get_planner
 
 
@@ -47,19 +47,21 @@ class _Crash(Planner):
 
 
 class _Slow(Planner):
+    """A slow planner that keeps to its wall limit (where the episode's hang guard reaches it)."""
+
     name = "slow"
 
     def _plan(self, domain, problem, limits):  # type: ignore[no-untyped-def]
-        time.sleep(20)
-        raise AssertionError("not reached")
+        assert limits.timeout is not None and limits.timeout <= 0.5  # the guard's time left
+        time.sleep(limits.timeout)
+        return NoPlan(NoPlanReason.TIMEOUT, "out of time", self.name, 0.0)
 
 
 class _Deaf(Planner):
     name = "deaf"
 
     def _plan(self, domain, problem, limits):  # type: ignore[no-untyped-def]
-        signal.signal(signal.SIGALRM, signal.SIG_IGN)  # beyond the in-process guard
-        time.sleep(30)
+        time.sleep(30)  # ignores its wall limit: only the pool can end it
         raise AssertionError("not reached")
 
 

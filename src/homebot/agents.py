@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 import numpy as np
 
 from homebot.errors import InputError, UnknownNameError
+from homebot.hang_guard import check as check_hang_guard
 
 if TYPE_CHECKING:
     from homebot.env import HomebotEnv
@@ -165,6 +166,7 @@ def run_agent(env: HomebotEnv, agent: Agent, seed: int | None = None) -> dict[st
     obs, info = env.reset(seed=seed)
     agent.reset(seed)
     while not env.status:
+        check_hang_guard()  # the episode's wall-clock guard, at a safe point (between actions)
         action = agent.act(obs, info)
         if action is None:
             env.give_up(getattr(agent, "reason", "") or f"agent {agent.name} has no action")

@@ -2,12 +2,13 @@
 
 :func:`run_one` never raises for what happens inside the episode: bad input
 in the command becomes status ``rejected``, an exception anywhere becomes
-``crashed`` with the exception's message, a wall-clock overrun (guarded by
-``SIGALRM`` where available) becomes ``hang``, and a sim-time overrun is a
-``timeout``. Success is checked against the scenario's expected goal in the
-backend's *truth* at the end; an executive that reports success while the
-truth disagrees (a false detection handed over the wrong thing) gives
-``goal_not_met``.
+``crashed`` with the exception's message, a wall-clock overrun (the
+cooperative guard of :mod:`homebot.hang_guard`, checked between actions and
+planning calls and stopping a running solve, never a signal) becomes
+``hang``, and a sim-time overrun is a ``timeout``. Success is checked
+against the scenario's expected goal in the backend's *truth* at the end;
+an executive that reports success while the truth disagrees (a false
+detection handed over the wrong thing) gives ``goal_not_met``.
 
 Seeds: one :class:`numpy.random.SeedSequence` of ``(scenario seed, run
 seed)`` is split into a stream that realises the uncertainty and a stream
@@ -27,11 +28,7 @@ from __future__ import annotations
 
 import json
 import re
-import signal
-import threading
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
 from dataclasses import asdict, dataclass, fields
 from functools import lru_cache
 from pathlib import Path
@@ -44,6 +41,7 @@ from homebot.eval.expect import check_expects
 from homebot.eval.scenario import HomeSpec, Scenario, _world_cached, world_of
 from homebot.executive.trace import Trace
 from homebot.fileio import atomic_write_text
+from homebot.hang_guard import Guard, HangGuardHit, hang_guard
 from homebot.language.frames import Frame
 from homebot.pipeline import EpisodeInputs, execute
 from homebot.planning.domain import load_domain
@@ -144,34 +142,6 @@ def seeds_for(base: int, n: int) -> list[int]:
     return list(range(base, base + n))
 
 
-class _WallClock(Exception):
-    pass
-
-
-@contextmanager
-def _wall_guard(seconds: float) -> Iterator[None]:
-    """Raise :class:`_WallClock` inside the block after ``seconds`` (main thread only)."""
-    usable = hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread()
-    if not usable:
-        yield
-        return
-
-    def _alarm(signum: int, frame: Any) -> None:
-        raise _WallClock()
-
-    outer, _interval = signal.getitimer(signal.ITIMER_REAL)  # an enclosing timer, kept running
-    t0 = time.monotonic()
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds if outer <= 0 else min(seconds, outer))
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0.0)
-        signal.signal(signal.SIGALRM, old)
-        if outer > 0:
-            signal.setitimer(signal.ITIMER_REAL, max(1e-3, outer - (time.monotonic() - t0)))
-
-
 @lru_cache(maxsize=4)
 def _domain(name: str) -> Domain:
     return load_domain(name)
@@ -252,7 +222,7 @@ def inputs_for(spec: EpisodeSpec) -> EpisodeInputs:
     )
 
 
-def _run(spec: EpisodeSpec, trace: Trace) -> Row:
+def _run(spec: EpisodeSpec, trace: Trace, guard: Guard | None) -> Row:
     s = spec.scenario
     lim = s.limits
     if spec.planner.startswith("agent:"):  # a closed-loop agent chooses every action
@@ -287,6 +257,8 @@ def _run(spec: EpisodeSpec, trace: Trace) -> Row:
         return _row(
             spec, "timeout", f"sim time budget of {lim.max_sim_time:g} s overrun", **figures
         )
+    if guard is not None and guard.hit:  # the executive stopped at the hang guard
+        return _row(spec, "hang", result.reason, **figures)
     if str(result.status) != "success":
         return _row(spec, str(result.status), result.reason, **figures)
     ok, why = check_expects(s.expect, backend.truth, backend.snapshot(), inputs.truth)
@@ -306,10 +278,10 @@ def run_scenario(spec: EpisodeSpec) -> tuple[Row, Trace]:
     t0 = time.perf_counter()
     trace = Trace(command=spec.scenario.command or "")
     try:
-        with _wall_guard(spec.scenario.limits.wall_time):
-            row = _run(spec, trace)
-    except _WallClock:
-        row = _row(spec, "hang", f"wall-clock guard of {spec.scenario.limits.wall_time:g} s hit")
+        with hang_guard(spec.scenario.limits.wall_time) as guard:
+            row = _run(spec, trace, guard)
+    except HangGuardHit as hit:  # a safe point outside the executive (an agent's loop)
+        row = _row(spec, "hang", str(hit))
     except Exception as exc:  # noqa: BLE001 - isolation: any crash is this episode's failure
         row = _row(spec, "crashed", f"{type(exc).__name__}: {exc}")
     wall = round(time.perf_counter() - t0, 6)

@@ -8,7 +8,10 @@ into the beliefs. When an assumption fails (findObj sees no beer) it drops
 it, remembers the location as searched, makes the next assumption by the
 priors and replans; a hypothetical object is bound to the real one when it
 is seen. Replans and consecutive failures are bounded, and the task ends
-with a named failure rather than a loop.
+with a named failure rather than a loop. The episode's wall-clock hang
+guard (:mod:`homebot.hang_guard`) is checked before every planning call
+and every action and after every planning call; once it has passed, the
+run ends ``cancelled`` with the guard's reason.
 """
 
 from __future__ import annotations
@@ -16,6 +19,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, replace
 
+from homebot import hang_guard
 from homebot.executive.trace import Trace
 from homebot.knowledge.beliefs import Beliefs
 from homebot.outcome import Outcome, Status
@@ -88,6 +92,9 @@ class Executive:
         except _Fail as f:
             beliefs = self._latest  # what the robot knew when it gave up
             status, reason = f.status, f.reason
+        except hang_guard.HangGuardHit as hit:  # a safe point found the guard passed
+            beliefs = self._latest
+            status, reason = Status.CANCELLED, str(hit)
         trace.status = str(status)
         trace.reason = reason
         trace.add(self.backend.time, "task_end", status=str(status), reason=reason)
@@ -125,6 +132,7 @@ class Executive:
                         Status.EXECUTION_FAILED, f"gave up after {self.budget.max_replans} replans"
                     )
             first = False
+            hang_guard.check()
             plan = self._plan(beliefs, sub, trace)
             beliefs, ok, failed = self._execute(task, sub, plan, beliefs, model, trace)
             self._latest = beliefs
@@ -138,6 +146,7 @@ class Executive:
         problem = beliefs.problem(sub.goal, sub.goal_not)
         result = self.planner.plan(self.domain, problem, self.budget.planning)
         self._planning_times.append(result.planning_time)
+        hang_guard.check()  # a planner stopped by the guard is not a verdict on the goal
         if isinstance(result, NoPlan):
             trace.add(
                 self.backend.time, "no_plan", reason=str(result.reason), message=result.message
@@ -185,6 +194,7 @@ class Executive:
                 )
                 trace.add(self.backend.time, "replan", cause=check.describe(steps[i:]))
                 return beliefs, False, False
+            hang_guard.check()
             ctx = ActionContext(dict(self._bindings), dict(self._kinds))
             t0 = self.backend.time
             trace.add(t0, "action_start", action=str(step))

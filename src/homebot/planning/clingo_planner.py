@@ -208,7 +208,7 @@ class ClingoPlanner(Planner):
     def _plan(
         self, domain: Domain, problem: Problem, limits: Limits
     ) -> tuple[GroundAction, ...] | NoPlan:
-        deadline = None if limits.timeout is None else time.perf_counter() + limits.timeout
+        deadline = None if limits.timeout is None else time.monotonic() + limits.timeout
         # the routes read doors only; the whole problem's model is the one the replay shares
         model = model_for(domain, problem.statics)
         if self.prune:
@@ -460,7 +460,7 @@ def _solve_once(
     call, which on a loaded machine waits for the scheduler);
     :class:`_Watchdog` interrupts it at the deadline.
     """
-    if deadline is not None and deadline - time.perf_counter() <= 0:
+    if deadline is not None and deadline - time.monotonic() <= 0:
         return NoPlanReason.TIMEOUT
     best: list[clingo.Symbol] = []
 
@@ -493,7 +493,7 @@ class _Watchdog:
 
 
 class _SharedTimer:
-    """Calls functions at their ``time.perf_counter()`` deadlines from one daemon thread.
+    """Calls functions at their ``time.monotonic()`` deadlines from one daemon thread.
 
     One thread for every solve instead of one new timer thread per solve
     (starting a thread cost a planning call about 0.2 ms of CPU). Functions
@@ -533,7 +533,7 @@ class _SharedTimer:
     def _run(self, cond: threading.Condition) -> None:
         with cond:
             while cond is self._cond:
-                now = time.perf_counter()
+                now = time.monotonic()
                 for key in [k for k, (when, _) in self._due.items() if when <= now]:
                     self._due.pop(key)[1]()
                 nxt = min((when for when, _ in self._due.values()), default=None)

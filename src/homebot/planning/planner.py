@@ -17,6 +17,7 @@ from dataclasses import dataclass, replace
 from typing import ClassVar, TypeVar
 
 from homebot.errors import HomebotError, InputError, UnknownNameError
+from homebot.hang_guard import remaining
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, Plan, validate_plan
 from homebot.planning.problem import Problem
@@ -67,6 +68,19 @@ class Limits:
     timeout: float | None = None
 
 
+def _guarded(limits: Limits) -> Limits:
+    """``limits`` with the episode's hang guard (:mod:`homebot.hang_guard`) as its wall limit.
+
+    The guard's time left becomes ``timeout`` (the smaller one when the
+    caller asked for a wall limit too), so every planner stops at it in its
+    own safe way; without a guard the limits are unchanged.
+    """
+    left = remaining()
+    if left is None:
+        return limits
+    return replace(limits, timeout=left if limits.timeout is None else min(left, limits.timeout))
+
+
 class PlannerBug(HomebotError):
     """A planner returned a plan that does not replay: a bug, not bad input."""
 
@@ -78,7 +92,7 @@ class Planner(ABC):
 
     def plan(self, domain: Domain, problem: Problem, limits: Limits | None = None) -> Plan | NoPlan:
         """Find a plan for ``problem`` in ``domain`` within ``limits``."""
-        limits = limits or Limits()
+        limits = _guarded(limits or Limits())
         problem.validate_names()
         start = time.perf_counter()
         result = self._plan(domain, problem, limits)

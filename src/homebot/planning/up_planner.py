@@ -314,7 +314,7 @@ class UnifiedPlanner(Planner):
         from unified_planning.io import PDDLReader
         from unified_planning.shortcuts import OneshotPlanner
 
-        deadline = None if limits.timeout is None else time.perf_counter() + limits.timeout
+        deadline = None if limits.timeout is None else time.monotonic() + limits.timeout
         problem = _prune(domain, problem, self.prune)
         self.calls += 1
         if self.pddl_dir is not None:
@@ -336,7 +336,7 @@ class UnifiedPlanner(Planner):
                         f"the engine cannot handle this domain ({_kind_gap(engine, up_problem)})",
                         "use the default engine fast-downward",
                     )
-                left = None if deadline is None else max(deadline - time.perf_counter(), 0.01)
+                left = None if deadline is None else max(deadline - time.monotonic(), 0.01)
                 with warnings.catch_warnings():
                     # pyperplan ignores timeouts and says so on every call
                     warnings.filterwarnings("ignore", "(?i).*does not support timeout")
