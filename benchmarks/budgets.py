@@ -1,17 +1,24 @@
-"""Machine-independent budgets: how much search the ``standard`` suite needs, and load checks.
+"""Machine-independent budgets: how much search the bundled suites need, and load checks.
 
 Usage (prints one JSON document)::
 
-    python benchmarks/budgets.py conflicts [--episodes 200] [--level high]
+    python benchmarks/budgets.py conflicts [--suite smoke --suite standard] [--out DIR]
     python benchmarks/budgets.py load [--episodes 10]
 
-* ``conflicts``: runs ``standard`` episodes in this process and records the
-  clingo conflicts of every solved horizon (the unit of
-  ``Limits.max_conflicts``): max, 99th percentile, median, and how far the
-  default budget (``DEFAULT_MAX_CONFLICTS``) is above the hardest solve.
-* ``load``: runs the same episodes alone and beside two busy processes (a
-  CPU hog on each of two cores) and reports whether every row and trace is
-  identical, with the CPU and wall time of each pass.
+* ``conflicts``: runs every episode of each suite in this process (the
+  bench itself, ``bench(suite, workers=1)``; with ``--out DIR`` it writes
+  the bench folder ``DIR/<suite>``, the same folder ``homebot bench SUITE
+  --workers 1 --out DIR/<suite>`` writes, and ``--resume`` finishes one)
+  and records the clingo conflicts of every solve (the unit of
+  ``Limits.max_conflicts``, a budget per solve). For every ASP planning call
+  that found a plan, the conflicts of its hardest solve are what that plan
+  *needs*: the largest of them over the suite, beside the default budget
+  (``DEFAULT_MAX_CONFLICTS``), says how far the default is from deciding a
+  verdict. Calls the budget ended (``NoPlan(search_limit)``) are listed by
+  row: each is a verdict the default decided.
+* ``load``: runs a spread of ``standard`` episodes alone and beside two busy
+  processes (a CPU hog on each of two cores) and reports whether every row
+  and trace is identical, with the CPU and wall time of each pass.
 """
 
 from __future__ import annotations
@@ -21,50 +28,98 @@ import json
 import subprocess
 import sys
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+import homebot.eval.episode as episode_mod
 import homebot.planning.clingo_planner as cp
-from homebot.eval.bench import episodes_of
+from homebot.eval.bench import bench, episodes_of
 from homebot.eval.episode import run_scenario
+from homebot.planning.plan import NoPlan, NoPlanReason, Plan
 from homebot.planning.planner import DEFAULT_MAX_CONFLICTS
 
 
-def conflicts(n: int, level: str | None) -> dict[str, Any]:
-    """Conflicts per solved horizon over the first ``n`` episodes (spread over the suite)."""
-    seen: list[int] = []
-    original = cp._solve_once
+class _Meter:
+    """Conflicts of every solve, grouped by planning call and episode (patches clingo_planner)."""
 
-    def counting(ctl: Any, deadline: float | None) -> Any:
-        out = original(ctl, deadline)
-        seen.append(int(ctl.statistics["solving"]["solvers"]["conflicts"]))
-        return out
+    def __init__(self) -> None:
+        self.episode = ""
+        self.solves: list[int] = []  # of the running planning call
+        self.found: list[tuple[int, str]] = []  # (hardest solve of a call with a plan, row id)
+        self.all_solves: list[int] = []
+        self.stopped: list[str] = []  # row ids of calls ended by the conflict budget
+        self.calls = 0
 
-    cp._solve_once = counting
-    _, eps = episodes_of("standard", level=level)
-    step = max(1, len(eps) // n)
-    sample = eps[::step][:n]
-    t0 = time.process_time()
-    statuses: dict[str, int] = {}
-    for e in sample:
-        row, _ = run_scenario(e)
-        statuses[row.status] = statuses.get(row.status, 0) + 1
-    cpu = time.process_time() - t0
-    cp._solve_once = original
-    arr = np.array(seen or [0])
-    return {
-        "episodes": len(sample),
-        "level": level or "suite levels",
-        "solves": len(seen),
-        "conflicts_max": int(arr.max()),
-        "conflicts_p99": float(np.percentile(arr, 99)),
-        "conflicts_median": float(np.median(arr)),
-        "default_budget": DEFAULT_MAX_CONFLICTS,
-        "budget_over_max": round(DEFAULT_MAX_CONFLICTS / max(1, int(arr.max())), 1),
-        "statuses": statuses,
-        "cpu_s": round(cpu, 2),
-    }
+    def install(self) -> None:
+        solve_once, plan, run = cp._solve_once, cp.ClingoPlanner.plan, episode_mod.run_scenario
+        meter = self
+
+        def counting(ctl: Any, deadline: float | None) -> Any:
+            out = solve_once(ctl, deadline)
+            n = int(ctl.statistics["solving"]["solvers"]["conflicts"])
+            meter.solves.append(n)
+            meter.all_solves.append(n)
+            return out
+
+        def planning(self: Any, domain: Any, problem: Any, limits: Any = None) -> Any:
+            meter.solves = []
+            result = plan(self, domain, problem, limits)
+            meter.calls += 1
+            if isinstance(result, Plan):
+                meter.found.append((max(meter.solves, default=0), meter.episode))
+            elif isinstance(result, NoPlan) and result.reason is NoPlanReason.SEARCH_LIMIT:
+                meter.stopped.append(meter.episode)
+            return result
+
+        def episode(spec: Any) -> Any:
+            meter.episode = spec.id
+            return run(spec)
+
+        cp._solve_once = counting
+        cp.ClingoPlanner.plan = planning  # type: ignore[method-assign]
+        episode_mod.run_scenario = episode
+
+
+def conflicts(suites: list[str], out: str | None, resume: bool) -> dict[str, Any]:
+    """Every episode of ``suites`` in this process, with the conflicts each plan needed."""
+    doc: dict[str, Any] = {"default_budget": DEFAULT_MAX_CONFLICTS, "suites": {}}
+    for suite in suites:
+        meter = _Meter()
+        meter.install()
+        t0, c0 = time.perf_counter(), time.process_time()
+        folder = None if out is None else Path(out) / suite
+        result = bench(suite, workers=1, out=folder, resume=resume, progress=True)
+        statuses: dict[str, int] = {}
+        for row in result.rows:
+            statuses[row.status] = statuses.get(row.status, 0) + 1
+        needed = np.array([n for n, _ in meter.found] or [0])
+        hardest = max(meter.found, default=(0, ""))
+        doc["suites"][suite] = {
+            "episodes": len(result.rows),
+            "statuses": statuses,
+            "asp_calls": meter.calls,
+            "calls_with_a_plan": len(meter.found),
+            "solves": len(meter.all_solves),
+            "plan_needs_conflicts_max": int(needed.max()),
+            "plan_needs_conflicts_p99": float(np.percentile(needed, 99)),
+            "plan_needs_conflicts_median": float(np.median(needed)),
+            "hardest_plan_row": hardest[1],
+            "any_solve_conflicts_max": max(meter.all_solves, default=0),
+            "budget_over_hardest_plan": round(DEFAULT_MAX_CONFLICTS / max(1, hardest[0]), 1),
+            "calls_stopped_by_the_budget": len(meter.stopped),
+            "rows_stopped_by_the_budget": sorted(set(meter.stopped)),
+            "folder": None if folder is None else str(folder),
+            "cpu_s": round(time.process_time() - c0, 1),
+            "wall_s": round(time.perf_counter() - t0, 1),
+        }
+        cp._solve_once, cp.ClingoPlanner.plan = _ORIGINAL[0], _ORIGINAL[1]  # type: ignore[method-assign]
+        episode_mod.run_scenario = _ORIGINAL[2]
+    return doc
+
+
+_ORIGINAL = (cp._solve_once, cp.ClingoPlanner.plan, episode_mod.run_scenario)
 
 
 def load(n: int) -> dict[str, Any]:
@@ -101,12 +156,16 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="mode", required=True)
     c = sub.add_parser("conflicts")
-    c.add_argument("--episodes", type=int, default=200)
-    c.add_argument("--level", default=None)
+    c.add_argument("--suite", action="append", default=None, help="smoke, standard or a file")
+    c.add_argument("--out", default=None, help="write the bench folders DIR/<suite>")
+    c.add_argument("--resume", action="store_true", help="finish the folders in --out")
     lo = sub.add_parser("load")
     lo.add_argument("--episodes", type=int, default=10)
     args = ap.parse_args()
-    doc = conflicts(args.episodes, args.level) if args.mode == "conflicts" else load(args.episodes)
+    if args.mode == "conflicts":
+        doc = conflicts(args.suite or ["smoke", "standard"], args.out, args.resume)
+    else:
+        doc = load(args.episodes)
     json.dump(doc, sys.stdout, indent=2)
     sys.stdout.write("\n")
 

@@ -73,6 +73,12 @@ def test_bench_rows_replay_identically(
     # a row by its number in results.csv names the same row
     code, doc = _json_of(capsys, ["replay", str(folder), "3", "--json"])
     assert code == 0 and doc["id"] == row_id(result.rows[2].scenario, "asp", 0)
+    # every failed row at once: each has its trace, and each comes out identical
+    assert main(["replay", str(folder), "--all"]) == 0
+    failed = sum(not r.success for r in result.rows)
+    assert f"{failed} of {failed} failed rows replayed identically" in capsys.readouterr().out
+    assert main(["replay", str(folder), "3", "--all"]) == 2
+    assert main(["replay", str(folder)]) == 2
 
 
 @pytest.mark.slow
@@ -103,6 +109,16 @@ def test_replay_says_when_a_row_differs(
         assert (
             code == 1 and out["same_trace"] is False and "trace plans differs" in out["differences"]
         )
+        code, out = _json_of(capsys, ["replay", str(folder), "--all", "--json"])
+        ident = row_id(row.scenario, row.planner, row.seed)
+        assert code == 1 and [d["id"] for d in out["differ"]] == [ident]
+        assert out["identical"] == out["failed_rows"] - 1
+    finally:
+        path.write_text(saved)
+    path.unlink()  # a failed row without its trace is not reproduced either
+    try:
+        code, out = _json_of(capsys, ["replay", str(folder), "--all", "--json"])
+        assert code == 1 and out["no_trace"] == 1
     finally:
         path.write_text(saved)
     assert main(["replay", str(folder), "no_such_row/asp/0"]) == 2

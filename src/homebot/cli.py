@@ -754,14 +754,30 @@ def bench(
 @app.command()
 def replay(
     directory: Annotated[Path, typer.Argument(help="a folder written by homebot bench --out")],
-    row: Annotated[str, typer.Argument(help="scenario/planner/seed, or the row's number")],
+    row: Annotated[
+        str | None, typer.Argument(help="scenario/planner/seed, or the row's number")
+    ] = None,
+    all_failed: Annotated[
+        bool, typer.Option("--all", help="replay every failed row instead of one ROW")
+    ] = False,
     as_json: JsonOpt = False,
     trace_out: Annotated[Path | None, typer.Option("--out", help="write the new trace")] = None,
 ) -> None:
-    """Run one row of a bench folder again; exit 0 when row and trace are reproduced."""
+    """Run one row of a bench folder again; exit 0 when row and trace are reproduced.
+
+    With --all, every failed row: exit 0 when each one has its kept trace and
+    both row and trace come out identical; the count is printed.
+    """
     from homebot.eval.replay import replay as run_replay
     from homebot.fileio import atomic_write_text
 
+    if all_failed:
+        if row is not None or trace_out is not None:
+            raise InputError("--all", "replays every failed row: give no ROW and no --out")
+        _replay_all(directory, as_json)
+        return
+    if row is None:
+        raise InputError("ROW", "give one ROW or --all", "homebot replay DIR ROW, or DIR --all")
     r = run_replay(directory, row)
     if trace_out is not None:
         atomic_write_text(trace_out, json.dumps(r.trace, indent=1) + "\n")
@@ -783,6 +799,35 @@ def replay(
         for line in r.differences():
             out.print(f"  {line}")
     if not r.identical:
+        raise _Exit(1)
+
+
+def _replay_all(directory: Path, as_json: bool) -> None:
+    """``homebot replay DIR --all``: every failed row again, one line per row that differs."""
+    from homebot.eval.replay import replay_failed
+
+    total = same = missing = 0
+    differ: list[dict[str, Any]] = []
+    for r in replay_failed(directory):
+        total += 1
+        if r.same_trace is None:
+            missing += 1
+        if r.identical and r.same_trace is not None:
+            same += 1
+            continue
+        why = r.differences() or ["no kept trace"]
+        differ.append({"id": r.id, "differences": why})
+        if not as_json:
+            out.print(f"{r.id}: " + "; ".join(why))
+    if as_json:
+        doc = {"failed_rows": total, "identical": same, "no_trace": missing, "differ": differ}
+        sys.stdout.write(json.dumps(doc, indent=2) + "\n")
+    else:
+        out.print(
+            f"{same} of {total} failed rows replayed identically (row and kept trace); "
+            f"{missing} without a kept trace"
+        )
+    if same != total:
         raise _Exit(1)
 
 

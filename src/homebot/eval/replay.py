@@ -7,12 +7,17 @@ or its 1-based position in ``results.csv``, and run through the same
 function the batch ran (:func:`homebot.eval.episode.run_scenario`). The
 new row is compared with the recorded one and the new trace with the kept
 trace file, both without wall-clock figures.
+
+:func:`replay_failed` (``homebot replay DIR --all``) does that for every
+failed row of the folder in one process (the suite expanded once): each
+must have its kept trace, and both row and trace must come out identical.
 """
 
 from __future__ import annotations
 
 import json
 import os
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -23,7 +28,7 @@ from homebot.eval.folder import TRACES_DIR, read_run, suite_ref
 from homebot.eval.results import read_rows
 from homebot.executive.trace import comparable
 
-__all__ = ["Replay", "replay", "find_episode", "read_trace"]
+__all__ = ["Replay", "replay", "replay_failed", "find_episode", "read_trace"]
 
 
 @dataclass(frozen=True)
@@ -92,8 +97,8 @@ def read_trace(path: Path) -> dict[str, Any]:
     return data
 
 
-def find_episode(folder: Path, row: str) -> tuple[EpisodeSpec, Row | None]:
-    """The episode of ``row`` (an id or a 1-based position) and its recorded row."""
+def _episodes(folder: Path) -> tuple[dict[str, EpisodeSpec], list[Row]]:
+    """The folder's episodes by row id (the suite expanded again) and its recorded rows."""
     from homebot.eval.bench import episodes_of
 
     rec = read_run(folder)
@@ -105,6 +110,16 @@ def find_episode(folder: Path, row: str) -> tuple[EpisodeSpec, Row | None]:
             "restore the suite file the batch ran, or run the batch again",
         )
     rows = read_rows(folder) if (folder / "results.csv").exists() else []
+    _, eps = episodes_of(
+        rec.suite, rec.planners, seeds=rec.seeds, level=rec.level, backend=rec.backend,
+        limit=rec.limit, domain=rec.domain,
+    )  # fmt: skip
+    return {e.id: e for e in eps}, rows
+
+
+def find_episode(folder: Path, row: str) -> tuple[EpisodeSpec, Row | None]:
+    """The episode of ``row`` (an id or a 1-based position) and its recorded row."""
+    by_id, rows = _episodes(folder)
     wanted = row
     if row.isdigit():
         n = int(row)
@@ -114,11 +129,6 @@ def find_episode(folder: Path, row: str) -> tuple[EpisodeSpec, Row | None]:
             )
         r = rows[n - 1]
         wanted = row_id(r.scenario, r.planner, r.seed)
-    _, eps = episodes_of(
-        rec.suite, rec.planners, seeds=rec.seeds, level=rec.level, backend=rec.backend,
-        limit=rec.limit, domain=rec.domain,
-    )  # fmt: skip
-    by_id = {e.id: e for e in eps}
     if wanted not in by_id:
         raise UnknownNameError("ROW", "row", wanted, by_id)
     recorded = {row_id(r.scenario, r.planner, r.seed): r for r in rows}
@@ -138,6 +148,10 @@ def replay(directory: str | os.PathLike[str], row: str) -> Replay:
     """
     folder = Path(directory)
     spec, recorded = find_episode(folder, row)
+    return _run_again(folder, spec, recorded)
+
+
+def _run_again(folder: Path, spec: EpisodeSpec, recorded: Row | None) -> Replay:
     new_row, trace = run_scenario(spec)
     kept = folder / TRACES_DIR / trace_file(spec.scenario.name, spec.planner, spec.seed)
     return Replay(
@@ -147,3 +161,28 @@ def replay(directory: str | os.PathLike[str], row: str) -> Replay:
         recorded_row=recorded,
         recorded_trace=read_trace(kept) if kept.exists() else None,
     )
+
+
+def replay_failed(
+    directory: str | os.PathLike[str], *, progress: Callable[[int, int], None] | None = None
+) -> Iterator[Replay]:
+    """Run every failed row of the bench folder ``directory`` again, in ``results.csv`` order.
+
+    A failed row is one that is not ``success``; each one's kept trace is
+    read (a missing one makes :attr:`Replay.same_trace` ``None``: the caller
+    counts it as not reproduced, since ``--traces failed`` keeps them all).
+    ``progress(done, total)`` is called before each row.
+
+    Raises:
+        InputError: no run record, a changed suite, a row the suite no longer has.
+    """
+    folder = Path(directory)
+    by_id, rows = _episodes(folder)
+    failed = [r for r in rows if not r.success]
+    for i, r in enumerate(failed):
+        if progress is not None:
+            progress(i, len(failed))
+        ident = row_id(r.scenario, r.planner, r.seed)
+        if ident not in by_id:
+            raise UnknownNameError(f"{folder / 'results.csv'}", "row", ident, by_id)
+        yield _run_again(folder, by_id[ident], r)
