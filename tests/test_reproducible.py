@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -64,6 +65,29 @@ def _replays_identically(
         assert doc["trace"]["plans"] or doc["row"]["status"] == "rejected", ident
 
 
+def _homebot_run_gives_the_kept_trace(
+    folder: Path, row: Row, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``homebot run COMMAND --world <the folder's world file> --seed <backend seed>``
+    gives the bench row's kept trace (a row without uncertainty: its truth is the
+    declared world, as in ``homebot run``)."""
+    kept = json.loads(
+        (folder / "traces" / trace_file(row.scenario, row.planner, row.seed)).read_text()
+    )
+    world_file = folder / "worlds" / f"{row.world}.yaml"
+    world = str(world_file) if world_file.exists() else row.world
+    argv = ["run", kept["command"], "--world", world, "--json"]
+    code, trace = _json_of(capsys, [*argv, "--seed", str(kept["metrics"]["backend_seed"])])
+    assert code == (0 if row.exec_status == "success" else 1)
+    a, b = comparable(kept), comparable(trace)
+    for d in (a, b):
+        for k in ("scenario", "planner", "seed"):
+            d["metrics"].pop(k, None)
+        for k in ("row_status", "row_reason"):  # the bench's verdict beside the executive's
+            d["outcome"].pop(k, None)
+    assert a == b, row_id(row.scenario, row.planner, row.seed)
+
+
 def test_bench_rows_replay_identically(
     smoke12: tuple[Path, BenchResult], capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -90,6 +114,28 @@ def test_fifty_bench_rows_replay_with_identical_rows_and_traces(
     kept = sorted(p.name for p in (folder / "traces").iterdir())
     assert kept == sorted(trace_file(r.scenario, r.planner, r.seed) for r in result.rows)
     _replays_identically(folder, result.rows, capsys)
+    # the rows without uncertainty are `homebot run` with the folder's world file
+    plain = [r for r in result.rows if r.level == "none"]
+    assert len(plain) >= 20
+    for row in plain:
+        _homebot_run_gives_the_kept_trace(folder, row, capsys)
+
+
+def test_a_bench_row_is_homebot_run_with_its_world_file(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the fast variant of the fifty: one row without uncertainty in a generated home
+    _, eps = episodes_of("smoke", limit=12)
+    picked = [
+        next(e for e in eps if e.scenario.level == "none" and not isinstance(e.scenario.world, str))
+    ]
+    from homebot.eval.folder import write_worlds
+
+    write_worlds(tmp_path, picked)
+    (tmp_path / "traces").mkdir()
+    for e in picked:
+        row = run_one(replace(e, trace_dir=str(tmp_path / "traces"), traces="all"))
+        _homebot_run_gives_the_kept_trace(tmp_path, row, capsys)
 
 
 def test_replay_says_when_a_row_differs(
