@@ -59,10 +59,10 @@ def _bench_folder(episodes: int) -> Path:
         rows = sum(1 for _ in (folder / "results.csv").open()) - 1
         if rows >= episodes:
             return folder
-    suite = load_suite("standard")
+    suite = load_suite("smoke")
     per_seed = max(1, len(suite.scenarios) * max(1, len(suite.planners)))
     seeds = math.ceil(episodes / per_seed)
-    bench("standard", workers=2, out=folder, seeds=seeds, backend="symbolic", limit=episodes)
+    bench("smoke", workers=2, out=folder, seeds=seeds, backend="symbolic", limit=episodes)
     return folder
 
 
