@@ -9,8 +9,9 @@ Needs Debian's chromium (``/usr/bin/chromium``) and Playwright. Figures:
 * ``page_load_s``: wall time from opening the page of the demo to its first
   drawn frame.
 * ``play_10x``: the demo played at 10× for ``--play-seconds`` of wall time:
-  frames drawn, frames whose gap exceeded 50 ms (``dropped``: at 60 Hz that is
-  three missed refreshes) and the longest gap; ``max_render_ms`` /
+  frames drawn, frames whose gap from the one before exceeded 25 ms
+  (``dropped``: at 60 Hz at least one refresh was missed), those over 50 ms
+  (``long_gaps``: three or more missed) and the longest gap; ``max_render_ms`` /
   ``mean_render_ms``: the page's own work per frame (drawing and panels), the
   part that does not depend on what else the machine runs: under 16.7 ms a
   frame fits a 60 Hz refresh.
@@ -118,6 +119,7 @@ def main() -> int:
         out["play_10x"] = {
             "frames": stats["frames"],
             "dropped": stats["dropped"],
+            "long_gaps": stats["long"],
             "max_gap_ms": round(stats["maxGap"] * 1000, 1),
             "max_render_ms": round(stats["maxRenderMs"], 2),
             "mean_render_ms": round(stats["renderMsTotal"] / max(1, stats["renders"]), 3),

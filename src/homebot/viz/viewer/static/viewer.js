@@ -5,7 +5,7 @@
 
 const V = (window.viewer = {
   kind: "", doc: null, t: 0, playing: false, speed: 10, live: false, done: true,
-  stats: { frames: 0, dropped: 0, maxGap: 0, renders: 0, maxRenderMs: 0, renderMsTotal: 0 },
+  stats: { frames: 0, dropped: 0, long: 0, maxGap: 0, renders: 0, maxRenderMs: 0, renderMsTotal: 0 },
   benchRows: [], sortKey: "scenario", sortDir: 1,
 });
 
@@ -507,7 +507,8 @@ function frame(now) {
   if (V.lastNow !== null) {
     const dt = (now - V.lastNow) / 1000;
     V.stats.frames++;
-    if (dt > 0.05) V.stats.dropped++;
+    if (dt > 0.025) V.stats.dropped++; // at 60 Hz: at least one refresh missed
+    if (dt > 0.05) V.stats.long++; // three or more missed
     V.stats.maxGap = Math.max(V.stats.maxGap, dt);
     V.t = Math.min(V.t + dt * V.speed, V.doc.duration || 0);
   }
