@@ -1,6 +1,7 @@
 """The viewer works from the installed package: a built wheel carries its page.
 
-Builds the project's wheel (pip, with build isolation), unpacks it, and serves
+Builds the project's wheel (pip, with build isolation) from a copy of the
+tracked files, unpacks it, and serves
 a bench folder from the unpacked copy in a fresh process, with nothing of the
 source tree on the path: the page, its script and style, and the bench's rows
 all answer. Slow: building a wheel takes tens of seconds.
@@ -10,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import socket
 import subprocess
 import sys
@@ -40,8 +42,18 @@ def _get(url: str) -> tuple[int, bytes]:
 def test_the_wheel_serves_the_viewer(tmp_path: Path) -> None:
     from homebot.eval.bench import bench
 
+    # a clean copy of the tracked files, as a user's checkout: no build/ or egg-info
+    # left by an earlier build can add files the package data does not name
+    listed = subprocess.run(
+        ["git", "-C", str(ROOT), "ls-files", "-z"], check=True, capture_output=True
+    ).stdout.decode()
+    source = tmp_path / "source"
+    for rel in filter(None, listed.split("\0")):
+        if (ROOT / rel).is_file():
+            (source / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(ROOT / rel, source / rel)
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(ROOT)],
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(source)],
         check=True, capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     (wheel,) = tmp_path.glob("homebot-*.whl")
