@@ -363,12 +363,18 @@ def _free_spot(
 
     zones = [_door_zone(d.rect) for d in doors]
 
-    def free(x: float, y: float) -> bool:
+    def free(x: float, y: float, strict: bool = True) -> bool:
         # off the furniture, and out of the floor a door needs (a body standing in a
-        # door's approach blocks the way through it)
+        # door's approach blocks the way through it); when a small room full of
+        # furniture has no such floor, out of the door openings at least
+        near_door = (
+            any(z.contains(x, y, margin=_BODY) for z in zones)
+            if strict
+            else any(d.rect.contains(x, y, margin=_BODY) for d in doors)
+        )
         return (
             not any(loc.rect.contains(x, y, margin=_BODY) for loc in locations)
-            and not any(z.contains(x, y, margin=_BODY) for z in zones)
+            and not near_door
             and all(math.hypot(x - p.x, y - p.y) >= 2 * _BODY for p in taken)
         )
 
@@ -378,10 +384,11 @@ def _free_spot(
         y = _r(rng.uniform(room.y1 + _BODY, room.y2 - _BODY))
         if free(x, y):
             return Pose(x, y, yaw)
-    for x in np.arange(room.x1 + _BODY, room.x2 - _BODY, 0.1):
-        for y in np.arange(room.y1 + _BODY, room.y2 - _BODY, 0.1):
-            if free(float(x), float(y)):
-                return Pose(_r(float(x)), _r(float(y)), yaw)
+    for strict in (True, False):
+        for x in np.arange(room.x1 + _BODY, room.x2 - _BODY, 0.1):
+            for y in np.arange(room.y1 + _BODY, room.y2 - _BODY, 0.1):
+                if free(float(x), float(y), strict):
+                    return Pose(_r(float(x)), _r(float(y)), yaw)
     cx, cy = room.center  # pragma: no cover - rooms are at least 3 m wide
     return Pose(cx, cy, yaw)  # pragma: no cover
 
