@@ -75,7 +75,13 @@ def test_help_imports_nothing_heavy() -> None:
 def test_world_check_needs_no_language_no_backend() -> None:
     mods = _modules_after(_cli("world", "check", "kejia_home"))
     # pydantic neither: typer's coercion of plain values is replaced (homebot.cli_coerce)
-    assert _loaded(mods, (*HEAVY, *RUN_MACHINERY, "pydantic", "pydantic_core")) == []
+    # World check runs the robot's physical feasibility with the body's own geometry
+    # (#11: costmap, stances, arm IK, camera), so numpy, numba, scipy, homebot.sim and
+    # homebot.nav load; language, planning, the episode path and the backends do not.
+    body = {"numpy", "numba", "scipy", "homebot.sim", "homebot.nav"}
+    allowed = tuple(m for m in (*HEAVY, *RUN_MACHINERY) if m not in body)
+    assert _loaded(mods, (*allowed, "pydantic", "pydantic_core")) == []
+    assert _loaded(mods, ("homebot.sim.kinematic", "homebot.sim.symbolic")) == []
 
 
 def test_parse_loads_spacy_without_its_cli_or_the_run_machinery() -> None:
