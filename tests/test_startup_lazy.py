@@ -93,6 +93,8 @@ def test_parse_loads_spacy_without_its_cli_or_the_run_machinery() -> None:
     assert _loaded(mods, ("spacy.cli", "requests", "weasel", "jinja2", "httpx2")) == []
     assert _loaded(mods, ("numba", "clingo", "scipy", "matplotlib", "gymnasium")) == []
     assert _loaded(mods, ("homebot.session", "homebot.planning", "homebot.sim")) == []
+    # every word is known: no typo repair, so no edit-distance library
+    assert _loaded(mods, ("rapidfuzz",)) == []
 
 
 @pytest.mark.slow  # imports spaCy and then all of spaCy's CLI: ~3 s CPU

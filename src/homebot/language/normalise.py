@@ -28,8 +28,6 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from rapidfuzz.distance import OSA
-
 from homebot.language.lexicon import EntryKind, Lexicon
 
 __all__ = ["Normalised", "normalise", "FUNCTION_TYPOS", "corrector_words"]
@@ -167,6 +165,8 @@ def _fix(word: str, known: frozenset[str], targets: dict[str, str]) -> str:
         return FUNCTION_TYPOS[low]
     if len(low) < _MIN_LEN or not low.isalpha():
         return low
+    from rapidfuzz.distance import OSA  # only for an unknown word (start-up of `homebot parse`)
+
     limit = 2 if len(low) >= _TWO_EDITS_FROM else 1
     best: list[tuple[int, str]] = []
     for t in targets:
