@@ -104,7 +104,7 @@ class Limits:
     max_sim_time: float = 1800.0
     max_replans: int = 12
     max_consecutive_failures: int = 4
-    max_horizon: int = PlanLimits.max_horizon
+    max_horizon: int | None = PlanLimits.max_horizon
     max_conflicts: int | None = PlanLimits.max_conflicts
     planning_timeout: float | None = None
     wall_time: float = 120.0
@@ -290,6 +290,9 @@ def limits_from_fields(f: Fields, base: Limits) -> Limits:
     conflicts = base.max_conflicts
     if b.has("max_conflicts"):
         conflicts = None if b.raw("max_conflicts") is None else b.integer("max_conflicts", low=1)
+    horizon = base.max_horizon
+    if b.has("max_horizon"):
+        horizon = None if b.raw("max_horizon") is None else b.integer("max_horizon", low=1)
     timeout = base.planning_timeout
     if b.has("planning_timeout"):
         timeout = b.number("planning_timeout", low=0.01)
@@ -299,7 +302,7 @@ def limits_from_fields(f: Fields, base: Limits) -> Limits:
         max_consecutive_failures=b.integer(
             "max_consecutive_failures", base.max_consecutive_failures, low=1
         ),
-        max_horizon=b.integer("max_horizon", base.max_horizon, low=1),
+        max_horizon=horizon,
         max_conflicts=conflicts,
         planning_timeout=timeout,
         wall_time=b.number("wall_time", base.wall_time, low=0.1),

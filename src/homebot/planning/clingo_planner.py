@@ -52,6 +52,11 @@ length minus the horizon. What is exact, and why:
   sees no place in the other rooms; routes between kept rooms still follow
   shortest paths of the whole door graph. :mod:`homebot.planning.relevance`
   gives the argument and its premises; outside them nothing is pruned.
+* Dominated pairs (:mod:`homebot.planning.dominance`): two adjacent solver
+  steps that a strictly shorter prefix (or one route step no longer) can
+  replace are forbidden; some shortest plan has none, so the search above
+  still returns a shortest plan, and its proofs that none is shorter get
+  cheaper.
 * With several shortest plans the one returned is whichever clingo finds
   first; the tests pin the paper's exact plans.
 
@@ -75,6 +80,7 @@ import clingo.ast
 
 from homebot.planning.asp import AspProgram, facts_to_asp, route_term, translate_domain
 from homebot.planning.atoms import Atom, parse_atom
+from homebot.planning.dominance import dominance_rules
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason
 from homebot.planning.planner import Limits, Planner, register_planner
@@ -260,7 +266,7 @@ def compressed_problem(
 #: Steps grounded by the first ground call, and by each later one. One call
 #: for several steps costs far less than one call a step (clingo's fixed cost
 #: per call dominates small problems); steps past the horizon stay inactive.
-FIRST_CHUNK = 8
+FIRST_CHUNK = 10
 CHUNK = 4
 #: Extra clingo options (measured in benchmarks/planning.py).
 SOLVER_OPTIONS: tuple[str, ...] = ()
@@ -293,6 +299,8 @@ def _solve(
         for stm in statements:
             builder.add(stm)
     ctl.add("base", [], facts_to_asp(problem, routes))
+    if routes:
+        ctl.add("step", ["t"], dominance_rules(domain, problem, frozenset(routes)))
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
     if deadline is None:
         return _search(ctl, problem, limits, None, routes, costly)
@@ -331,9 +339,9 @@ def _search(
         if h > horizons.grounded:
             if not horizons.goal_at(horizons.grounded) and horizons.saturated():
                 break  # the goal is out of reach even of the delete relaxation
-            horizons.ground(
-                min(cap, horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK))
-            )
+            upto = horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK)
+            # past a plan of ``best`` real steps only horizons below it are looked at
+            horizons.ground(min(cap, upto, cap if best is None else best[0] - 1))
         # no plan is shorter than the first step at which the grounder can derive the goal
         h = horizons.first_reachable(h)
         if h > horizons.grounded:

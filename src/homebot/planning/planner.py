@@ -52,7 +52,12 @@ class Limits:
     its budget gives ``NoPlan(search_limit)`` on every machine.
 
     Attributes:
-        max_horizon: the longest plan looked for (steps).
+        max_horizon: the longest plan looked for (steps), or ``None`` (the
+            default) for a limit derived from the problem: the ASP planner's
+            first plan bounds the rest of its search (an upper bound on the
+            shortest plan's length), a goal the delete relaxation never reaches
+            is unsatisfiable at once, and ``max_conflicts`` bounds each solve;
+            Fast Downward searches without a cost bound.
         max_conflicts: the ASP planner's budget: clingo conflicts a solve of one
             horizon may use (``--solve-limit``); ``None`` for no limit.
         max_memory_mb: Fast Downward's memory limit (translator and search), MiB.
@@ -61,7 +66,7 @@ class Limits:
             the machine's speed and load.
     """
 
-    max_horizon: int = 40
+    max_horizon: int | None = None
     max_conflicts: int | None = DEFAULT_MAX_CONFLICTS
     max_memory_mb: int = DEFAULT_MAX_MEMORY_MB
     timeout: float | None = None

@@ -29,7 +29,13 @@ from homebot.planning.lang.ast import ActionDecl, Domain, Effect, Literal
 from homebot.planning.lang.check import ASSUME
 from homebot.planning.problem import Problem
 
-__all__ = ["relevant_domain", "kejia_renaming", "rename_problem", "relevant_predicates"]
+__all__ = [
+    "relevant_domain",
+    "kejia_renaming",
+    "kejia_actions",
+    "rename_problem",
+    "relevant_predicates",
+]
 
 
 def _preds_of(atom: Atom) -> set[str]:
@@ -158,6 +164,23 @@ def kejia_renaming(domain: Domain) -> dict[str, str] | None:
     and assumable predicates. Type names (``human(H)``) and ``assume`` are
     not renamed. The identity for the bundled domain itself.
     """
+    names = _renaming(domain)
+    if names is None:
+        return None
+    return {k: v for k, v in names.items() if not k.startswith("action:") and k != v}
+
+
+def kejia_actions(domain: Domain) -> dict[str, str] | None:
+    """Under :func:`kejia_renaming`: each bundled Kejia action's name → ``domain``'s action."""
+    names = _renaming(domain)
+    if names is None:
+        return None
+    if not names:
+        return {a.name: a.name for a in domain.actions}
+    return {v: k.removeprefix("action:") for k, v in names.items() if k.startswith("action:")}
+
+
+def _renaming(domain: Domain) -> dict[str, str] | None:
     hit = _RENAMINGS.get(id(domain))
     if hit is not None and hit[0] is domain:
         return hit[1]
@@ -169,6 +192,7 @@ def kejia_renaming(domain: Domain) -> dict[str, str] | None:
 
 
 def _find_renaming(domain: Domain) -> dict[str, str] | None:
+    """Predicates (and ``action:NAME`` keys for actions) → Kejia's names; ``{}`` for Kejia."""
     ref = _kejia()
     if domain is ref:
         return {}
@@ -211,10 +235,10 @@ def _find_renaming(domain: Domain) -> dict[str, str] | None:
             return None
     if {names.get(n, n) for n in domain.assumable} != set(ref.assumable):
         return None
-    out = {k: v for k, v in names.items() if not k.startswith("action:") and k != v}
-    if len(set(out.values())) != len(out):
+    preds_only = {k: v for k, v in names.items() if not k.startswith("action:") and k != v}
+    if len(set(preds_only.values())) != len(preds_only):
         return None  # two predicates onto one
-    return out
+    return names
 
 
 def rename_problem(problem: Problem, names: dict[str, str]) -> Problem:
