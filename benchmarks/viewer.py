@@ -9,8 +9,12 @@ Needs Debian's chromium (``/usr/bin/chromium``) and Playwright. Figures:
 * ``page_load_s``: wall time from opening the page of the demo to its first
   drawn frame.
 * ``play_10x``: the demo played at 10× for ``--play-seconds`` of wall time:
-  frames drawn, frames whose gap exceeded 50 ms (``dropped``: at 60 Hz that is
-  three missed refreshes) and the longest gap.
+  frames drawn, frames whose gap from the one before exceeded 25 ms
+  (``dropped``: at 60 Hz at least one refresh was missed), those over 50 ms
+  (``long_gaps``: three or more missed) and the longest gap; ``max_render_ms`` /
+  ``mean_render_ms``: the page's own work per frame (drawing and panels), the
+  part that does not depend on what else the machine runs: under 16.7 ms a
+  frame fits a 60 Hz refresh.
 * ``bench_load_s``: wall time from opening a bench folder of ``--episodes``
   rows to the table drawn with every row (``bench_rows``). Without ``--bench``
   the folder is made once with the real bench (symbolic backend, the
@@ -56,10 +60,10 @@ def _bench_folder(episodes: int) -> Path:
         rows = sum(1 for _ in (folder / "results.csv").open()) - 1
         if rows >= episodes:
             return folder
-    suite = load_suite("standard")
+    suite = load_suite("smoke")
     per_seed = max(1, len(suite.scenarios) * max(1, len(suite.planners)))
     seeds = math.ceil(episodes / per_seed)
-    bench("standard", workers=2, out=folder, seeds=seeds, backend="symbolic", limit=episodes)
+    bench("smoke", workers=2, out=folder, seeds=seeds, backend="symbolic", limit=episodes)
     return folder
 
 
@@ -115,7 +119,10 @@ def main() -> int:
         out["play_10x"] = {
             "frames": stats["frames"],
             "dropped": stats["dropped"],
+            "long_gaps": stats["long"],
             "max_gap_ms": round(stats["maxGap"] * 1000, 1),
+            "max_render_ms": round(stats["maxRenderMs"], 2),
+            "mean_render_ms": round(stats["renderMsTotal"] / max(1, stats["renders"]), 3),
             "sim_s_played": round(stats["t"], 1),
         }
         server.should_exit = True
