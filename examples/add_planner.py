@@ -40,7 +40,7 @@ class BreadthFirst(homebot.Planner):
             state, steps = frontier.popleft()
             if done(state):
                 return steps
-            if len(steps) >= limits.max_horizon:
+            if limits.max_horizon is not None and len(steps) >= limits.max_horizon:
                 continue
             for a in applicable_actions(domain, problem.statics, state):
                 nxt = model.apply(a.name, a.args, state)
