@@ -28,6 +28,7 @@ from homebot.world.model import World
 
 __all__ = ["TraceSource", "BenchSource", "LiveSource", "open_source", "resolve_world"]
 
+
 def resolve_world(name: str, folders: tuple[Path, ...] = ()) -> World:
     """The world a trace names: a file in ``folders``, a bundled world, or a generated home.
 
