@@ -81,9 +81,9 @@ def test_the_pairs_forbid_what_they_say() -> None:
 
 
 def test_a_plan_longer_than_40_steps_is_found_by_default() -> None:
-    """No fixed 40: the 100-room home's one-object delivery is over 40 real steps."""
+    """No fixed 40: the 100-room home's two-object delivery is over 40 real steps."""
     assert Limits().max_horizon is None
-    case = make_case(100, "deliver1")
+    case = make_case(100, "deliver2")  # (deliver1's length depends on the generated home)
     res = ClingoPlanner().plan(load_domain("kejia"), case.problem)
     assert isinstance(res, Plan) and len(res.steps) > 40
     capped = ClingoPlanner().plan(load_domain("kejia"), case.problem, Limits(max_horizon=40))
