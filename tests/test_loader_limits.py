@@ -187,7 +187,8 @@ def test_domain_check_finds_unbound_effect_variables() -> None:
 def test_a_count_no_home_holds_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:
     t0 = time.monotonic()
     line = _one_line(capsys, ["run", "bring 99999999999999999999 beers to me"])
-    assert "only 12 beer(s) are known or could be assumed" in line
+    # kejia_home has 12 surfaces, each may hold up to 4 assumed beers
+    assert "only 48 beer(s) are known or could be assumed" in line
     assert time.monotonic() - t0 < 30.0  # (the language model loads in this time too)
 
 

@@ -135,6 +135,12 @@ def _merge_finds(frames: list[Frame]) -> list[Frame]:
     return merged
 
 
+#: How many things of one kind not yet known may be assumed on one surface. A
+#: bound on the hypotheses a count makes (each is a plan variable), not a
+#: physical capacity: more than this on one surface is refused in one line.
+MAX_ASSUMED_PER_PLACE = 4
+
+
 class _Builder:
     def __init__(self, beliefs: Beliefs) -> None:
         self.beliefs = beliefs
@@ -193,9 +199,11 @@ class _Builder:
         """Refuse a count the home cannot hold before making a hypothesis for each.
 
         A thing not yet known may be assumed on any surface where it could
-        stand (the source, the source room's surfaces, else every surface), so
-        at most ``known + surfaces`` of them can be fetched: "bring 1000
-        beers" is one line, not minutes of planning.
+        stand (the source, the source room's surfaces, else every surface),
+        up to :data:`MAX_ASSUMED_PER_PLACE` of a kind on each (two fruits may
+        well share the dining table), so at most ``known + 4 × surfaces`` of
+        them can be fetched: "bring 1000 beers" is one line, not minutes of
+        planning.
         """
         s = self.beliefs.static
         if f.source is not None and f.source in s.locations:
@@ -204,7 +212,7 @@ class _Builder:
             places = sum(1 for loc, room in s.locations.items() if room == f.source)
         else:
             places = sum(1 for loc in s.locations if s.placement.get(loc, False))
-        cap = known + places
+        cap = known + MAX_ASSUMED_PER_PLACE * places
         if f.number > cap:
             where = f" in {f.source}" if f.source else ""
             raise InputError(
