@@ -511,9 +511,11 @@ function frame(now) {
     if (dt > 0.05) V.stats.long++; // three or more missed
     V.stats.maxGap = Math.max(V.stats.maxGap, dt);
     V.t = Math.min(V.t + dt * V.speed, V.doc.duration || 0);
+    V.lastNow = now;
+    render();
+  } else {
+    V.lastNow = now; // the first frame only starts the clock: the moment is drawn already
   }
-  V.lastNow = now;
-  render();
   if (V.t >= (V.doc.duration || 0) && V.done) { pause(); return; }
   requestAnimationFrame(frame);
 }
