@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 
 import clingo
+import pytest
 
 from homebot.eval.planning_cases import make_case
 from homebot.planning.atoms import Atom
@@ -80,6 +81,11 @@ def test_the_pairs_forbid_what_they_say() -> None:
     assert ctl.solve().unsatisfiable
 
 
+def test_the_horizon_has_no_fixed_cap_by_default() -> None:
+    assert Limits().max_horizon is None
+
+
+@pytest.mark.slow  # plans and proves a 100-room delivery: about 100 s on 2 cores
 def test_a_plan_longer_than_40_steps_is_found_by_default() -> None:
     """No fixed 40: the 100-room home's two-object delivery is over 40 real steps."""
     assert Limits().max_horizon is None
