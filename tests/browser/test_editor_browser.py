@@ -66,6 +66,16 @@ def test_draw_two_rooms_and_a_door_then_save(
     def validated_after(n: int) -> None:
         page.wait_for_function(f"Number(document.body.dataset.validations) > {n}")
 
+    def problems_show(test: str) -> None:
+        """Wait (15 s at most) until the problem list ``p`` passes ``test``."""
+        js = "() => { const p = [...document.querySelectorAll('#problems li')]"
+        js += f".map(li => li.textContent.trim()); return {test}; }}"
+        try:
+            page.wait_for_function(js, timeout=15000)
+        except Exception as exc:  # noqa: BLE001 - say what the page showed instead
+            shown = page.locator("#problems li").all_inner_texts()
+            raise AssertionError(f"problems never passed {test!r}: {shown}") from exc
+
     # the kitchen as the study shows: draw, then name it
     page.click("#tool-room")
     drag(-8.5, -1.3, -5.5, 4.35)
@@ -79,14 +89,15 @@ def test_draw_two_rooms_and_a_door_then_save(
     n = int(page.evaluate("editor.validations"))
     drag(-5.6, 0.8, -5.35, 2.05)
     validated_after(n)
-    problems = page.locator("#problems li").all_inner_texts()
-    assert any("unnamed door" in p for p in problems), problems
+    # a validation already running when the door was drawn may answer first (the
+    # physical checks take a while): wait for the answer about the drawn door
+    problems_show("p.some(t => t.includes('unnamed door'))")
     assert page.locator("#prop-room-a").input_value() == "kitchen"
     assert page.locator("#prop-room-b").input_value() == "living_room"
     n = int(page.evaluate("editor.validations"))
     page.fill("#prop-name", "living_room_kitchen")
     validated_after(n)
-    assert page.locator("#problems li").all_inner_texts() == ["no problems"]
+    problems_show("p.length === 1 && p[0] === 'no problems'")
     # a furniture drawn and deleted again
     page.click("#tool-furniture")
     drag(-8.45, 2.95, -7.75, 4.1)
