@@ -80,6 +80,7 @@ import clingo.ast
 
 from homebot.planning.asp import AspProgram, facts_to_asp, route_term, translate_domain
 from homebot.planning.atoms import Atom, parse_atom
+from homebot.planning.bounds import LengthBounds, length_bounds
 from homebot.planning.dominance import dominance_rules
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import GroundAction, NoPlan, NoPlanReason
@@ -220,12 +221,15 @@ class ClingoPlanner(Planner):
         if self.prune:
             domain = relevant_domain(domain, problem)  # actions no shortest plan contains go
             problem = relevant_problem(domain, problem)
+        # admissible bounds of the whole (object-pruned) problem: room pruning keeps its optimum
+        bounds = length_bounds(domain, problem)
         if self.compress_routes and any(a.route is not None for a in domain.actions):
             compressed = compressed_problem(domain, model, problem, prune_rooms=self.prune_rooms)
             if compressed is not None:
                 solver_problem, routes = compressed
-                return _solve(domain, solver_problem, limits, deadline, routes)
-        return _solve(domain, problem, limits, deadline, None)
+                return _solve(domain, solver_problem, limits, deadline, routes, bounds)
+        plain = None if bounds is None else LengthBounds(bounds.real, bounds.real)
+        return _solve(domain, problem, limits, deadline, None, plain)
 
 
 def compressed_problem(
@@ -286,12 +290,18 @@ def _solve(
     limits: Limits,
     deadline: float | None,
     routes: dict[str, RouteTable] | None,
+    bounds: LengthBounds | None = None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     _, statements = _program(domain, routes is not None)
     costly = any(len(p) > 1 for table in (routes or {}).values() for p in table.paths.values())
     args = ["--warn=none", "--opt-mode=opt" if costly else "--opt-mode=ignore", *SOLVER_OPTIONS]
-    if len(problem.goal) + len(problem.goal_not) > 1:
+    multi = len(problem.goal) + len(problem.goal_not) > 1
+    if multi:
         args += MULTI_GOAL_OPTIONS
+    # steer the route encoding to the bound's cheapest event sequence (goals of several atoms)
+    hints = bounds.hints if bounds is not None and routes and multi else ()
+    if hints:
+        args.append("--heuristic=Domain")
     if limits.max_conflicts is not None:
         args.append(f"--solve-limit={max(1, limits.max_conflicts)}")  # per solve call
     ctl = clingo.Control(args)
@@ -301,12 +311,14 @@ def _solve(
     ctl.add("base", [], facts_to_asp(problem, routes))
     if routes:
         ctl.add("step", ["t"], dominance_rules(domain, problem, frozenset(routes)))
+    if hints:
+        ctl.add("step", ["t"], "\n".join(hints) + "\n")
     ctl.ground([("base", []), ("check", [clingo.Number(0)])])
     if deadline is None:
-        return _search(ctl, problem, limits, None, routes, costly)
+        return _search(ctl, problem, limits, None, routes, costly, bounds)
     watchdog = _Watchdog(ctl, deadline)
     try:
-        return _search(ctl, problem, limits, deadline, routes, costly)
+        return _search(ctl, problem, limits, deadline, routes, costly, bounds)
     finally:
         watchdog.cancel()
 
@@ -318,6 +330,7 @@ def _search(
     deadline: float | None,
     routes: dict[str, RouteTable] | None,
     costly: bool,
+    bounds: LengthBounds | None = None,
 ) -> tuple[GroundAction, ...] | NoPlan:
     """Grow the horizon from the grounder's bound; with routes, until no plan can be shorter.
 
@@ -328,18 +341,27 @@ def _search(
     every solver step is at least one real step, so the search goes on,
     each solve bounded to plans shorter than the best so far, until the
     horizon reaches the best real length: then no plan is shorter.
+
+    With ``bounds`` (:mod:`homebot.planning.bounds`, admissible) the search
+    starts at ``bounds.solver`` (no plan has fewer solver steps) and stops
+    at a plan of ``bounds.real`` real steps (none is shorter), also inside
+    a solve: its optimisation ends at the first model of that length, which
+    is the model it would have ended with (clingo reports models of strictly
+    decreasing cost).
     """
     max_horizon = limits.max_horizon
     goal = [clingo.parse_term(str(g)) for g in sorted(problem.goal)]
     horizons = _Horizons(ctl, goal)
     cap = HORIZON_CAP if max_horizon is None else max_horizon
     best: tuple[int, tuple[GroundAction, ...]] | None = None
-    h = 0
-    while h <= cap and (best is None or h < best[0]):
+    floor = 0 if bounds is None else bounds.real
+    h = 0 if bounds is None else bounds.solver
+    while h <= cap and (best is None or (h < best[0] and best[0] > floor)):
         if h > horizons.grounded:
             if not horizons.goal_at(horizons.grounded) and horizons.saturated():
                 break  # the goal is out of reach even of the delete relaxation
             upto = horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK)
+            upto = max(upto, h)  # one ground call up to the bound
             # past a plan of ``best`` real steps only horizons below it are looked at
             horizons.ground(min(cap, upto, cap if best is None else best[0] - 1))
         # no plan is shorter than the first step at which the grounder can derive the goal
@@ -353,7 +375,7 @@ def _search(
             # real length = h + the cost; ask only for plans shorter than the best
             bound = "" if best is None else f",{best[0] - 1 - h}"
             ctl.configuration.solve.opt_mode = f"opt{bound}"  # type: ignore[union-attr]
-        found = _solve_once(ctl, deadline)
+        found = _solve_once(ctl, deadline, floor - h if costly else None)
         if isinstance(found, NoPlanReason):
             what = (
                 f"the wall-clock limit of {limits.timeout:g} s"
@@ -458,9 +480,12 @@ class _Horizons:
 
 
 def _solve_once(
-    ctl: clingo.Control, deadline: float | None
+    ctl: clingo.Control, deadline: float | None, enough: int | None = None
 ) -> tuple[bool, Sequence[clingo.Symbol]] | NoPlanReason:
     """(satisfiable, the best model's shown atoms), or the limit that stopped it.
+
+    With ``enough``, a model whose cost is at most that ends the solve (it
+    is optimal: no plan is shorter than the admissible bound).
 
     ``SEARCH_LIMIT`` when the solve spent its conflict budget before it knew;
     ``TIMEOUT`` only under a wall-clock deadline. Solving runs in this thread
@@ -472,10 +497,18 @@ def _solve_once(
         return NoPlanReason.TIMEOUT
     best: list[clingo.Symbol] = []
 
-    def on_model(m: clingo.Model) -> None:
+    stopped = [False]
+
+    def on_model(m: clingo.Model) -> bool:
         best[:] = m.symbols(shown=True)  # symbols are values: they outlive the model
+        if enough is not None and m.cost and m.cost[0] <= enough:
+            stopped[0] = True
+            return False  # optimal already: the rest of the solve would only prove it
+        return True
 
     result = ctl.solve(on_model=on_model)
+    if stopped[0]:
+        return True, best
     if result.interrupted:
         return NoPlanReason.TIMEOUT
     if result.unknown:
