@@ -186,12 +186,27 @@ CROWD = [
     ("Bring me the cola , please .", [get("cola", "none", "jane")]),
 ]
 
+# Wishes and indirect requests (held-out paraphrases, session 5): a stated wish
+# for a thing is a fetch for the speaker; "would you mind VERBing" is a wrapper;
+# "the person named X" is X; a possessive spelling of a name ("Rubik's") is the name.
+WISHES = [
+    ("I'd like a cola from the bar", [get("cola", "bar", "jane")]),
+    ("I need a piece of fruit", [get("fruit", "none", "jane")]),
+    ("I would like the water from the desk", [get("water", "desk", "jane")]),
+    ("We want something to drink", [get("drink", "none", "jane")]),
+    ("Can I have the mug from the printer table?", [get("mug", "printer_table", "jane")]),
+    ("I want you to go to the office", [go("office")]),
+    ("I'd like to go to the bedroom", [go("bedroom")]),
+    ("Would you mind bringing me a tropical juice?", [get("tropical_juice", "none", "jane")]),
+    ("Do you mind taking the cup to the desk", [put("cup", "none", "desk")]),
+    ("Find the person named Paris in the living room", [findp("paris", "living_room")]),
+    ("Bring a cola to the woman called Simone", [get("cola", "none", "simone")]),
+    ("Move the Rubik's cube to the desk", [put("rubiks_cube", "none", "desk")]),
+]
+CONSTRUCTIONS = LEADING_GO + PERSON_ROOM + VERB_ROWS + RELATIVE + VAGUE + CROWD + WISHES
 
-@pytest.mark.parametrize(
-    ("text", "expected"),
-    LEADING_GO + PERSON_ROOM + VERB_ROWS + RELATIVE + VAGUE + CROWD,
-    ids=[t for t, _ in LEADING_GO + PERSON_ROOM + VERB_ROWS + RELATIVE + VAGUE + CROWD],
-)
+
+@pytest.mark.parametrize(("text", "expected"), CONSTRUCTIONS, ids=[t for t, _ in CONSTRUCTIONS])
 def test_competition_constructions(text: str, expected: list[str] | None, arena: World) -> None:
     if expected is None:
         with pytest.raises(InputError):
@@ -251,6 +266,27 @@ def test_error_columns_point_into_the_original_text(arena: World) -> None:
     with pytest.raises(UnknownNameError) as err:
         parse_command(text, arena)
     assert f"column {text.index('Zorblax') + 1}" in err.value.where
+
+
+@pytest.mark.parametrize(
+    ("text", "word"),
+    [
+        ("I'd like a zorblax from the bar", "zorblax"),
+        ("Find the person named Zorblax", "Zorblax"),
+        ("Would you mind bringing me a zorblax", "zorblax"),
+    ],
+)
+def test_rewritten_openings_keep_the_columns_of_the_original(
+    text: str, word: str, arena: World
+) -> None:
+    with pytest.raises(UnknownNameError) as err:
+        parse_command(text, arena)
+    assert f"column {text.index(word) + 1}" in err.value.where
+
+
+def test_a_wish_without_a_thing_is_still_one_line(arena: World) -> None:
+    with pytest.raises(InputError, match="column"):
+        parse_command("I would like", arena)
 
 
 def test_normalise_keeps_a_column_for_every_character(arena: World) -> None:

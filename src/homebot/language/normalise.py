@@ -163,6 +163,8 @@ def _fix(word: str, known: frozenset[str], targets: dict[str, str]) -> str:
         return low
     if low in FUNCTION_TYPOS:
         return FUNCTION_TYPOS[low]
+    if low.endswith("'s") and low.replace("'", "") in known:
+        return low.replace("'", "")  # "Rubik's cube": the home says "rubiks cube"
     if len(low) < _MIN_LEN or not low.isalpha():
         return low
     from rapidfuzz.distance import OSA  # only for an unknown word (start-up of `homebot parse`)

@@ -25,7 +25,13 @@ from homebot.language.lexicon import EntryKind, Lexicon
 from homebot.language.nlp import analyse
 from homebot.language.normalise import corrector_words, normalise
 from homebot.language.semantics import build_frames
-from homebot.language.vocab import CLOSED_WORDS, strip_wrapper
+from homebot.language.vocab import (
+    CLOSED_WORDS,
+    DESIRE_VERB,
+    desire_opening,
+    named_person_spans,
+    strip_wrapper,
+)
 from homebot.world.model import World
 
 __all__ = ["parse_command", "lexicon_for"]
@@ -78,12 +84,18 @@ def parse_command(text: str, world: World, *, speaker: str | None = None) -> lis
     known, targets = _corrector(world, lexicon)
     norm = normalise(text, 0, lexicon, known, targets)
     offset = strip_wrapper(norm.text)
-    body = norm.text[offset:]
+    body, cols = norm.text[offset:], norm.cols[offset:]
+    wish = desire_opening(body)
+    if wish and body[wish:].strip():  # "I'd like a cola": "bring me a cola", same columns
+        body = DESIRE_VERB + body[wish:]
+        cols = (cols[0],) * len(DESIRE_VERB) + cols[wish:]
+    for a, b in reversed(named_person_spans(body)):  # "the person named Paris": Paris
+        body, cols = body[:a] + body[b:], cols[:a] + cols[b:]
     if not body.strip():
         raise InputError(
             where.at(norm.cols[offset]), "no command after the polite words", "add a verb"
         )
-    tokens = analyse(body, cols=norm.cols[offset:])
+    tokens = analyse(body, cols=cols)
     clauses = split_clauses(tokens, lexicon, where)
     return build_frames(clauses, lexicon, who, where)
 

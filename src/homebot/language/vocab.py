@@ -29,6 +29,9 @@ __all__ = [
     "PERSON_PRONOUNS",
     "SPEAKER_WORDS",
     "strip_wrapper",
+    "desire_opening",
+    "named_person_spans",
+    "DESIRE_VERB",
 ]
 
 
@@ -103,14 +106,63 @@ _WRAPPER = re.compile(
         (?:hey\s+|hi\s+|ok(?:ay)?\s*,?\s+)?
         (?:robot|kejia)\s*[,:]?\s*
       | please\s*,?\s+
+      | (?:would|do)\s+you\s+mind\s+
       | (?:could|can|would|will)\s+you\s+(?:please\s+|kindly\s+)?
       | i(?:\s+want|\s+need|\s+would\s+like|['’]d\s+like|\s+wish)\s+(?:you\s+)?to\s+
-      | (?:would|do)\s+you\s+mind\s+
       | kindly\s+
       | go\s+ahead\s+and\s+
     )""",
     re.IGNORECASE | re.VERBOSE,
 )
+
+
+_DESIRE = re.compile(
+    r"""\s*(?:
+        (?:i|we)\s*(?:['’]d|\s+would|\s+really|\s+also)?\s+(?:like|want|need|love)
+        (?:\s+to\s+(?:have|get))?\s+(?!you\b|to\b)
+      | (?:can|could|may)\s+(?:i|we)\s+(?:please\s+)?(?:have|get)\s+
+    )""",
+    re.IGNORECASE | re.VERBOSE,
+)
+
+DESIRE_VERB = "bring me "
+"""What a stated wish for a thing means: "I'd like a cola" is "bring me a cola"."""
+
+
+def desire_opening(text: str) -> int:
+    """The length of a wish for a thing that opens ``text`` (0 when none).
+
+    "I'd like a cola from the bar", "I need a piece of fruit", "We want
+    something to drink", "Can I have the mug?" ask for a thing to be
+    brought to the speaker; the caller reads them as :data:`DESIRE_VERB`
+    followed by ``text[n:]``. A wish for an action ("I want you to go ...",
+    "I'd like to ...") is a polite wrapper instead (:func:`strip_wrapper`).
+
+    >>> t = "I'd like a cola from the bar"
+    >>> DESIRE_VERB + t[desire_opening(t):]
+    'bring me a cola from the bar'
+    >>> desire_opening("I want you to go to the study")
+    0
+    """
+    m = _DESIRE.match(text)
+    return m.end() if m is not None else 0
+
+
+_NAMED = re.compile(
+    r"\b(?:the\s+|a\s+)?(?:person|man|woman|guy|lady|girl|boy|gentleman|kid)\s+"
+    r"(?:named|called)\s+(?=[A-Za-z])",
+    re.IGNORECASE,
+)
+
+
+def named_person_spans(text: str) -> list[tuple[int, int]]:
+    """Spans of "the person named" / "a woman called" before a name, to read as the name.
+
+    >>> t = "find the person named Paris"
+    >>> [t[a:b] for a, b in named_person_spans(t)]
+    ['the person named ']
+    """
+    return [m.span() for m in _NAMED.finditer(text)]
 
 
 def strip_wrapper(text: str) -> int:
