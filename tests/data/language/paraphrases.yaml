@@ -1008,3 +1008,544 @@
   text: get me a water from the studdy
   frames:
   - action(robot, get, water, study, jamie), number(1, water)
+# Held-out paraphrases (session 5): written with their frames before the parser saw them,
+# by a developer who had not written the parser; 5 of the first 65 failed then (wishes such
+# as "I'd like a cola", "would you mind bringing", "Rubik's cube") and were fixed after.
+- world: robocup_arena
+  family: heldout
+  text: Could you fetch me the mustard from the kitchen table?
+  frames:
+  - action(robot, get, mustard, kitchen_table, jane), number(1, mustard)
+- world: robocup_arena
+  family: heldout
+  text: I'd like a cola from the bar
+  frames:
+  - action(robot, get, cola, bar, jane), number(1, cola)
+- world: robocup_arena
+  family: heldout
+  text: Please carry the teddy bear to the sofa
+  frames:
+  - action(robot, put, teddy_bear, none, sofa), number(1, teddy_bear)
+- world: robocup_arena
+  family: heldout
+  text: Take the dice from the bookshelf to Axel
+  frames:
+  - action(robot, get, dice, bookshelf, axel), number(1, dice)
+- world: robocup_arena
+  family: heldout
+  text: Bring two apples to Simone
+  frames:
+  - action(robot, get, apple, none, simone), number(2, apple)
+- world: robocup_arena
+  family: heldout
+  text: Hand the sponge that is in the sink to Robin
+  frames:
+  - action(robot, get, sponge, sink, robin), number(1, sponge)
+- world: robocup_arena
+  family: heldout
+  text: Go to the office and give Jules the water from the desk
+  frames:
+  - action(robot, go, none, none, office)
+  - action(robot, get, water, desk, jules), number(1, water)
+- world: robocup_arena
+  family: heldout
+  text: Put the spoon from the dining table in the sink
+  frames:
+  - action(robot, put, spoon, dining_table, sink), number(1, spoon)
+- world: robocup_arena
+  family: heldout
+  text: Move the Rubik's cube to the desk
+  frames:
+  - action(robot, put, rubiks_cube, none, desk), number(1, rubiks_cube)
+- world: robocup_arena
+  family: heldout
+  text: Locate the tennis ball in the living room
+  frames:
+  - action(robot, find, tennis_ball, living_room, none), number(1, tennis_ball)
+- world: robocup_arena
+  family: heldout
+  text: Look for Morgan in the bedroom
+  frames:
+  - action(robot, find, morgan, bedroom, none)
+- world: robocup_arena
+  family: heldout
+  text: Find Charlie
+  frames:
+  - action(robot, find, charlie, none, none)
+- world: robocup_arena
+  family: heldout
+  text: Get me something to drink from the refrigerator
+  frames:
+  - action(robot, get, drink, refrigerator, jane), number(1, drink)
+- world: robocup_arena
+  family: heldout
+  text: I need a piece of fruit
+  frames:
+  - action(robot, get, fruit, none, jane), number(1, fruit)
+- world: robocup_arena
+  family: heldout
+  text: Bring the peach lying on the coffee table to Paris in the living room
+  frames:
+  - action(robot, get, peach, coffee_table, paris), number(1, peach), person_room(paris, living_room)
+- world: robocup_arena
+  family: heldout
+  text: From the pantry, take the tuna and put it on the dining table
+  frames:
+  - action(robot, put, tuna, pantry, dining_table), number(1, tuna)
+- world: robocup_arena
+  family: heldout
+  text: Navigate to the kitchen counter, grasp the sugar, and deliver it to Adel
+  frames:
+  - action(robot, go, none, none, kitchen_counter)
+  - action(robot, get, sugar, kitchen_counter, adel), number(1, sugar)
+- world: robocup_arena
+  family: heldout
+  text: Could you please go to the dining room and find Angel
+  frames:
+  - action(robot, go, none, none, dining_room)
+  - action(robot, find, angel, dining_room, none)
+- world: robocup_arena
+  family: heldout
+  text: Take the knife out of the dishwasher and place it on the kitchen counter
+  frames:
+  - action(robot, put, knife, dishwasher, kitchen_counter), number(1, knife)
+- world: robocup_arena
+  family: heldout
+  text: Pick up the banana from the bedside table and bring it to Morgan who is in the bedroom
+  frames:
+  - action(robot, get, banana, bedside_table, morgan), number(1, banana), person_room(morgan, bedroom)
+- world: robocup_arena
+  family: heldout
+  text: bring jane 3 colas
+  frames:
+  - action(robot, get, cola, none, jane), number(3, cola)
+- world: robocup_arena
+  family: heldout
+  text: Fetch a couple of plums from the kitchen table
+  frames:
+  - action(robot, get, plum, kitchen_table, jane), number(2, plum)
+- world: robocup_arena
+  family: heldout
+  text: Search the office for the mug
+  frames:
+  - action(robot, find, mug, office, none), number(1, mug)
+- world: robocup_arena
+  family: heldout
+  text: Get the cup out of the dishwasher and give it to Robin
+  frames:
+  - action(robot, get, cup, dishwasher, robin), number(1, cup)
+- world: robocup_arena
+  family: heldout
+  text: Grab a drink for me
+  frames:
+  - action(robot, get, drink, none, jane), number(1, drink)
+- world: robocup_arena
+  family: heldout
+  text: Bring something to eat to Axel
+  frames:
+  - action(robot, get, food, none, axel), number(1, food)
+- world: robocup_arena
+  family: heldout
+  text: Take the soccer ball from the bed to the living room
+  frames:
+  - action(robot, put, soccer_ball, bed, living_room), number(1, soccer_ball)
+- world: robocup_arena
+  family: heldout
+  text: Deliver a cola to Simone at the dining table
+  frames:
+  - action(robot, get, cola, none, simone), number(1, cola), person_room(simone, dining_room)
+- world: robocup_arena
+  family: heldout
+  text: Bring the milk which is in the refrigerator to Adel
+  frames:
+  - action(robot, get, milk, refrigerator, adel), number(1, milk)
+- world: robocup_arena
+  family: heldout
+  text: In the bedroom, find the soap
+  frames:
+  - action(robot, find, soap, bedroom, none), number(1, soap)
+- world: robocup_arena
+  family: heldout
+  text: There is a plate in the dishwasher, put it on the dining table
+  frames:
+  - action(robot, put, plate, dishwasher, dining_table), number(1, plate)
+- world: robocup_arena
+  family: heldout
+  text: Take the fork and the spoon from the sideboard to the kitchen
+  frames:
+  - action(robot, put, fork, sideboard, kitchen), number(1, fork)
+  - action(robot, put, spoon, sideboard, kitchen), number(1, spoon)
+- world: robocup_arena
+  family: heldout
+  text: Bring me the lemon and the milk from the refrigerator
+  frames:
+  - action(robot, get, lemon, refrigerator, jane), number(1, lemon)
+  - action(robot, get, milk, refrigerator, jane), number(1, milk)
+- world: robocup_arena
+  family: heldout
+  text: Go get the mug from the printer table
+  frames:
+  - action(robot, get, mug, printer_table, jane), number(1, mug)
+- world: robocup_arena
+  family: heldout
+  text: Would you mind bringing me a tropical juice?
+  frames:
+  - action(robot, get, tropical_juice, none, jane), number(1, tropical_juice)
+- world: robocup_arena
+  family: heldout
+  text: Can you put the cup on the kitchen counter, please?
+  frames:
+  - action(robot, put, cup, none, kitchen_counter), number(1, cup)
+- world: robocup_arena
+  family: heldout
+  text: Robot, take the strawberry from the dining table and give it to Angel
+  frames:
+  - action(robot, get, strawberry, dining_table, angel), number(1, strawberry)
+- world: robocup_arena
+  family: heldout
+  text: Please bring the orange juice from the fridge to Robin in the kitchen
+  frames:
+  - action(robot, get, orange_juice, refrigerator, robin), number(1, orange_juice), person_room(robin, kitchen)
+- world: robocup_arena
+  family: heldout
+  text: Fetch the chocolate bar from the TV stand
+  frames:
+  - action(robot, get, chocolate_bar, tv_stand, jane), number(1, chocolate_bar)
+- world: robocup_arena
+  family: heldout
+  text: Put the iced tea on the bar
+  frames:
+  - action(robot, put, iced_tea, none, bar), number(1, iced_tea)
+- world: kejia_home
+  family: heldout
+  text: Bring me a beer
+  frames:
+  - action(robot, get, beer, none, jamie), number(1, beer)
+- world: kejia_home
+  family: heldout
+  text: Get the juice out of the refrigerator for Alex
+  frames:
+  - action(robot, get, juice, refrigerator, alex), number(1, juice)
+- world: kejia_home
+  family: heldout
+  text: Carry the cup from the kitchen table to the desk
+  frames:
+  - action(robot, put, cup, kitchen_table, desk), number(1, cup)
+- world: kejia_home
+  family: heldout
+  text: Go to the living room, pick up the biscuit and bring it to me
+  frames:
+  - action(robot, go, none, none, living_room)
+  - action(robot, get, biscuit, living_room, jamie), number(1, biscuit)
+- world: kejia_home
+  family: heldout
+  text: Take the orange that is on the dining table to Alex in the bedroom
+  frames:
+  - action(robot, get, orange, dining_table, alex), number(1, orange), person_room(alex, bedroom)
+- world: kejia_home
+  family: heldout
+  text: Put the bottle from the kitchen table on the dining table
+  frames:
+  - action(robot, put, bottle, kitchen_table, dining_table), number(1, bottle)
+- world: kejia_home
+  family: heldout
+  text: Find the banana in the bedroom
+  frames:
+  - action(robot, find, banana, bedroom, none), number(1, banana)
+- world: kejia_home
+  family: heldout
+  text: Look for Alex
+  frames:
+  - action(robot, find, alex, none, none)
+- world: kejia_home
+  family: heldout
+  text: Please bring two cokes to Alex
+  frames:
+  - action(robot, get, coke, none, alex), number(2, coke)
+- world: kejia_home
+  family: heldout
+  text: Fetch the water from the desk and hand it to Alex
+  frames:
+  - action(robot, get, water, desk, alex), number(1, water)
+- world: kejia_home
+  family: heldout
+  text: Move the plate to the kitchen table
+  frames:
+  - action(robot, put, plate, none, kitchen_table), number(1, plate)
+- world: kejia_home
+  family: heldout
+  text: Bring me something to eat from the tea table
+  frames:
+  - action(robot, get, food, tea_table, jamie), number(1, food)
+- world: kejia_home
+  family: heldout
+  text: Go to the kitchen then take the bowl and place it on the dining table
+  frames:
+  - action(robot, go, none, none, kitchen)
+  - action(robot, put, bowl, kitchen, dining_table), number(1, bowl)
+- world: kejia_home
+  family: heldout
+  text: From the cupboard, bring a beer to Alex
+  frames:
+  - action(robot, get, beer, cupboard, alex), number(1, beer)
+- world: kejia_home
+  family: heldout
+  text: Could you take the apple from the dining table and put it in the kitchen
+  frames:
+  - action(robot, put, apple, dining_table, kitchen), number(1, apple)
+- world: kejia_home
+  family: heldout
+  text: pls bring me teh bread from the dinning table
+  frames:
+  - action(robot, get, bread, dining_table, jamie), number(1, bread)
+- world: kejia_home
+  family: heldout
+  text: BRING THE JUICE TO ALEX
+  frames:
+  - action(robot, get, juice, none, alex), number(1, juice)
+- world: kejia_home
+  family: heldout
+  text: Give Alex the apple
+  frames:
+  - action(robot, get, apple, none, alex), number(1, apple)
+- world: kejia_home
+  family: heldout
+  text: Take the coke from the cupboard
+  frames:
+  - action(robot, get, coke, cupboard, none), number(1, coke)
+- world: kejia_home
+  family: heldout
+  text: Navigate to the study and look for Jamie
+  frames:
+  - action(robot, go, none, none, study)
+  - action(robot, find, jamie, study, none)
+- world: kejia_home
+  family: heldout
+  text: I want something to drink
+  frames:
+  - action(robot, get, drink, none, jamie), number(1, drink)
+- world: kejia_home
+  family: heldout
+  text: Get Alex a coke from the cupboard
+  frames:
+  - action(robot, get, coke, cupboard, alex), number(1, coke)
+- world: kejia_home
+  family: heldout
+  text: Take a bottle off the kitchen table and put it in the sink
+  frames:
+  - action(robot, put, bottle, kitchen_table, sink), number(1, bottle)
+- world: kejia_home
+  family: heldout
+  text: Bring the bread on the dining table over to Alex
+  frames:
+  - action(robot, get, bread, dining_table, alex), number(1, bread)
+- world: kejia_home
+  family: heldout
+  text: Go to the bedroom and give the banana on the nightstand to Alex
+  frames:
+  - action(robot, go, none, none, bedroom)
+  - action(robot, get, banana, nightstand, alex), number(1, banana)
+- world: robocup_arena
+  family: heldout
+  text: Can you get me the apple from the dining table?
+  frames:
+  - action(robot, get, apple, dining_table, jane), number(1, apple)
+- world: robocup_arena
+  family: heldout
+  text: Please grab the cup on the kitchen table and take it to the office
+  frames:
+  - action(robot, put, cup, kitchen_table, office), number(1, cup)
+- world: robocup_arena
+  family: heldout
+  text: Go to the bedroom. Find the teddy bear and bring it to me.
+  frames:
+  - action(robot, go, none, none, bedroom)
+  - action(robot, find, teddy_bear, bedroom, none), number(1, teddy_bear)
+  - action(robot, get, teddy_bear, bedroom, jane), number(1, teddy_bear)
+- world: robocup_arena
+  family: heldout
+  text: Bring a fruit to Charlie in the bedroom
+  frames:
+  - action(robot, get, fruit, none, charlie), number(1, fruit), person_room(charlie, bedroom)
+- world: robocup_arena
+  family: heldout
+  text: Take something to drink to Axel
+  frames:
+  - action(robot, get, drink, none, axel), number(1, drink)
+- world: robocup_arena
+  family: heldout
+  text: Hey robot, bring me the brush from the filing cabinet
+  frames:
+  - action(robot, get, brush, filing_cabinet, jane), number(1, brush)
+- world: robocup_arena
+  family: heldout
+  text: Put the knife in the sink
+  frames:
+  - action(robot, put, knife, none, sink), number(1, knife)
+- world: robocup_arena
+  family: heldout
+  text: Find a spoon in the dining room and give it to Simone
+  frames:
+  - action(robot, find, spoon, dining_room, none), number(1, spoon)
+  - action(robot, get, spoon, dining_room, simone), number(1, spoon)
+- world: robocup_arena
+  family: heldout
+  text: Go to the kitchen and grab me a pear
+  frames:
+  - action(robot, go, none, none, kitchen)
+  - action(robot, get, pear, kitchen, jane), number(1, pear)
+- world: robocup_arena
+  family: heldout
+  text: Could you carry the bowl from the sink to the dishwasher
+  frames:
+  - action(robot, put, bowl, sink, dishwasher), number(1, bowl)
+- world: robocup_arena
+  family: heldout
+  text: Give the lemon from the refrigerator to Adel
+  frames:
+  - action(robot, get, lemon, refrigerator, adel), number(1, lemon)
+- world: robocup_arena
+  family: heldout
+  text: Take the tuna to the kitchen table
+  frames:
+  - action(robot, put, tuna, none, kitchen_table), number(1, tuna)
+- world: robocup_arena
+  family: heldout
+  text: Bring three drinks to the living room
+  frames:
+  - action(robot, put, drink, none, living_room), number(3, drink)
+- world: robocup_arena
+  family: heldout
+  text: Please deliver the mug to Jules who is in the office
+  frames:
+  - action(robot, get, mug, none, jules), number(1, mug), person_room(jules, office)
+- world: robocup_arena
+  family: heldout
+  text: Find the person named Paris in the living room
+  frames:
+  - action(robot, find, paris, living_room, none)
+- world: robocup_arena
+  family: heldout
+  text: Bring the red wine that is on the sideboard to Angel
+  frames:
+  - action(robot, get, red_wine, sideboard, angel), number(1, red_wine)
+- world: robocup_arena
+  family: heldout
+  text: I'd like the water from the desk
+  frames:
+  - action(robot, get, water, desk, jane), number(1, water)
+- world: robocup_arena
+  family: heldout
+  text: Go to the dining table and pick up the apple
+  frames:
+  - action(robot, go, none, none, dining_table)
+  - action(robot, get, apple, dining_table, none), number(1, apple)
+- world: robocup_arena
+  family: heldout
+  text: Take the peach from the coffee table and bring it here
+  frames:
+  - action(robot, get, peach, coffee_table, jane), number(1, peach)
+- world: robocup_arena
+  family: heldout
+  text: robot please navigate to the office
+  frames:
+  - action(robot, go, none, none, office)
+- world: robocup_arena
+  family: heldout
+  text: Move to the bedroom
+  frames:
+  - action(robot, go, none, none, bedroom)
+- world: robocup_arena
+  family: heldout
+  text: Head over to the kitchen counter and take the sugar to the dining room
+  frames:
+  - action(robot, go, none, none, kitchen_counter)
+  - action(robot, put, sugar, kitchen_counter, dining_room), number(1, sugar)
+- world: robocup_arena
+  family: heldout
+  text: Place the cup from the kitchen table on the desk
+  frames:
+  - action(robot, put, cup, kitchen_table, desk), number(1, cup)
+- world: robocup_arena
+  family: heldout
+  text: Look for the dice on the bookshelf
+  frames:
+  - action(robot, find, dice, bookshelf, none), number(1, dice)
+- world: kejia_home
+  family: heldout
+  text: Can I have a coke?
+  frames:
+  - action(robot, get, coke, none, jamie), number(1, coke)
+- world: kejia_home
+  family: heldout
+  text: Please get me the cup from the kitchen
+  frames:
+  - action(robot, get, cup, kitchen, jamie), number(1, cup)
+- world: kejia_home
+  family: heldout
+  text: Go to the bedroom and find Alex
+  frames:
+  - action(robot, go, none, none, bedroom)
+  - action(robot, find, alex, bedroom, none)
+- world: kejia_home
+  family: heldout
+  text: Take the water on the desk to the kitchen
+  frames:
+  - action(robot, put, water, desk, kitchen), number(1, water)
+- world: kejia_home
+  family: heldout
+  text: Bring the apple and the orange from the dining table to me
+  frames:
+  - action(robot, get, apple, dining_table, jamie), number(1, apple)
+  - action(robot, get, orange, dining_table, jamie), number(1, orange)
+- world: kejia_home
+  family: heldout
+  text: Pick up the bowl from the kitchen table and put it on the dining table
+  frames:
+  - action(robot, put, bowl, kitchen_table, dining_table), number(1, bowl)
+- world: kejia_home
+  family: heldout
+  text: Bring a drink to Alex
+  frames:
+  - action(robot, get, drink, none, alex), number(1, drink)
+- world: kejia_home
+  family: heldout
+  text: Go to the kitchen table and bring me the bottle
+  frames:
+  - action(robot, go, none, none, kitchen_table)
+  - action(robot, get, bottle, kitchen_table, jamie), number(1, bottle)
+- world: kejia_home
+  family: heldout
+  text: I need the biscuit from the tea table
+  frames:
+  - action(robot, get, biscuit, tea_table, jamie), number(1, biscuit)
+- world: kejia_home
+  family: heldout
+  text: Put the plate in the kitchen
+  frames:
+  - action(robot, put, plate, none, kitchen), number(1, plate)
+- world: kejia_home
+  family: heldout
+  text: Find some fruit in the dining room
+  frames:
+  - action(robot, find, fruit, dining_room, none), number(1, fruit)
+- world: kejia_home
+  family: heldout
+  text: Carry the juice from the fridge to the dining table
+  frames:
+  - action(robot, put, juice, refrigerator, dining_table), number(1, juice)
+- world: kejia_home
+  family: heldout
+  text: Hand the banana to Alex
+  frames:
+  - action(robot, get, banana, none, alex), number(1, banana)
+- world: kejia_home
+  family: heldout
+  text: Get me a beer from the cupboard please
+  frames:
+  - action(robot, get, beer, cupboard, jamie), number(1, beer)
+- world: kejia_home
+  family: heldout
+  text: Take the bread to Alex in the bedroom
+  frames:
+  - action(robot, get, bread, none, alex), number(1, bread), person_room(alex, bedroom)
