@@ -69,7 +69,10 @@ def test_devset_is_big_enough_and_covers_the_families() -> None:
     assert {r["source"] for r in gen} == {"commandgenerator2024", "gpsr2019"}
     assert {r["world"] for r in rows} == {"robocup_arena", "kejia_home"}
     families = {r["family"] for r in para}
-    assert families == {"leading_go", "person_room", "verbs", "relative", "vague", "crowd"}
+    assert families == {
+        "leading_go", "person_room", "verbs", "relative", "vague", "crowd", "heldout",
+    }  # fmt: skip
+    assert sum(r["family"] == "heldout" for r in para) >= 100
     assert len(_world("robocup_arena").rooms) == 5
     assert len({o.category for o in _world("robocup_arena").objects}) >= 35
 
