@@ -37,9 +37,12 @@ __all__ = [
 
 
 #: The ASP planner's default search budget: clingo conflicts per solved horizon.
-#: The hardest first plans of the ``standard`` suite need far fewer (see
-#: docs/benchmarks.md, "Budgets that do not depend on the machine").
-DEFAULT_MAX_CONFLICTS = 200_000
+#: The hardest planning call of the ``standard`` suite needs 266 279 in one solve
+#: (the optimality proof of a 36-step plan); the default is well above every
+#: call of the bundled suites, so it decides none of their verdicts (see
+#: docs/benchmarks.md, "Budgets that do not depend on the machine"), while
+#: still ending a hopeless search on every machine alike.
+DEFAULT_MAX_CONFLICTS = 1_000_000
 #: Fast Downward's default memory limit (MiB) for its translator and its search.
 DEFAULT_MAX_MEMORY_MB = 2048
 
