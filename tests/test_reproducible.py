@@ -21,6 +21,7 @@ from homebot.cli import main
 from homebot.errors import InputError
 from homebot.eval.bench import BenchResult, bench, episodes_of
 from homebot.eval.episode import EpisodeSpec, Row, row_id, run_one, trace_file
+from homebot.eval.replay import replay_failed
 from homebot.eval.report import render_markdown
 from homebot.eval.scenario import Scenario, load_scenario, loads_scenario
 from homebot.executive.trace import comparable
@@ -104,6 +105,42 @@ def test_bench_rows_replay_identically(
     assert f"{failed} of {failed} failed rows replayed identically" in capsys.readouterr().out
     assert main(["replay", str(folder), "3", "--all"]) == 2
     assert main(["replay", str(folder)]) == 2
+    assert main(["replay", str(folder), "3", "--workers", "2"]) == 2
+    capsys.readouterr()
+
+
+def test_replay_all_in_worker_processes_gives_the_same_replays(
+    smoke12: tuple[Path, BenchResult],
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import homebot.eval.replay as replay_mod
+
+    folder, result = smoke12
+    failed = [r for r in result.rows if not r.success]
+    assert failed, "the first 18 of smoke hold a failed row"
+    here = list(replay_failed(folder))
+    pools: list[int] = []
+    in_workers = replay_mod._in_workers
+
+    def counted(folder: str, rows: list[Row], workers: int) -> Any:
+        pools.append(workers)
+        return in_workers(folder, rows, workers)
+
+    monkeypatch.setattr(replay_mod, "_in_workers", counted)
+    pooled = list(replay_failed(folder, workers=2))
+    assert pools == [2]
+    assert (
+        [r.id for r in pooled]
+        == [r.id for r in here]
+        == [row_id(r.scenario, r.planner, r.seed) for r in failed]
+    )
+    assert [r.row.comparable() for r in pooled] == [r.row.comparable() for r in here]
+    assert [comparable(r.trace) for r in pooled] == [comparable(r.trace) for r in here]
+    assert all(r.identical and r.same_trace for r in pooled)
+    code, doc = _json_of(capsys, ["replay", str(folder), "--all", "--workers", "2", "--json"])
+    assert code == 0 and doc["identical"] == doc["failed_rows"] == len(failed)
+    assert pools == [2, 2]
 
 
 @pytest.mark.slow

@@ -770,6 +770,9 @@ def replay(
     ] = False,
     as_json: JsonOpt = False,
     trace_out: Annotated[Path | None, typer.Option("--out", help="write the new trace")] = None,
+    workers: Annotated[
+        int, typer.Option("--workers", "-w", help="with --all: worker processes", min=1)
+    ] = 1,
 ) -> None:
     """Run one row of a bench folder again; exit 0 when row and trace are reproduced.
 
@@ -782,8 +785,10 @@ def replay(
     if all_failed:
         if row is not None or trace_out is not None:
             raise InputError("--all", "replays every failed row: give no ROW and no --out")
-        _replay_all(directory, as_json)
+        _replay_all(directory, as_json, workers)
         return
+    if workers != 1:
+        raise InputError("--workers", "only with --all (one ROW runs in this process)")
     if row is None:
         raise InputError("ROW", "give one ROW or --all", "homebot replay DIR ROW, or DIR --all")
     r = run_replay(directory, row)
@@ -810,13 +815,13 @@ def replay(
         raise _Exit(1)
 
 
-def _replay_all(directory: Path, as_json: bool) -> None:
+def _replay_all(directory: Path, as_json: bool, workers: int = 1) -> None:
     """``homebot replay DIR --all``: every failed row again, one line per row that differs."""
     from homebot.eval.replay import replay_failed
 
     total = same = missing = 0
     differ: list[dict[str, Any]] = []
-    for r in replay_failed(directory):
+    for r in replay_failed(directory, workers=workers):
         total += 1
         if r.same_trace is None:
             missing += 1

@@ -9,12 +9,14 @@ new row is compared with the recorded one and the new trace with the kept
 trace file, both without wall-clock figures.
 
 :func:`replay_failed` (``homebot replay DIR --all``) does that for every
-failed row of the folder in one process (the suite expanded once): each
-must have its kept trace, and both row and trace must come out identical.
+failed row of the folder, in this process or in ``workers`` worker
+processes (the suite expanded once per process): each must have its kept
+trace, and both row and trace must come out identical.
 """
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 from collections.abc import Callable, Iterator
@@ -164,25 +166,63 @@ def _run_again(folder: Path, spec: EpisodeSpec, recorded: Row | None) -> Replay:
 
 
 def replay_failed(
-    directory: str | os.PathLike[str], *, progress: Callable[[int, int], None] | None = None
+    directory: str | os.PathLike[str],
+    *,
+    progress: Callable[[int, int], None] | None = None,
+    workers: int = 1,
 ) -> Iterator[Replay]:
     """Run every failed row of the bench folder ``directory`` again, in ``results.csv`` order.
 
     A failed row is one that is not ``success``; each one's kept trace is
     read (a missing one makes :attr:`Replay.same_trace` ``None``: the caller
     counts it as not reproduced, since ``--traces failed`` keeps them all).
-    ``progress(done, total)`` is called before each row.
+    ``progress(done, total)`` is called before each row is yielded.
+
+    Args:
+        directory: a folder written by ``homebot bench SUITE --out DIR``.
+        progress: called with (rows yielded so far, failed rows).
+        workers: worker processes (1: this process). A row's outcome does not
+            depend on which process runs it, so the replays are the same.
 
     Raises:
         InputError: no run record, a changed suite, a row the suite no longer has.
     """
-    folder = Path(directory)
-    by_id, rows = _episodes(folder)
+    folder = Path(directory).resolve()
+    by_id, rows = _episodes_of_folder(str(folder))
     failed = [r for r in rows if not r.success]
-    for i, r in enumerate(failed):
-        if progress is not None:
-            progress(i, len(failed))
+    for r in failed:
         ident = row_id(r.scenario, r.planner, r.seed)
         if ident not in by_id:
             raise UnknownNameError(f"{folder / 'results.csv'}", "row", ident, by_id)
-        yield _run_again(folder, by_id[ident], r)
+    if workers <= 1 or not failed:
+        replays: Iterator[Replay] = (
+            _run_again(folder, by_id[row_id(r.scenario, r.planner, r.seed)], r) for r in failed
+        )
+    else:
+        replays = _in_workers(str(folder), failed, workers)
+    for i, one in enumerate(replays):
+        if progress is not None:
+            progress(i, len(failed))
+        yield one
+
+
+@functools.cache
+def _episodes_of_folder(folder: str) -> tuple[dict[str, EpisodeSpec], list[Row]]:
+    """:func:`_episodes`, once per process (forked workers inherit the parent's)."""
+    return _episodes(Path(folder))
+
+
+def _replay_row(folder: str, row: Row) -> Replay:
+    """One failed row again, in a worker process."""
+    by_id, _ = _episodes_of_folder(folder)
+    return _run_again(Path(folder), by_id[row_id(row.scenario, row.planner, row.seed)], row)
+
+
+def _in_workers(folder: str, failed: list[Row], workers: int) -> Iterator[Replay]:
+    """The replays of ``failed`` from a pool of ``workers`` processes, in order."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from homebot.eval.runner import mp_context
+
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp_context()) as pool:
+        yield from pool.map(_replay_row, [folder] * len(failed), failed)

@@ -136,9 +136,12 @@ class _Worker:
         self.kill()
 
 
-def _context() -> multiprocessing.context.BaseContext:
-    # fork shares the warmed-up spaCy model and the domain with every worker (Linux);
-    # elsewhere spawn (each worker loads its own).
+def mp_context() -> multiprocessing.context.BaseContext:
+    """The start method of worker processes: fork where there is one, else spawn.
+
+    Fork shares the warmed-up spaCy model and the domain with every worker
+    (Linux); elsewhere spawn (each worker loads its own).
+    """
     method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
     return multiprocessing.get_context(method)
 
@@ -176,7 +179,7 @@ def run_local(
 
     warm_up()
     queue = list(reversed(episodes))  # popped from the end: the first episode first
-    ctx = _context()
+    ctx = mp_context()
     pool = [_Worker(ctx) for _ in range(min(workers, len(episodes)))]
     deaths: dict[tuple[str, str, int], int] = {}  # episode → workers that died running it
     try:
