@@ -25,7 +25,12 @@ import math
 import numpy as np
 from numba import njit
 
-from homebot.nav.dwa_kernel import admissible_kernel, carrot_kernel, tick_kernel
+from homebot.nav.dwa_kernel import (
+    admissible_kernel,
+    carrot_kernel,
+    mark_clearance_kernel,
+    tick_kernel,
+)
 from homebot.nav.marks_kernel import beam_select_kernel, plan_cost_kernel, update_marks_kernel
 from homebot.sim.raycast import leaf_cover, scan_kernel
 
@@ -152,7 +157,9 @@ def _person_hit(circles: np.ndarray, p: np.ndarray, x: float, y: float, yaw: flo
 
 
 @njit(cache=True)
-def _need(p: np.ndarray, here: float) -> float:  # pragma: no cover - compiled; DWA._need
+def _need(p: np.ndarray, here: float, marks: np.ndarray, x: float, y: float) -> float:
+    # pragma: no cover - compiled; DWA._need (here: the static clearance at (x, y))
+    here = min(here, mark_clearance_kernel(marks, x, y))
     need: float = p[P_INFLATION]
     if here < need:
         need = max(here, p[P_INSCRIBED] + p[P_RES])
@@ -336,8 +343,9 @@ def _track(
         v_cmd, w_cmd = 0.15, 2.0 * err
     vl, wl = _limit(v_cmd, w_cmd, v, w, p)
     one_v[0], one_w[0] = vl, wl
+    need = _need(p, here, marks, x, y)
     admissible_kernel(x, y, yaw, one_v, one_w, p[P_DT], brake, accel, dist_pad, grid, rows, cols,
-                      marks, p[P_MARK_REACH], _need(p, here), p[P_BAND], p[P_MARGIN], outline,
+                      marks, p[P_MARK_REACH], need, p[P_BAND], p[P_MARGIN], outline,
                       one_ok, one_clear)  # fmt: skip
     if one_ok[0]:
         return vl, wl, True
@@ -447,8 +455,9 @@ def drive_kernel(
                 r1, c1 = min(r0 + f, static_dist.shape[0]), min(c0 + f, static_dist.shape[1])
                 per_m = plan_cost_kernel(static_dist, r0, r1, c0, c1, m_pts, frame,
                                          p[P_INFLATION], p[P_WALL_BIAS])  # fmt: skip
+            need = _need(p, here, m_pts, x, y)
             best_i = tick_kernel(x, y, yaw, v, w, dt, fv, fw, limits, brake, accel, dist_pad,
-                                 grid[:3], rows, cols, m_pts, p[P_MARK_REACH], _need(p, here),
+                                 grid[:3], rows, cols, m_pts, p[P_MARK_REACH], need,
                                  p[P_BAND], p[P_MARGIN], outline, times, ctg_pad, plan_grid,
                                  plan_rows, plan_cols, final, per_m, path[kc], rest[:40],
                                  weights, p[P_INFLATION], vs, ws, ok, clear)  # fmt: skip

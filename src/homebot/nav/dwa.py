@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from homebot.nav.costmap import Costmap
-from homebot.nav.dwa_kernel import admissible_kernel, tick_kernel
+from homebot.nav.dwa_kernel import admissible_kernel, mark_clearance_kernel, tick_kernel
 from homebot.nav.planner import CostToGo
 from homebot.robot.spec import BaseSpec
 from homebot.sim.diffdrive import rollout
@@ -152,9 +152,17 @@ class DWA:
         """How far from the robot a mark can matter to this tick's candidates."""
         return self.base.max_linear_speed * self.config.horizon + self.costmap.inflation + 0.3
 
-    def _need(self, here: float) -> float:
-        """The clearance every stop pose must keep (less when parked inside the inflation)."""
+    def _need(self, here: float, pose: Pose) -> float:
+        """The clearance every stop pose must keep (less when parked inside the inflation).
+
+        ``here`` is the static clearance at ``pose``; a laser mark nearer than that
+        counts as well (:func:`~homebot.nav.dwa_kernel.mark_clearance_kernel`), so a
+        mark that appears inside the inflation does not leave the robot with no
+        admissible command at all: it may still move in ways that get no closer.
+        """
         cm = self.costmap
+        marks = np.ascontiguousarray(cm.mark_points, dtype=np.float64).reshape(-1, 2)
+        here = min(here, mark_clearance_kernel(marks, pose.x, pose.y))
         need = cm.inflation
         if here < need:
             need = max(here, self.base.inscribed_radius + cm.grid.resolution)
@@ -193,7 +201,7 @@ class DWA:
             g.cols + 2,
             np.ascontiguousarray(cm.mark_points, dtype=np.float64).reshape(-1, 2),
             self._mark_reach(),
-            self._need(here),
+            self._need(here, pose),
             self.base.circumscribed_radius + 2.0 * g.resolution,
             1.5 * g.resolution,
             self._outline,
@@ -251,10 +259,9 @@ class DWA:
                 dy = by[:, :, None] - near[None, None, :, 1]
                 clear_k = np.minimum(clear_k, np.sqrt((dx * dx + dy * dy).min(axis=2)))
         here = cm.clearance_at(pose.x, pose.y)
-        # from inside the inflated zone (parked close), allow moves that get no closer
-        need = cm.inflation
-        if here < need:
-            need = max(here, b.inscribed_radius + cm.grid.resolution)
+        # from inside the inflated zone (parked close, or a mark seen that close),
+        # allow moves that get no closer
+        need = self._need(here, pose)
         bad = clear_k < need
         # between the inflation and the circumscribed radius plus two cells, the corners
         # of the rectangle may or may not touch: check the footprint's outline there
@@ -346,7 +353,7 @@ class DWA:
             self._padded_shape[1],
             cm.mark_points,
             self._reach,
-            self._need(here),
+            self._need(here, pose),
             self._ambiguous,
             self._margin,
             self._outline,

@@ -22,6 +22,7 @@ from numba import njit
 
 __all__ = [
     "admissible_kernel",
+    "mark_clearance_kernel",
     "score_kernel",
     "window_kernel",
     "tick_kernel",
@@ -68,6 +69,23 @@ def _outline_clear(
         )
         best = min(best, d)
     return best
+
+
+@njit(cache=True)
+def mark_clearance_kernel(marks: np.ndarray, x: float, y: float) -> float:
+    # pragma: no cover - compiled
+    """The distance from ``(x, y)`` to the nearest mark (``(m, 2)`` cell centres); inf if none.
+
+    The DWA relaxes the clearance its stops must keep when the robot already stands
+    closer than that to a mark (a person's outline seen through noise, marked inside
+    the inflation): moves that get no closer stay admissible, as for a static
+    obstacle, instead of every command being refused where it stands.
+    """
+    d2 = math.inf
+    for j in range(marks.shape[0]):
+        dx, dy = marks[j, 0] - x, marks[j, 1] - y
+        d2 = min(d2, dx * dx + dy * dy)
+    return math.sqrt(d2)
 
 
 @njit(cache=True)
