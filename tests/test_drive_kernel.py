@@ -7,7 +7,8 @@ behind must agree: status, reason, every trajectory sample, doors seen,
 re-plans, the body's pose, speeds and clock, the laser marks and how much was cast.
 The scenarios reach every exit of the kernel: success, timeout, scheduled
 events (a door closing, a person appearing), a door seen closed, re-planning
-when laser marks cross the path and when stuck, blocked, collisions with a
+when laser marks cross the path and when stuck, re-planning around a stall (a
+way round, and none), blocked, collisions with a
 person and with a door shut on the robot, and a full trajectory buffer.
 """
 
@@ -17,6 +18,7 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
+from tests.test_nav_recovery import DOGLEG_GOAL, dogleg
 
 from homebot.nav import drive_compiled
 from homebot.nav.result import NavResult
@@ -107,6 +109,11 @@ def _timeout(b: KinematicBody) -> list[NavResult]:
     return [b.go_to(b.standoff("kitchen_table"), timeout=3.0)]
 
 
+def _stall(b: KinematicBody) -> list[NavResult]:
+    # stuck in a bend too tight to turn in: re-planned round it (or blocked, walled in)
+    return [b.go_to(DOGLEG_GOAL)]
+
+
 SCENARIOS: dict[str, tuple[str, Drive, Status]] = {
     "legs": ("kejia_home", _legs, Status.SUCCESS),
     "door_closes": ("kejia_home", _door_closes, Status.BLOCKED),
@@ -118,6 +125,8 @@ SCENARIOS: dict[str, tuple[str, Drive, Status]] = {
     "door_shuts_on_robot": ("kejia_home", _door_shuts_on_robot, Status.EXECUTION_FAILED),
     "walled_in": ("corridor", _walled_in, Status.BLOCKED),
     "timeout": ("kejia_home", _timeout, Status.TIMEOUT),
+    "stall_way_round": ("dogleg", _stall, Status.SUCCESS),
+    "stall_no_way": ("dogleg_closed", _stall, Status.BLOCKED),
 }
 
 
@@ -135,7 +144,12 @@ def _run(world: World, drive: Drive, compiled: bool) -> tuple[KinematicBody, lis
 
 @pytest.fixture(scope="module")
 def worlds() -> dict[str, World]:
-    return {"kejia_home": load_world("kejia_home"), "corridor": _corridor()}
+    return {
+        "kejia_home": load_world("kejia_home"),
+        "corridor": _corridor(),
+        "dogleg": dogleg(),
+        "dogleg_closed": dogleg(way_round=False),
+    }
 
 
 @pytest.mark.parametrize("name", sorted(SCENARIOS))

@@ -66,3 +66,74 @@ def test_a_mark_seen_inside_the_inflation_does_not_freeze_the_robot(compiled: bo
     # it never got nearer to alex than it was; the footprint never touched anyone
     d = np.hypot(traj[:, 1] - ALEX[0], traj[:, 2] - ALEX[1])
     assert d.min() >= d[0] - 1e-9
+
+
+def dogleg(way_round: bool = True, gap: float = 0.76) -> World:
+    """Two walls with openings ``gap`` wide, 0.8 m apart along x, ``gap`` apart in y.
+
+    Between the walls lies a chamber ``gap`` high: the planner's circle gets
+    through, the DWA cannot turn the 0.5 m square in it (its outline would come
+    within 1.5 cells of the walls). With ``way_round`` the walls end 2 m short of
+    the hall's east side, a way round about 20 m long; without, they close it.
+    """
+    end = 10.0 if way_round else 12.0
+    y2 = 2.2 + gap
+    walls = (
+        Location("w1a", "wall", "hall", Rect(0.0, 2.0, 1.0, 2.2), 1.0, False),
+        Location("w1b", "wall", "hall", Rect(1.0 + gap, 2.0, end, 2.2), 1.0, False),
+        Location("w2a", "wall", "hall", Rect(0.0, y2, 1.8, y2 + 0.2), 1.0, False),
+        Location("w2b", "wall", "hall", Rect(1.8 + gap, y2, end, y2 + 0.2), 1.0, False),
+    )
+    return World(
+        "dogleg", (Room("hall", Rect(0.0, 0.0, 12.0, 5.0)),), (), walls, (), (), "hall",
+        Pose(1.0 + gap / 2.0, 0.8, 1.5708), CATS,
+    )  # fmt: skip
+
+
+DOGLEG_GOAL = Pose(2.18, 4.2, 1.5708)
+
+
+@pytest.mark.parametrize("compiled", [False, True], ids=["python", "compiled"])
+def test_a_stall_in_a_bend_too_tight_to_turn_in_is_driven_round(compiled: bool) -> None:
+    b = KinematicBody(dogleg(), np.random.default_rng(7), config=NavConfig(compiled=compiled))
+    first = b.planner.plan((b.pose.x, b.pose.y), (DOGLEG_GOAL.x, DOGLEG_GOAL.y))
+    assert first is not None and first.length < 5.0  # the plan goes through the dog-leg
+    r = b.go_to(DOGLEG_GOAL)
+    assert r.status is Status.SUCCESS, r.reason
+    traj = np.array(r.trajectory)
+    assert traj[:, 1].max() > 10.0  # round the walls' east end
+    assert r.distance > 18.0
+    assert b.costmap.penalties == ()  # the stall discs ended with the drive
+
+
+@pytest.mark.parametrize("compiled", [False, True], ids=["python", "compiled"])
+def test_a_stall_with_no_way_round_still_ends_blocked_with_its_reason(compiled: bool) -> None:
+    b = KinematicBody(
+        dogleg(way_round=False), np.random.default_rng(7), config=NavConfig(compiled=compiled)
+    )
+    r = b.go_to(DOGLEG_GOAL)
+    assert r.status is Status.BLOCKED
+    assert r.reason == "blocked: no safe way forward (re-planned around the stall 3 times)"
+    # bounded: one blocked time before each recovery and one after the last
+    assert r.duration <= 20.0 + 4 * (b.config.blocked_time + 3.0)
+    assert b.costmap.penalties == ()
+
+
+def test_a_stall_disc_raises_the_plan_cost_there_only_and_never_makes_it_lethal() -> None:
+    b = KinematicBody(dogleg(), np.random.default_rng(0))
+    cm = b.costmap
+    before, v0 = cm.plan_costs().copy(), cm.version
+    cm.penalise(1.4, 2.6, 0.5, 40.0)
+    assert cm.version > v0
+    after = cm.plan_costs()
+    assert np.array_equal(np.isinf(after), np.isinf(before))  # passable stays passable
+    grew = np.argwhere(after > before)
+    centres = cm.plan_cell_centre(grew[:, 0], grew[:, 1])
+    assert len(grew) and np.hypot(centres[:, 0] - 1.4, centres[:, 1] - 2.6).max() < 0.5
+    np.testing.assert_allclose(after[after > before] - before[after > before], 40.0)
+    # the planner now goes round the walls instead of through the dog-leg
+    path = b.planner.plan((b.pose.x, b.pose.y), (DOGLEG_GOAL.x, DOGLEG_GOAL.y))
+    assert path is not None and path.points[:, 0].max() > 10.0
+    cm.clear_penalties()
+    assert cm.penalties == ()
+    np.testing.assert_array_equal(cm.plan_costs(), before)

@@ -9,6 +9,11 @@ Layers, as in ROS move_base:
   a closed door it believed open), within ``obstacle_range`` of the laser. A
   mark is cleared when a later beam passes through its cell.
 
+* **stalls**: discs where the robot could not get on during the current drive
+  (:meth:`Costmap.penalise`); they raise the planning cost there, never make it
+  lethal, so a re-plan takes another way when there is one
+  (:mod:`homebot.nav.recovery`). The drive clears them when it ends.
+
 Inflation is by the footprint's circumscribed radius plus half a cell: a robot
 centre closer than :attr:`Costmap.inflation` to an obstacle could touch it, so
 those cells are *lethal*. The static distance field (metres to the nearest
@@ -85,6 +90,7 @@ class Costmap:
         self._cost_at = 1.0
         self._static_version = 0
         self._static_cost: tuple[int, np.ndarray] = (-1, np.zeros((0, 0)))
+        self._penalties: list[tuple[float, float, float, float]] = []
         self._recompute_static()
 
     # ---- static layer ------------------------------------------------------
@@ -277,6 +283,50 @@ class Costmap:
         self._mark_pts = np.zeros((0, 2))
         self.version += 1
 
+    # ---- stalls -------------------------------------------------------------------
+    def penalise(self, x: float, y: float, radius: float, cost: float) -> None:
+        """Add ``cost`` per metre to the planning cost of the cells within ``radius`` of a point.
+
+        For a re-plan around a place the local controller could not get through:
+        the cells stay passable (a way that is the only one is still planned), but
+        every other way costs less unless it is ``cost`` times longer.
+        """
+        self._penalties.append((float(x), float(y), float(radius), float(cost)))
+        self.version += 1
+
+    def clear_penalties(self) -> None:
+        """Forget every :meth:`penalise` (the drive that made them ended)."""
+        if self._penalties:
+            self._penalties.clear()
+            self.version += 1
+
+    @property
+    def penalties(self) -> tuple[tuple[float, float, float, float], ...]:
+        """The stall discs ``(x, y, radius, cost per metre)`` now in force."""
+        return tuple(self._penalties)
+
+    def _penalty_grid(self) -> np.ndarray:
+        """The extra planning cost per metre of every map cell (zero outside the discs)."""
+        g = self.grid
+        extra = np.zeros((g.rows, g.cols))
+        yaw = g.origin[2]
+        c, s = math.cos(yaw), math.sin(yaw)
+        res = g.resolution
+        for x, y, radius, cost in self._penalties:
+            dx, dy = x - g.origin[0], y - g.origin[1]
+            gx, gy = c * dx + s * dy, -s * dx + c * dy  # the centre in the grid's frame
+            r0 = max(0, math.floor((gy - radius) / res))
+            r1 = min(g.rows, math.ceil((gy + radius) / res) + 1)
+            c0 = max(0, math.floor((gx - radius) / res))
+            c1 = min(g.cols, math.ceil((gx + radius) / res) + 1)
+            if r0 >= r1 or c0 >= c1:
+                continue
+            ys = (np.arange(r0, r1) + 0.5) * res - gy
+            xs = (np.arange(c0, c1) + 0.5) * res - gx
+            inside = np.hypot(xs[None, :], ys[:, None]) < radius
+            extra[r0:r1, c0:c1] += np.where(inside, cost, 0.0)
+        return extra
+
     # ---- planning grid -----------------------------------------------------------
     def plan_costs(self) -> np.ndarray:
         """The planning cost grid (``inf`` = lethal), coarsened by ``factor`` (min-pooled)."""
@@ -284,7 +334,8 @@ class Costmap:
             return self._plan_costs
         res = self.grid.resolution
         marked = bool(self.marks.any())
-        if not marked and self._static_cost[0] == self._static_version:
+        plain = not marked and not self._penalties
+        if plain and self._static_cost[0] == self._static_version:
             # no marks: the static layer's costs, the same as last time it was unmarked
             self._plan_costs = self._static_cost[1]
             self._plan_version = self.version
@@ -298,6 +349,8 @@ class Costmap:
             np.inf,
             1.0 + self.wall_bias * np.exp(-(dist - self.inflation) / 0.3),
         )
+        if self._penalties:
+            cost = cost + self._penalty_grid()
         f = self.factor
         if f > 1:
             rows, cols = cost.shape
@@ -309,16 +362,18 @@ class Costmap:
             cost = cost.reshape(cost.shape[0] // f, f, cost.shape[1] // f, f).min(axis=(1, 3))
         self._plan_costs = cost
         self._plan_version = self.version
-        if not marked:
+        if plain:
             self._static_cost = (self._static_version, cost)
         return cost
 
     def plan_cost_at(self, x: float, y: float) -> float:
         """The planning cost per metre at a point (1 in open space; 1 off the grid or lethal).
 
-        The value :meth:`plan_costs` holds for the point's planning cell, computed
-        for that cell alone (the local planner asks every tick, and marks change
-        often: rebuilding the whole grid each time would cost a millisecond).
+        The value :meth:`plan_costs` holds for the point's planning cell without the
+        stall discs (:meth:`penalise`; the local planner's progress term is in metres
+        of the ordinary cost), computed for that cell alone (the local planner asks
+        every tick, and marks change often: rebuilding the whole grid each time
+        would cost a millisecond).
         """
         r, c = self.plan_cell(x, y)
         key = (r, c, self.version)

@@ -4,7 +4,9 @@ One :class:`DriveLoop` per goal: plan (Dijkstra's cost-to-go from the goal),
 then every control tick read the laser, re-plan when marks block the path or a
 door is seen closed, pick a command (DWA; turning on the spot when facing away
 from the path; slow close path tracking in tight spots), limit it, integrate,
-check the footprint and record the pose. Kept apart from the body so each stays
+check the footprint and record the pose. Stuck for ``blocked_time``, it re-plans
+around where it stalled (:mod:`homebot.nav.recovery`) a bounded number of times
+before it ends blocked. Kept apart from the body so each stays
 small; it reads and moves the body it is given.
 """
 
@@ -20,6 +22,7 @@ from homebot.maps.grid import door_opening
 from homebot.nav.drive_compiled import can_run_compiled, run_compiled
 from homebot.nav.dwa_kernel import carrot_kernel
 from homebot.nav.planner import CostToGo, PlannedPath
+from homebot.nav.recovery import RECOVERIES, STALL_COST, STALL_RADIUS, stall_point
 from homebot.nav.result import NavResult
 from homebot.outcome import Status
 from homebot.sim.diffdrive import integrate, limit_command, normalize_angle
@@ -64,6 +67,8 @@ class DriveLoop:
         self.traj: list[tuple[float, float, float, float]] = [self._sample()]
         self.doors: list[tuple[float, str, DoorState]] = []
         self.replans = 0
+        self.recoveries = 0
+        """Re-plans around a stall so far (:meth:`recover`)."""
         self.path: PlannedPath | None = None
         self.ctg: CostToGo | None = None
         self.idx = 0
@@ -78,6 +83,8 @@ class DriveLoop:
     def _end(self, status: Status, reason: str = "", door: str = "") -> NavResult:
         b = self.b
         b.v = b.w = 0.0  # at rest at the end (a success ends slow enough to stop in a tick)
+        if self.recoveries:
+            b.costmap.clear_penalties()  # the stall discs belong to this drive
         # a scan where the drive ended, for the trace's pictures (noiseless: it draws
         # nothing from the generator, so the run is the same without it)
         scan = b.laser.trace_scan(b.pose, b.t, b.people_circles())
@@ -137,7 +144,32 @@ class DriveLoop:
         reason, door = self._blocked_reason()
         if not door:
             reason = "blocked: no safe way forward"
+            if self.recoveries:
+                reason += f" (re-planned around the stall {self.recoveries} times)"
         return self._end(Status.BLOCKED, reason, door)
+
+    def recover(self, timeout: float) -> float | None:
+        """Re-plan around where the robot stalled; the drive's new timeout, or ``None``.
+
+        ``None`` when the drive should end blocked instead: no recovery left
+        (:data:`~homebot.nav.recovery.RECOVERIES`) or no path at all. Otherwise
+        the path ahead of the robot gets a stall disc in the costmap, the plan
+        covers the whole map from now on (a way round may leave the start–goal
+        box), and the timeout grows by what the new path needs.
+        """
+        b = self.b
+        if self.recoveries >= RECOVERIES or self.path is None:
+            return None
+        x, y = stall_point(self.path.points, self._along, self.idx)
+        b.costmap.penalise(x, y, STALL_RADIUS, STALL_COST)
+        self.recoveries += 1
+        self.replans += 1
+        self.local = None
+        if self._plan() is None:
+            return None
+        assert self.path is not None
+        need = b.t - self.t0 + 60.0 + 4.0 * self.path.length / b.spec.base.max_linear_speed
+        return max(timeout, need)
 
     def run(self) -> NavResult:
         b = self.b
@@ -237,8 +269,16 @@ class DriveLoop:
                 else:
                     stuck += dt
                     if stuck >= b.config.blocked_time or stalled >= 2 * b.config.blocked_time:
-                        return self.end_stuck()
-                    if b.t - last_replan >= b.config.replan_after * (1 if not cmd.ok else 3):
+                        longer = self.recover(timeout)
+                        if longer is None:
+                            return self.end_stuck()
+                        # on along the new path: the stall timers start again
+                        timeout = longer
+                        stuck = 0.0
+                        best, t_best = math.inf, b.t
+                        last_replan = b.t
+                        version = cm.version
+                    elif b.t - last_replan >= b.config.replan_after * (1 if not cmd.ok else 3):
                         self.replans += 1
                         last_replan = b.t
                         if self._plan() is None:

@@ -227,7 +227,15 @@ def run_compiled(loop: DriveLoop, timeout: float) -> NavResult:
                 Status.EXECUTION_FAILED, f"collision with {sorted(b.people)[int(i[K.I_PERSON])]}"
             )
         if code == K.EXIT_BLOCKED:
-            return loop.end_stuck()
+            longer = loop.recover(timeout)
+            if longer is None:
+                return loop.end_stuck()
+            # on along the new path (the kernel applies this tick's command first)
+            timeout = longer
+            p[K.P_TIMEOUT] = timeout
+            s[K.S_STUCK] = 0.0
+            s[K.S_BEST], s[K.S_T_BEST], s[K.S_LAST_REPLAN] = math.inf, b.t, b.t
+            continue
         if code == K.EXIT_DOORS:
             for name in b.close_doors(np.flatnonzero(door_new)):
                 loop.doors.append((b.t, name, DoorState.CLOSED))

@@ -492,6 +492,10 @@ def drive_kernel(
             else:
                 s[S_STUCK] += dt
                 if s[S_STUCK] >= p[P_BLOCKED_TIME] or stalled >= 2 * p[P_BLOCKED_TIME]:
+                    # Python recovers (re-plans around the stall) or ends the drive; on
+                    # recovery this tick's command is applied next, as after a re-plan
+                    s[S_V_CMD], s[S_W_CMD] = v_cmd, w_cmd
+                    i[I_MODE] = MODE_APPLY
                     return EXIT_BLOCKED
                 if t - s[S_LAST_REPLAN] >= p[P_REPLAN_AFTER] * (1 if not c_ok else 3):
                     s[S_V_CMD], s[S_W_CMD] = v_cmd, w_cmd
