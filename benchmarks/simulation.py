@@ -54,8 +54,8 @@ from typing import Any
 import numpy as np
 from manipulation import ik_and_camera  # benchmarks/manipulation.py, next to this script
 
+from homebot.body.result import NavResult
 from homebot.nav.planner import GlobalPlanner
-from homebot.nav.result import NavResult
 from homebot.session import DEMO_COMMAND, Episode, run_episode
 from homebot.sim.body import KinematicBody
 from homebot.sim.laser import mount_pose

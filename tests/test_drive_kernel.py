@@ -18,8 +18,8 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
+from homebot.body.result import NavResult
 from homebot.nav import drive_compiled
-from homebot.nav.result import NavResult
 from homebot.outcome import Status
 from homebot.sim.body import KinematicBody, NavConfig
 from homebot.world.io import load_world

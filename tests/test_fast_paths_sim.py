@@ -15,6 +15,15 @@ from typing import Any
 import numpy as np
 import pytest
 
+from homebot.body.sight import (
+    boxes_block,
+    furniture_boxes,
+    object_boxes,
+    object_centres,
+    wall_geometry,
+    walls_block,
+    world_walls,
+)
 from homebot.knowledge.observations import LocationSearched
 from homebot.robot.arm import ArmJoints
 from homebot.robot.arm_batch import arm_reach_many, unreachable_at_any_elevator
@@ -34,15 +43,6 @@ from homebot.sim.camera import (
     surface_point,
 )
 from homebot.sim.kinematic import KinematicBackend
-from homebot.sim.sight import (
-    boxes_block,
-    furniture_boxes,
-    object_boxes,
-    object_centres,
-    wall_geometry,
-    walls_block,
-    world_walls,
-)
 from homebot.world.io import load_world
 from homebot.world.model import Pose, World
 

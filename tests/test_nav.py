@@ -7,11 +7,11 @@ import math
 import numpy as np
 import pytest
 
+from homebot.body.result import NavResult
 from homebot.errors import InputError, UnknownNameError
 from homebot.maps.grid import door_opening, rasterise
 from homebot.nav.costmap import Costmap
 from homebot.nav.planner import GlobalPlanner
-from homebot.nav.result import NavResult
 from homebot.outcome import Status
 from homebot.robot.spec import DEFAULT_SPEC
 from homebot.sim.body import PERSON_RADIUS, KinematicBody, door_passage

@@ -35,6 +35,7 @@ RUN_MACHINERY = (
     "homebot.sim",
     "homebot.executive",
     "homebot.nav",
+    "homebot.body",
 )
 
 
@@ -78,7 +79,7 @@ def test_world_check_needs_no_language_no_backend() -> None:
     # World check runs the robot's physical feasibility with the body's own geometry
     # (#11: costmap, stances, arm IK, camera), so numpy, numba, scipy, homebot.sim and
     # homebot.nav load; language, planning, the episode path and the backends do not.
-    body = {"numpy", "numba", "scipy", "homebot.sim", "homebot.nav"}
+    body = {"numpy", "numba", "scipy", "homebot.sim", "homebot.nav", "homebot.body"}
     allowed = tuple(m for m in (*HEAVY, *RUN_MACHINERY) if m not in body)
     assert _loaded(mods, (*allowed, "pydantic", "pydantic_core")) == []
     assert _loaded(mods, ("homebot.sim.kinematic", "homebot.sim.symbolic")) == []

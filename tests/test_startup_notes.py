@@ -36,13 +36,13 @@ def test_compile_note_once(
     monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
     monkeypatch.setattr(compile_note, "_said", False)
-    monkeypatch.setattr(compile_note, "cold_modules", lambda: ["nav.dijkstra", "sim.raycast"])
+    monkeypatch.setattr(compile_note, "cold_modules", lambda: ["nav.dijkstra", "nav.raycast"])
     assert compile_note.note_if_cold() is True
     assert compile_note.note_if_cold() is False  # once per process
     compile_note.note_done()
     compile_note.note_done()
     err = capsys.readouterr().err
-    assert err.count("numba compiles") == 1 and "nav.dijkstra, sim.raycast" in err
+    assert err.count("numba compiles") == 1 and "nav.dijkstra, nav.raycast" in err
     assert err.count("the first run took") == 1
 
 

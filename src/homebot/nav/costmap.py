@@ -23,11 +23,11 @@ import math
 
 import numpy as np
 
+from homebot.body.scan import LaserScan
 from homebot.maps.grid import OccupancyGrid
 from homebot.nav.edt import distance_transform
 from homebot.nav.marks_kernel import plan_cost_kernel, update_marks_kernel
 from homebot.robot.spec import BaseSpec, LaserSpec
-from homebot.sim.laser import LaserScan
 from homebot.world.model import Rect
 
 __all__ = ["Costmap"]

@@ -16,17 +16,17 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from homebot.body.result import NavResult
 from homebot.maps.grid import door_opening
 from homebot.nav.drive_compiled import can_run_compiled, run_compiled
 from homebot.nav.dwa_kernel import carrot_kernel
 from homebot.nav.planner import CostToGo, PlannedPath
-from homebot.nav.result import NavResult
 from homebot.outcome import Status
-from homebot.sim.diffdrive import integrate, limit_command, normalize_angle
+from homebot.robot.diffdrive import integrate, limit_command, normalize_angle
 from homebot.world.model import DoorState, Pose
 
 if TYPE_CHECKING:
-    from homebot.sim.body import KinematicBody
+    from homebot.nav.body_view import DriveBody as KinematicBody
 
 __all__ = ["DriveLoop", "turn_rate"]
 

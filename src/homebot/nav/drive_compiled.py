@@ -19,14 +19,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from homebot.body.result import NavResult
 from homebot.nav import drive_kernel as K
-from homebot.nav.result import NavResult
 from homebot.outcome import Status
 from homebot.world.model import DoorState, Pose
 
 if TYPE_CHECKING:
+    from homebot.nav.body_view import DriveBody as KinematicBody
     from homebot.nav.drive import DriveLoop
-    from homebot.sim.body import KinematicBody
 
 __all__ = ["KernelBuffers", "can_run_compiled", "run_compiled"]
 

@@ -27,7 +27,7 @@ from numba import njit
 
 from homebot.nav.dwa_kernel import admissible_kernel, carrot_kernel, tick_kernel
 from homebot.nav.marks_kernel import beam_select_kernel, plan_cost_kernel, update_marks_kernel
-from homebot.sim.raycast import leaf_cover, scan_kernel
+from homebot.nav.raycast import leaf_cover, scan_kernel
 
 __all__ = ["drive_kernel", "EXIT_NAMES"]
 

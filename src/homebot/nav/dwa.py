@@ -23,8 +23,8 @@ import numpy as np
 from homebot.nav.costmap import Costmap
 from homebot.nav.dwa_kernel import admissible_kernel, tick_kernel
 from homebot.nav.planner import CostToGo
+from homebot.robot.diffdrive import rollout
 from homebot.robot.spec import BaseSpec
-from homebot.sim.diffdrive import rollout
 from homebot.world.model import Pose
 
 __all__ = ["DWAConfig", "DWA", "DWACommand"]

@@ -19,26 +19,27 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 
+from homebot.body.clock import SimClock
+from homebot.body.result import NavResult
+from homebot.body.sight import clear_line
 from homebot.errors import InputError
 from homebot.maps.grid import OccupancyGrid, door_opening, rasterise
+from homebot.nav.config import NavConfig
 from homebot.nav.costmap import Costmap
 from homebot.nav.drive import DriveLoop
-from homebot.nav.dwa import DWA, DWAConfig
+from homebot.nav.dwa import DWA
 from homebot.nav.footprint import Footprint
 from homebot.nav.marks_kernel import beam_select_kernel
 from homebot.nav.planner import GlobalPlanner
-from homebot.nav.result import NavResult
+from homebot.nav.raycast import leaf_cover
 from homebot.nav.standoff import door_passage, door_points, furniture_standoff, person_standoff
 from homebot.outcome import Status
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
-from homebot.sim.clock import SimClock
 from homebot.sim.laser import Laser, LaserScan, mount_pose
-from homebot.sim.raycast import leaf_cover
-from homebot.sim.sight import clear_line
 from homebot.world.model import Door, DoorState, Pose, World
 
 __all__ = ["KinematicBody", "NavConfig", "PERSON_RADIUS", "door_passage"]
@@ -47,41 +48,6 @@ PERSON_RADIUS = 0.25
 """Radius of the circle a person occupies."""
 
 _NO_BEAMS = np.zeros(0, dtype=np.intp)
-
-
-@dataclass(frozen=True)
-class NavConfig:
-    """Navigation behaviour.
-
-    Attributes:
-        control_rate: controller ticks per second (the sim step).
-        tolerance: default position tolerance of a goal (m).
-        yaw_tolerance: default heading tolerance (rad).
-        blocked_time: seconds without an admissible command (after re-plans) before
-            giving up as blocked.
-        replan_after: seconds without an admissible command before re-planning.
-        door_cover: fraction of a door's width the laser must see covered to call it closed.
-        door_pass: distance (m) before/behind a door's centre for ``move_in``.
-        plan_window: a drive's global plan covers the box spanned by start and goal
-            plus this margin (m), and the whole map only when no way lies inside
-            (``GlobalPlanner.navigation_function(local=...)``); ``None``: always the
-            whole map. Every action drives within a room or through one door, so the
-            best path lies in that box: Dijkstra then searches a fraction of the map.
-        dwa: local planner tuning.
-        compiled: run the control loop compiled (:mod:`homebot.nav.drive_kernel`)
-            where it applies; false forces the Python reference loop (same behaviour).
-    """
-
-    control_rate: float = 10.0
-    tolerance: float = 0.1
-    yaw_tolerance: float = 0.1
-    blocked_time: float = 8.0
-    replan_after: float = 1.0
-    door_cover: float = 0.6
-    door_pass: float = 0.7
-    plan_window: float | None = 2.0
-    dwa: DWAConfig = DWAConfig()
-    compiled: bool = True
 
 
 class KinematicBody:

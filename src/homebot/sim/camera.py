@@ -4,7 +4,7 @@ Perception is geometric and seeded. An object is seen when its centre (top
 of its location's surface plus half its height) lies inside the view frustum
 (57° horizontal field of view, the vertical one from the 640 × 480 aspect
 ratio, depth 0.01–5 m along the optical axis) and the 3D line of sight to it
-is clear (:mod:`homebot.sim.sight`): no wall (closed doors are walls), no
+is clear (:mod:`homebot.body.sight`): no wall (closed doors are walls), no
 furniture box (footprint × [0, surface height]) and no other object's box in
 between — so a small object behind a taller one is not seen. A seen object is
 then missed with probability ``miss_prob``; with probability ``false_prob``
@@ -26,22 +26,23 @@ positive looking down (ROS pitch), both limited by
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from homebot.errors import InputError
-from homebot.knowledge.observations import LocationSearched, ObjectSeen, PersonSeen
-from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
-from homebot.sim.sight import (
+from homebot.body.sight import (
     boxes_block,
     furniture_boxes,
     object_boxes,
     object_centres,
+    surface_point,
     walls_block,
     world_walls,
 )
+from homebot.errors import InputError
+from homebot.knowledge.observations import LocationSearched, ObjectSeen, PersonSeen
+from homebot.robot.head import CameraPose, camera_pose, look_at
+from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.world.model import Location, Pose, World
 
 __all__ = [
@@ -66,58 +67,6 @@ PERSON_POINTS = (0.9, 1.3, 1.6)
 
 Vec3 = tuple[float, float, float]
 FloatArray = NDArray[np.float64]
-
-
-@dataclass(frozen=True)
-class CameraPose:
-    """The camera's optical centre and axes in the map frame (unit vectors)."""
-
-    position: Vec3
-    forward: Vec3
-    left: Vec3
-    up: Vec3
-
-
-def _neck_height(spec: KejiaSpec, elevator: float | None) -> float:
-    return spec.neck_height(spec.elevator.travel if elevator is None else elevator)
-
-
-def camera_pose(
-    base_pose: Pose,
-    pan: float,
-    tilt: float,
-    *,
-    elevator: float | None = None,
-    camera_height: float | None = None,
-    spec: KejiaSpec = DEFAULT_SPEC,
-) -> CameraPose:
-    """Where the camera is and where it looks.
-
-    Args:
-        base_pose: the robot's base in the map frame.
-        pan: neck pan (rad, counter-clockwise from the base heading).
-        tilt: neck tilt (rad, positive looks down).
-        elevator: elevator position (0 = bottom), ``None`` for the top.
-        camera_height: if given, the optical centre's height, overriding the spec.
-        spec: the robot.
-    """
-    nx, ny, _ = spec.neck.xyz
-    nz = _neck_height(spec, elevator)
-    psi = base_pose.yaw + pan
-    cb, sb = math.cos(base_pose.yaw), math.sin(base_pose.yaw)
-    cp, sp = math.cos(psi), math.sin(psi)
-    ct, st = math.cos(tilt), math.sin(tilt)
-    ox, oy, oz = spec.camera.offset
-    fx, fz = ox * ct + oz * st, -ox * st + oz * ct  # offset in the pan frame
-    x = base_pose.x + cb * nx - sb * ny + cp * fx - sp * oy
-    y = base_pose.y + sb * nx + cb * ny + sp * fx + cp * oy
-    z = nz + fz if camera_height is None else float(camera_height)
-    return CameraPose(
-        position=(x, y, z),
-        forward=(ct * cp, ct * sp, -st),
-        left=(-sp, cp, 0.0),
-        up=(st * cp, st * sp, ct),
-    )
 
 
 def in_view(
@@ -176,48 +125,6 @@ def line_of_sight(
     else:
         blocked |= boxes_block(start, pts, furniture)
     return ~blocked
-
-
-def look_at(
-    base_pose: Pose,
-    target_xyz: Vec3,
-    camera_height: float | None = None,
-    *,
-    elevator: float | None = None,
-    spec: KejiaSpec = DEFAULT_SPEC,
-) -> tuple[float, float]:
-    """Pan and tilt that point the optical axis at ``target_xyz``, clamped to the neck's limits.
-
-    The pan turns about the vertical axis of the neck; the camera sits off the
-    tilt axis (``CameraSpec.offset``, in the vertical plane of the pan), so the
-    tilt is refined from the camera's own position a few times.
-    """
-    tx, ty, tz = (float(v) for v in target_xyz)
-    plo, phi = spec.neck.pan_limits
-    tlo, thi = spec.neck.tilt_limits
-    nx, ny, _ = spec.neck.xyz
-    cb, sb = math.cos(base_pose.yaw), math.sin(base_pose.yaw)
-    ax, ay = base_pose.x + cb * nx - sb * ny, base_pose.y + sb * nx + cb * ny
-    heading = math.atan2(ty - ay, tx - ax) - base_pose.yaw
-    pan = min(max(math.atan2(math.sin(heading), math.cos(heading)), plo), phi)
-    tilt = 0.0
-    for _ in range(5):
-        cam = camera_pose(
-            base_pose, pan, tilt, elevator=elevator, camera_height=camera_height, spec=spec
-        )
-        cx, cy, cz = cam.position
-        # Horizontal distance along the pan direction from the camera to the target.
-        along = (tx - cx) * math.cos(base_pose.yaw + pan) + (ty - cy) * math.sin(
-            base_pose.yaw + pan
-        )
-        tilt = min(max(math.atan2(cz - tz, along), tlo), thi)
-    return pan, tilt
-
-
-def surface_point(location: Location, lift: float = 0.02) -> Vec3:
-    """The centre of a location's top, ``lift`` above it (where to look to search it)."""
-    cx, cy = location.rect.center
-    return (cx, cy, location.height + lift)
 
 
 def _check_prob(name: str, p: float) -> float:

@@ -17,7 +17,7 @@ from importlib import resources
 __all__ = ["KERNEL_MODULES", "cold_modules", "note_if_cold", "note_done"]
 
 KERNEL_MODULES = (
-    "sim/raycast",
+    "nav/raycast",
     "nav/dijkstra",
     "nav/edt",
     "nav/dwa_kernel",

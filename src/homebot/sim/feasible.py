@@ -30,6 +30,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from homebot.body.sight import clear_line
 from homebot.maps.grid import rasterise
 from homebot.nav.costmap import Costmap
 from homebot.nav.footprint import Footprint
@@ -45,7 +46,6 @@ from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.body import PERSON_RADIUS, NavConfig
 from homebot.sim.camera import camera_pose
 from homebot.sim.lookout import hidden_objects, view_poses
-from homebot.sim.sight import clear_line
 from homebot.skills.geometry import Vec3, object_point
 from homebot.skills.stance import first_reaching
 from homebot.world.check import Problem, check_world

@@ -10,7 +10,7 @@ camera model (:func:`homebot.sim.camera.search_location`: view frustum, line of
 sight, misses) from where the robot really stands; ``findPerson`` the camera's
 people detector, with the pan/tilt neck moved at its speed. ``pickup``,
 ``putdown`` and ``give`` are the skills of :mod:`homebot.skills.manipulate`
-run on this body (the backend is their :class:`~homebot.skills.rig.Rig`):
+run on this body (the backend is their :class:`~homebot.body.rig.Rig`):
 camera confirmation, small base translations checked against the true
 grid, the paper's arm IK with the elevator, timed joint motions, a gripper
 that holds what it closes on. A held object moves with the hand (its pose is
@@ -32,6 +32,8 @@ from typing import Any
 
 import numpy as np
 
+from homebot.body.result import NavResult
+from homebot.body.rig import Camera
 from homebot.knowledge.observations import (
     DoorObserved,
     LocationSearched,
@@ -41,12 +43,12 @@ from homebot.knowledge.observations import (
     PersonSeen,
     RobotAt,
 )
-from homebot.nav.result import NavResult
 from homebot.nav.standoff import STANDOFF_MARGIN
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
 from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
+from homebot.sim import camera as geometric_camera
 from homebot.sim.backend import ActionContext
 from homebot.sim.body import KinematicBody, NavConfig
 from homebot.sim.camera import camera_pose, people_seen
@@ -104,6 +106,7 @@ class KinematicBackend(SymbolicBackend):
         self._events_done = len(self.faults.door_events)
         self._moves_done = len(self.faults.person_moves)
         self.upper = UpperBody.rest(spec)
+        self.camera: Camera = geometric_camera
         self._lead_cache: dict[tuple[int, bool], tuple[np.ndarray, np.ndarray]] = {}
         self._world_now: tuple[World, dict[str, tuple[float, float, float]], World] | None = None
 

@@ -1,7 +1,7 @@
 """The planar laser scanner, ray-cast against an occupancy grid and round people.
 
 Ray casting is exact grid traversal (Amanatides–Woo, compiled with numba in
-:mod:`homebot.sim.raycast`): each beam is followed cell by cell to the face of
+:mod:`homebot.nav.raycast`): each beam is followed cell by cell to the face of
 the first occupied cell it enters, so every range is the exact distance to the
 grid's obstacles. People are circles, intersected analytically. A full
 683-beam scan takes ~0.1 ms; the navigator casts only the beams that can
@@ -16,15 +16,14 @@ same seed and the same sequence of reads, scans are identical.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
-from functools import cached_property
 
 import numpy as np
 
+from homebot.body.scan import LaserScan, trace_record
 from homebot.maps.grid import OccupancyGrid
 from homebot.nav.edt import distance_transform
+from homebot.nav.raycast import scan_kernel
 from homebot.robot.spec import LaserSpec
-from homebot.sim.raycast import scan_kernel
 from homebot.world.model import Pose
 
 __all__ = ["Laser", "LaserScan", "mount_pose", "no_people", "trace_record"]
@@ -42,82 +41,6 @@ def mount_pose(base: Pose, spec: LaserSpec) -> Pose:
     c, s = math.cos(base.yaw), math.sin(base.yaw)
     mx, my, _ = spec.xyz
     return Pose(base.x + c * mx - s * my, base.y + s * mx + c * my, base.yaw)
-
-
-@dataclass(frozen=True, eq=False)
-class LaserScan:
-    """One laser scan.
-
-    Attributes:
-        t: simulated time of the scan.
-        pose: the laser's pose in the map frame.
-        angles: beam angles relative to the laser's heading.
-        true_ranges: noiseless ranges, clipped to ``[range_min, range_max]``.
-        spec: the laser's spec.
-        rng: the generator noise is drawn from (when ``ranges`` is first read).
-    """
-
-    t: float
-    pose: Pose
-    angles: np.ndarray
-    true_ranges: np.ndarray
-    spec: LaserSpec
-    rng: np.random.Generator | None = field(default=None, repr=False)
-
-    @cached_property
-    def ranges(self) -> np.ndarray:
-        """Measured ranges: true ranges plus Gaussian noise, clipped; ``range_max`` = no hit."""
-        sp = self.spec
-        out = self.true_ranges
-        if self.rng is not None and sp.noise_sigma > 0:
-            hit = out < sp.range_max
-            out = out + self.rng.standard_normal(out.shape[0]) * sp.noise_sigma
-            out = np.where(hit, np.clip(out, sp.range_min, sp.range_max), sp.range_max)
-        out.flags.writeable = False
-        return out
-
-    def hits(self, *, noisy: bool = True) -> np.ndarray:
-        """Beam hit points in the map frame, ``(n, 2)``, for beams that hit something."""
-        r = self.ranges if noisy else self.true_ranges
-        keep = r < self.spec.range_max
-        a = self.angles[keep] + self.pose.yaw
-        rk = r[keep]
-        return np.column_stack((self.pose.x + rk * np.cos(a), self.pose.y + rk * np.sin(a)))
-
-    def to_dict(self) -> dict[str, object]:
-        """A JSON-able picture: time, pose, angle range and the measured ranges."""
-        return {
-            "t": self.t,
-            "pose": [self.pose.x, self.pose.y, self.pose.yaw],
-            "angle_min": float(self.angles[0]),
-            "angle_increment": self.spec.angle_increment,
-            "ranges": [round(float(v), 4) for v in self.ranges],
-        }
-
-    def to_trace(self, every: int = 3) -> dict[str, object]:
-        """A compact JSON-able record for a trace: every ``every``-th noiseless range (mm).
-
-        Uses :attr:`true_ranges`, so recording a scan draws nothing from the
-        generator (the rest of the run is the same with or without it). Read back by
-        :func:`homebot.viz.runs.read_run`.
-        """
-        return trace_record(self.t, self.pose, self.spec, self.true_ranges[::every], every)
-
-
-def trace_record(
-    t: float, pose: Pose, spec: LaserSpec, ranges: np.ndarray, every: int
-) -> dict[str, object]:
-    """The trace's record of a scan whose every ``every``-th range is ``ranges``."""
-    return {
-        "t": round(t, 4),
-        "pose": [round(pose.x, 4), round(pose.y, 4), round(pose.yaw, 4)],
-        "angle_min": round(float(spec.angle_min), 6),
-        "angle_increment": round(spec.angle_increment * every, 6),
-        "range_max": spec.range_max,
-        # to the millimetre, rounded by NumPy (one call, not 683 round()s; it may differ
-        # from Python's correctly rounded round() in the last digit of a half-way case)
-        "ranges": np.round(ranges, 3).tolist(),
-    }
 
 
 class Laser:

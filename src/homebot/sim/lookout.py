@@ -24,13 +24,13 @@ from dataclasses import replace
 import numpy as np
 from numpy.typing import NDArray
 
+from homebot.body.rig import Rig
+from homebot.body.sight import object_centres
 from homebot.knowledge.observations import LocationSearched, ObjectSeen
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
 from homebot.sim.camera import CameraPose, camera_pose, in_view, line_of_sight, look_at
-from homebot.sim.sight import object_centres
 from homebot.skills.motion import Motion
 from homebot.skills.perceive import Look, look_at_location
-from homebot.skills.rig import Rig
 from homebot.world.model import Location, Pose, Rect, World
 
 __all__ = [

@@ -1,6 +1,6 @@
 """The planning actions built from basic motions (the paper's section 3.2).
 
-Each skill runs on a :class:`~homebot.skills.rig.Rig` (a simulated body) and
+Each skill runs on a :class:`~homebot.body.rig.Rig` (a simulated body) and
 returns an :class:`~homebot.outcome.Outcome`: ``pickup``, ``putdown`` and
 ``handover`` (action ``give``) in :mod:`homebot.skills.manipulate`; the
 looking of ``findObj`` and ``findPerson`` in :mod:`homebot.skills.perceive`;
@@ -17,11 +17,11 @@ motions in :mod:`homebot.skills.motion`.
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 
+from homebot.body.rig import Rig
 from homebot.outcome import Outcome
 from homebot.skills.manipulate import handover, pickup, putdown
 from homebot.skills.motion import Motion, UpperBody
 from homebot.skills.reach import ReachFailure, ReachPlan, plan_reach
-from homebot.skills.rig import Rig
 
 __all__ = [
     "SKILLS",

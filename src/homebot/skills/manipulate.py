@@ -26,6 +26,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from homebot.body.rig import Rig, camera_of
+from homebot.body.sight import clear_line
 from homebot.knowledge.observations import (
     ObjectHeld,
     ObjectPlaced,
@@ -36,7 +38,6 @@ from homebot.outcome import Outcome, Status
 from homebot.robot.arm import ArmJoints, IKFailureCode
 from homebot.robot.gripper import close_on, grasp_width, open_gripper
 from homebot.robot.joints import ELEVATOR, GRIPPER, rest_pose
-from homebot.sim.sight import clear_line
 from homebot.skills.geometry import free_spots, object_point, ray_to_rect
 from homebot.skills.motion import Motion
 from homebot.skills.perceive import (
@@ -47,7 +48,6 @@ from homebot.skills.perceive import (
     sweep_points,
 )
 from homebot.skills.reach import ReachFailure, ReachPlan, plan_reach
-from homebot.skills.rig import Rig, camera_of
 from homebot.skills.stance import reaching_stances
 from homebot.world.model import Pose, Rect
 

@@ -14,12 +14,13 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from homebot.body.rig import Rig, camera_of
+from homebot.body.sight import surface_point
 from homebot.knowledge.observations import LocationSearched, ObjectSeen, PersonSeen
+from homebot.robot.head import look_at
 from homebot.robot.joints import NECK_PAN, NECK_TILT
-from homebot.sim.camera import look_at, surface_point
 from homebot.skills.geometry import Vec3
 from homebot.skills.motion import Motion
-from homebot.skills.rig import Rig, camera_of
 from homebot.world.model import Location, Pose
 
 __all__ = [

@@ -8,7 +8,7 @@ replaces how the robot moves and senses:
   Dijkstra + DWA commands drive the wheel actuators, the ray-cast laser
   watches for closed doors and people;
 * the skills (:mod:`homebot.skills.manipulate`) run unchanged on this
-  backend as their :class:`~homebot.skills.rig.Rig`: base translations and
+  backend as their :class:`~homebot.body.rig.Rig`: base translations and
   turns drive the wheels (a velocity profile within the base's limits,
   stopped by contact), timed joint trajectories become position targets of
   the elevator, neck, arm and finger actuators;
@@ -82,6 +82,7 @@ class MujocoBackend(KinematicBackend):
 
     name = "mujoco"
     body: MujocoBody
+    camera: Camera3D
 
     def __init__(
         self,

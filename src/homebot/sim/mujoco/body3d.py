@@ -25,8 +25,8 @@ from dataclasses import replace
 
 import numpy as np
 
+from homebot.body.result import NavResult
 from homebot.nav.drive import DriveLoop
-from homebot.nav.result import NavResult
 from homebot.outcome import Status
 from homebot.robot.joints import JointTrajectory
 from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec

@@ -42,12 +42,14 @@ __all__ = [
     "boxes_block",
     "clear_line",
     "HAND_HEIGHT",
+    "surface_point",
 ]
 
 DOOR_MARGIN = 0.02
 """An open door's rectangle is grown by this much before it is cut out of the walls."""
 
 FloatArray = NDArray[np.float64]
+Vec3 = tuple[float, float, float]
 
 
 @lru_cache(maxsize=64)
@@ -250,3 +252,9 @@ def clear_line(
     if walls_block(world_walls(world), start, end)[0]:
         return False
     return not bool(boxes_block(start, end, furniture_boxes(world))[0])
+
+
+def surface_point(location: Location, lift: float = 0.02) -> Vec3:
+    """The centre of a location's top, ``lift`` above it (where to look to search it)."""
+    cx, cy = location.rect.center
+    return (cx, cy, location.height + lift)

@@ -1,27 +1,89 @@
 """What a skill needs from a simulated robot: its basic motions, sensors and the world.
 
-A backend (the kinematic one) implements :class:`Rig`; the skills in
-:mod:`homebot.skills.perceive` and :mod:`homebot.skills.manipulate` are
-written against it only, so another body (3D physics) can run them
-unchanged. Base motions advance the rig's clock themselves; joint motions
-are timed by the skill (:class:`~homebot.skills.motion.Motion`) and the
-clock is brought up to date with :meth:`Rig.advance_to`.
+The seam between the skills and the bodies: :mod:`homebot.skills` is written
+against :class:`Rig` and :class:`Camera` only and imports nothing of
+:mod:`homebot.sim`; the backends (the kinematic one, the 3D one) implement
+them, so another body (3D physics) runs the skills unchanged. Base motions
+advance the rig's clock themselves; joint motions are timed by the skill
+(:class:`~homebot.skills.motion.Motion`) and the clock is brought up to date
+with :meth:`Rig.advance_to`.
 """
 
 from __future__ import annotations
 
-from types import ModuleType
-from typing import Any, Protocol
+from typing import Protocol
 
 import numpy as np
 
-from homebot.nav.result import NavResult
+from homebot.body.result import NavResult
+from homebot.knowledge.observations import LocationSearched, ObjectSeen, PersonSeen
 from homebot.robot.joints import JointTrajectory
-from homebot.robot.spec import KejiaSpec
-from homebot.skills.motion import UpperBody
+from homebot.robot.spec import DEFAULT_SPEC, KejiaSpec
+from homebot.robot.upper import UpperBody
 from homebot.world.model import Object, Pose, World
 
-__all__ = ["Rig", "camera_of"]
+__all__ = ["Camera", "Rig", "camera_of"]
+
+
+class Camera(Protocol):
+    """What the skills look with: the geometric model (:mod:`homebot.sim.camera`, a module
+    that has these functions) or a rendered camera (the 3D backend's), same signatures."""
+
+    def observe(
+        self,
+        world: World,
+        base_pose: Pose,
+        pan: float,
+        tilt: float,
+        *,
+        rng: np.random.Generator,
+        camera_height: float | None = None,
+        elevator: float | None = None,
+        miss_prob: float = 0.0,
+        false_prob: float = 0.0,
+        t: float = 0.0,
+        spec: KejiaSpec = DEFAULT_SPEC,
+    ) -> list[ObjectSeen]:
+        """The objects seen from the camera at this pan and tilt."""
+        ...
+
+    def search_location(
+        self,
+        world: World,
+        location: str,
+        base_pose: Pose,
+        pan: float | None = None,
+        tilt: float | None = None,
+        *,
+        rng: np.random.Generator,
+        looked_for: str = "",
+        camera_height: float | None = None,
+        elevator: float | None = None,
+        miss_prob: float = 0.0,
+        false_prob: float = 0.0,
+        t: float = 0.0,
+        spec: KejiaSpec = DEFAULT_SPEC,
+    ) -> tuple[list[ObjectSeen], LocationSearched | None]:
+        """The objects seen on ``location`` and its search record (``None``: top not seen)."""
+        ...
+
+    def people_seen(
+        self,
+        world: World,
+        base_pose: Pose,
+        pan: float,
+        tilt: float,
+        *,
+        rng: np.random.Generator,
+        camera_height: float | None = None,
+        elevator: float | None = None,
+        miss_prob: float = 0.0,
+        near_radius: float = 1.5,
+        t: float = 0.0,
+        spec: KejiaSpec = DEFAULT_SPEC,
+    ) -> list[PersonSeen]:
+        """The people seen from the camera at this pan and tilt."""
+        ...
 
 
 class Rig(Protocol):
@@ -31,11 +93,13 @@ class Rig(Protocol):
         spec: the robot.
         rng: the seeded generator for sensor misses.
         upper: the upper body's joints and gripper (the skills update it).
+        camera: what the skills look with.
     """
 
     spec: KejiaSpec
     rng: np.random.Generator
     upper: UpperBody
+    camera: Camera
 
     @property
     def pose(self) -> Pose:
@@ -104,14 +168,6 @@ class Rig(Protocol):
         ...
 
 
-def camera_of(rig: Any) -> Any:
-    """The camera a rig perceives with: its ``camera`` (a rendered one), else the geometric
-    model :mod:`homebot.sim.camera`; either offers ``observe``, ``search_location`` and
-    ``people_seen`` with the same signatures."""
-    cam = getattr(rig, "camera", None)
-    if cam is not None:
-        return cam
-    from homebot.sim import camera
-
-    module: ModuleType = camera
-    return module
+def camera_of(rig: Rig) -> Camera:
+    """The camera a rig perceives with (its ``camera``)."""
+    return rig.camera
