@@ -20,8 +20,8 @@ import numpy as np
 import pytest
 from tests.test_nav_recovery import DOGLEG_GOAL, dogleg
 
+from homebot.body.result import NavResult
 from homebot.nav import drive_compiled
-from homebot.nav.result import NavResult
 from homebot.outcome import Status
 from homebot.sim.body import KinematicBody, NavConfig
 from homebot.world.io import load_world
