@@ -97,7 +97,14 @@ def _two_goal_problem():  # type: ignore[no-untyped-def]
     return load_domain("kejia"), make_beliefs(w, "omniscient").problem(goal)
 
 
-def test_the_conflict_budget_ends_a_search_the_same_way_every_time() -> None:
+def test_the_conflict_budget_ends_a_search_the_same_way_every_time(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import homebot.planning.clingo_planner as clingo_planner
+
+    # the length bounds (planning/bounds.py) settle this problem without a single conflict;
+    # the budget is about the searches that need some, so the bounds are switched off here
+    monkeypatch.setattr(clingo_planner, "length_bounds", lambda domain, problem: None)
     domain, problem = _two_goal_problem()
     planner = get_planner("asp")
     small = [planner.plan(domain, problem, Limits(max_conflicts=1)) for _ in range(3)]
