@@ -83,6 +83,16 @@ moves only through doors open now and the goal's: distances in that
 graph), or it opens another door (one more action, distances in the graph
 of every passable door). The bound is the smaller of the two.
 
+**Hints.** The real bound's cheapest sequence, when it opens no door but
+the goal's and parks nothing, is also written as ``#heuristic`` lines
+(:attr:`LengthBounds.hints`): its ``moveTo``, ``findObj``, ``pickup``,
+``give``/``putdown`` and ``open`` at the solver steps they would take.
+The planner passes them (with ``--heuristic=Domain``) for goals of several
+atoms. A domain heuristic only orders clingo's decisions; the search stays
+complete and its constraints unchanged, so no plan is cut. When the
+sequence is a plan, clingo's first model is it and, having the real
+bound's length, ends the search.
+
 Outside these premises (another domain, goal predicate or ``goal_not``
 predicate, an object named twice, a robot near several places or in
 several rooms, a gripper state that is not consistent) there is no bound

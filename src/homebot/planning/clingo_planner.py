@@ -57,6 +57,13 @@ length minus the horizon. What is exact, and why:
   replace are forbidden; some shortest plan has none, so the search above
   still returns a shortest plan, and its proofs that none is shorter get
   cheaper.
+* Length bounds (:mod:`homebot.planning.bounds`, Kejia up to renaming):
+  admissible lower bounds on the real and the solver length from the tour
+  the goal forces on the robot. The search starts at the solver bound and
+  stops at a plan of the real bound (also inside a solve), so the proofs
+  that no shorter plan exists are skipped when the bound is reached; hints
+  (``#heuristic``) steer clingo toward the bound's tour for goals of
+  several atoms. Neither cuts a plan.
 * With several shortest plans the one returned is whichever clingo finds
   first; the tests pin the paper's exact plans.
 
