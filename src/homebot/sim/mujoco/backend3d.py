@@ -33,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from homebot.knowledge.observations import ObjectHeld, Observation
+from homebot.knowledge.observations import ObjectHeld
 from homebot.outcome import Outcome, Status
 from homebot.planning.plan import GroundAction
 from homebot.robot.joints import JointTrajectory
@@ -46,8 +46,8 @@ from homebot.sim.mujoco.body3d import JOINT_TICK, MujocoBody
 from homebot.sim.mujoco.camera3d import Camera3D
 from homebot.sim.mujoco.plant import Plant
 from homebot.sim.mujoco.scene import build_scene
-from homebot.sim.symbolic import Durations, SymbolicBackend
-from homebot.skills.motion import Motion, UpperBody
+from homebot.sim.symbolic import Durations
+from homebot.skills.motion import Motion
 from homebot.skills.reach import APPROACH_SPEED
 from homebot.world.model import Object, Pose, World
 
@@ -101,28 +101,15 @@ class MujocoBackend(KinematicBackend):
             from homebot.errors import UnknownNameError
 
             raise UnknownNameError("grasp", "grasp mode", grasp, GRASPS)
-        SymbolicBackend.__init__(self, world, seed=seed, faults=faults, durations=durations)
-        self.spec = spec
+        self._start(world, seed, faults, durations, spec)
         self.grasp = grasp
-        self.upper = UpperBody.rest(spec)
         self.scene = build_scene(world, spec)
         self.plant = Plant(
             self.scene, self.upper.positions(), {d.name: d.state for d in world.doors}
         )
-        self.body = MujocoBody(world, self.rng, self.plant, spec=spec, config=nav)
-        self.camera = Camera3D(self.plant, spec, rgb=rgb)
-        self.last_nav = None
-        self.trajectory: list[tuple[float, float, float, float]] = [
-            (0.0, world.robot_pose.x, world.robot_pose.y, world.robot_pose.yaw)
-        ]
-        for ev in sorted(self.faults.door_events, key=lambda e: e.t):
-            self.body.schedule(ev.t, self._door_action(ev))
-        for mv in sorted(self.faults.person_moves, key=lambda m: (m.t, m.person)):
-            self.body.schedule(mv.t, self._person_action(mv))
-        self._events_done = len(self.faults.door_events)
-        self._moves_done = len(self.faults.person_moves)
-        self._lead_cache: dict[tuple[int, bool], tuple[np.ndarray, np.ndarray]] = {}
-        self._world_now = None
+        body = MujocoBody(world, self.rng, self.plant, spec=spec, config=nav)
+        self._compose(body, Camera3D(self.plant, spec, rgb=rgb))
+        self.handlers["pickup"] = self._pickup_in_physics
         self._motion_open: Motion | None = None
         self.missed_grasps: list[str] = []
         """Objects the gripper closed beside (no weld was made)."""
@@ -169,29 +156,16 @@ class MujocoBackend(KinematicBackend):
 
         return act
 
-    def _people(self) -> list[Observation]:
-        """People the rendered camera sees from here, looking ahead."""
-        return list(
-            self.camera.people_seen(
-                self.world_now(),
-                self.body.pose,
-                0.0,
-                0.2,
-                rng=self.rng,
-                miss_prob=self.faults.miss_prob,
-                t=self.body.t,
-                spec=self.spec,
-            )
-        )
-
     def _motion(self) -> Motion:
         m = Motion(self.upper, t0=self.body.t, spec=self.spec)
         self._motion_open = m
         return m
 
-    def _do_pickup(self, obj: str, loc: str, gripper: str, *, context: ActionContext) -> Outcome:
+    def _pickup_in_physics(
+        self, obj: str, loc: str, gripper: str, *, context: ActionContext
+    ) -> Outcome:
         """The pickup skill, then the physics' verdict: is the object really in the hand?"""
-        out = super()._do_pickup(obj, loc, gripper, context=context)
+        out = self.actions.pickup(obj, loc, gripper, context=context)
         real = context.resolve(obj)
         if out.status is not Status.SUCCESS:
             return out
