@@ -15,7 +15,9 @@ h^max on the exported PDDL, optimal for unit costs; CPU time of its
 processes), each under the per-case CPU limit ``--limit``. ``optimal``
 says whether asp's plan has the optimal length: against Fast Downward's
 when it finished, else against the lower bound its A* had proved (the last
-completed f-layer); ``?`` when asp's length exceeds an unfinished bound.
+completed f-layer) or asp's own admissible bound
+(:func:`homebot.planning.bounds.length_bounds`, whichever is higher; the
+``bound`` column); ``?`` when asp's length exceeds both.
 ``--out`` appends every row as JSON as it is measured and skips rows
 already there (a long run can resume). The issue's targets are printed
 after the table (figures, never asserts).
@@ -35,6 +37,7 @@ from homebot.eval.planning_cases import CASES, GOAL_OBJECTS, make_case
 from homebot.knowledge.observations import RobotAt
 from homebot.knowledge.policies import make_beliefs
 from homebot.planning.atoms import Atom
+from homebot.planning.bounds import length_bounds
 from homebot.planning.clingo_planner import ClingoPlanner
 from homebot.planning.domain import load_domain
 from homebot.planning.plan import NoPlan, NoPlanReason, Plan
@@ -82,6 +85,7 @@ def measure(
     if asp_cpu > limit and isinstance(res, Plan):
         res = NoPlan(NoPlanReason.TIMEOUT, f"over the {limit:g} s CPU limit", "asp", 0.0)
     asp_len = len(res.steps) if isinstance(res, Plan) else None
+    bound = _bound(rooms, kind)
     if fd_row is not None and fd_row.get("note") == case.note:
         return {
             "rooms": rooms,
@@ -91,6 +95,7 @@ def measure(
             "asp_cpu": round(asp_cpu, 3),
             "asp_len": asp_len,
             "asp_status": "plan" if isinstance(res, Plan) else res.message,
+            "asp_bound": bound,
             **{k: fd_row[k] for k in ("fd_cpu", "fd_len", "fd_bound", "fd_status")},
             "fd_from": "earlier run",
         }
@@ -103,6 +108,7 @@ def measure(
         "asp_cpu": round(asp_cpu, 3),
         "asp_len": asp_len,
         "asp_status": "plan" if isinstance(res, Plan) else res.message,
+        "asp_bound": bound,
         "fd_cpu": round(fd.cpu, 3),
         "fd_len": fd.length,
         "fd_bound": fd.lower_bound,
@@ -110,15 +116,22 @@ def measure(
     }
 
 
+def _bound(rooms: int, kind: str) -> int | None:
+    """asp's admissible lower bound on the real length (``None`` outside its premises)."""
+    b = length_bounds(load_domain("kejia"), make_case(rooms, kind).problem)
+    return None if b is None else b.real
+
+
 def optimal(r: dict[str, object]) -> str:
-    """``yes`` (equal to FD's optimum, or to the lower bound FD proved), ``NO``, or ``?``."""
+    """``yes`` (equal to FD's optimum, or to a proven lower bound), ``NO``, or ``?``."""
     if r["asp_len"] is None:
         return "no plan"
     if r["fd_len"] is not None:
         return "yes" if r["asp_len"] == r["fd_len"] else "NO"
-    if r["asp_len"] == r["fd_bound"]:
+    bound = max(int(r["fd_bound"]), int(r.get("asp_bound") or 0))  # type: ignore[call-overload]
+    if r["asp_len"] == bound:
         return "yes (= bound)"
-    return "?" if int(r["asp_len"]) > int(r["fd_bound"]) else "NO"  # type: ignore[call-overload]
+    return "?" if int(r["asp_len"]) > bound else "NO"  # type: ignore[call-overload]
 
 
 def _row(r: dict[str, object]) -> str:
@@ -126,8 +139,10 @@ def _row(r: dict[str, object]) -> str:
     asp_len = r["asp_len"] if r["asp_len"] is not None else str(r["asp_status"])[:40]
     asp_cpu, fd_cpu = float(r["asp_cpu"]), float(r["fd_cpu"])  # type: ignore[arg-type]
     faster = "yes" if r["fd_len"] is None or asp_cpu < fd_cpu else "no"
+    bound = r.get("asp_bound")
     return (
         f"| {r['rooms']} | {r['case']} | {r['objects']} | {asp_cpu:.3f} | {asp_len} "
+        f"| {'—' if bound is None else bound} "
         f"| {fd_cpu:.2f} | {fd_len} | {optimal(r)} | {faster} | {r['note']} |"
     )
 
@@ -161,6 +176,8 @@ def main(argv: list[str] | None = None) -> int:
     for rooms in args.rooms:
         for kind in args.cases:
             r = done.get((rooms, kind))
+            if r is not None and "asp_bound" not in r:
+                r["asp_bound"] = _bound(rooms, kind)  # rows of a run before the column
             if r is None:
                 r = measure(rooms, kind, args.limit, earlier.get((rooms, kind)))
                 if args.out is not None:
@@ -170,10 +187,10 @@ def main(argv: list[str] | None = None) -> int:
             rows.append(r)
             print(_row(r), file=sys.stderr, flush=True)
     print(
-        "| rooms | case | objects | asp CPU s | asp steps | FD CPU s | FD steps "
+        "| rooms | case | objects | asp CPU s | asp steps | bound | FD CPU s | FD steps "
         "| asp optimal | asp faster | note |"
     )
-    print("|---:|---|---:|---:|---:|---:|---:|---|---|---|")
+    print("|---:|---|---:|---:|---:|---:|---:|---:|---|---|---|")
     for r in rows:
         print(_row(r))
     demo = demo_ms()
@@ -191,7 +208,7 @@ def main(argv: list[str] | None = None) -> int:
         "| ≤ 5 s with 3–4 objects:",
         large_ok,
         "| faster than FD on every row:",
-        all(_row(r).split("|")[9].strip() == "yes" for r in rows),
+        all(_row(r).split("|")[10].strip() == "yes" for r in rows),
         "| demo ≤ 20 ms:",
         max(demo.values()) <= 20.0,
     )
