@@ -107,6 +107,15 @@ def test_a_stall_in_a_bend_too_tight_to_turn_in_is_driven_round(compiled: bool) 
 
 
 @pytest.mark.parametrize("compiled", [False, True], ids=["python", "compiled"])
+def test_without_recoveries_the_same_drive_gives_up_at_the_first_stall(compiled: bool) -> None:
+    cfg = NavConfig(compiled=compiled, recoveries=0)
+    b = KinematicBody(dogleg(), np.random.default_rng(7), config=cfg)
+    r = b.go_to(DOGLEG_GOAL)
+    assert (r.status, r.reason) == (Status.BLOCKED, "blocked: no safe way forward")
+    assert np.array(r.trajectory)[:, 2].max() < 3.0  # it never left the dog-leg's first opening
+
+
+@pytest.mark.parametrize("compiled", [False, True], ids=["python", "compiled"])
 def test_a_stall_with_no_way_round_still_ends_blocked_with_its_reason(compiled: bool) -> None:
     b = KinematicBody(
         dogleg(way_round=False), np.random.default_rng(7), config=NavConfig(compiled=compiled)

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from homebot.nav.dwa import DWAConfig
+from homebot.nav.recovery import RECOVERIES
 
 __all__ = ["NavConfig"]
 
@@ -22,7 +23,9 @@ class NavConfig:
         tolerance: default position tolerance of a goal (m).
         yaw_tolerance: default heading tolerance (rad).
         blocked_time: seconds without an admissible command (after re-plans) before
-            giving up as blocked.
+            re-planning around the stall, or giving up as blocked.
+        recoveries: re-plans around a stall per drive before it ends blocked
+            (:mod:`homebot.nav.recovery`); 0 gives up at the first stall.
         replan_after: seconds without an admissible command before re-planning.
         door_cover: fraction of a door's width the laser must see covered to call it closed.
         door_pass: distance (m) before/behind a door's centre for ``move_in``.
@@ -40,6 +43,7 @@ class NavConfig:
     tolerance: float = 0.1
     yaw_tolerance: float = 0.1
     blocked_time: float = 8.0
+    recoveries: int = RECOVERIES
     replan_after: float = 1.0
     door_cover: float = 0.6
     door_pass: float = 0.7

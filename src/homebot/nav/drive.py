@@ -23,7 +23,7 @@ from homebot.maps.grid import door_opening
 from homebot.nav.drive_compiled import can_run_compiled, run_compiled
 from homebot.nav.dwa_kernel import carrot_kernel
 from homebot.nav.planner import CostToGo, PlannedPath
-from homebot.nav.recovery import RECOVERIES, STALL_COST, STALL_RADIUS, stall_point
+from homebot.nav.recovery import STALL_COST, STALL_RADIUS, stall_point
 from homebot.outcome import Status
 from homebot.robot.diffdrive import integrate, limit_command, normalize_angle
 from homebot.world.model import DoorState, Pose
@@ -152,13 +152,13 @@ class DriveLoop:
         """Re-plan around where the robot stalled; the drive's new timeout, or ``None``.
 
         ``None`` when the drive should end blocked instead: no recovery left
-        (:data:`~homebot.nav.recovery.RECOVERIES`) or no path at all. Otherwise
+        (``NavConfig.recoveries``) or no path at all. Otherwise
         the path ahead of the robot gets a stall disc in the costmap, the plan
         covers the whole map from now on (a way round may leave the start–goal
         box), and the timeout grows by what the new path needs.
         """
         b = self.b
-        if self.recoveries >= RECOVERIES or self.path is None:
+        if self.recoveries >= b.config.recoveries or self.path is None:
             return None
         x, y = stall_point(self.path.points, self._along, self.idx)
         b.costmap.penalise(x, y, STALL_RADIUS, STALL_COST)

@@ -9,10 +9,11 @@ again. When a drive has been stuck for ``NavConfig.blocked_time`` (the point at
 which it used to give up), :func:`stall_point` names where it could not get on
 — the path a little ahead of the robot — and the drive raises the planning
 cost of a disc there (:meth:`homebot.nav.costmap.Costmap.penalise`: passable,
-never lethal) and re-plans on the whole map, at most :data:`RECOVERIES` times
-per drive. Another way is taken when there is one; when the stalled one is the
-only way, it is planned again, and after the last recovery the drive ends
-``blocked`` with the reason "no safe way forward" and the count.
+never lethal) and re-plans on the whole map, at most ``NavConfig.recoveries``
+(default :data:`RECOVERIES`) times per drive. Another way is taken when there
+is one; when the stalled one is the only way, it is planned again, and after
+the last recovery the drive ends ``blocked`` with the reason "no safe way
+forward" and the count.
 
 Everything here is a pure function of the path and the pose: no clock, no
 random draw, so the Python loop (:mod:`homebot.nav.drive`) and the compiled
@@ -26,7 +27,7 @@ import numpy as np
 __all__ = ["RECOVERIES", "STALL_AHEAD", "STALL_COST", "STALL_RADIUS", "stall_point"]
 
 RECOVERIES = 3
-"""Re-plans around a stall a drive makes before it ends blocked."""
+"""Re-plans around a stall a drive makes before it ends blocked (``NavConfig``'s default)."""
 
 STALL_AHEAD = 0.3
 """How far along the path beyond its nearest point (m) the stall disc is centred."""
