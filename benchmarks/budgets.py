@@ -56,8 +56,8 @@ class _Meter:
         solve_once, plan, run = cp._solve_once, cp.ClingoPlanner.plan, episode_mod.run_scenario
         meter = self
 
-        def counting(ctl: Any, deadline: float | None) -> Any:
-            out = solve_once(ctl, deadline)
+        def counting(ctl: Any, deadline: float | None, *rest: Any) -> Any:
+            out = solve_once(ctl, deadline, *rest)  # the same arguments, whatever they are
             n = int(ctl.statistics["solving"]["solvers"]["conflicts"])
             meter.solves.append(n)
             meter.all_solves.append(n)
