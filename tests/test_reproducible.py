@@ -123,9 +123,9 @@ def test_replay_all_in_worker_processes_gives_the_same_replays(
     pools: list[int] = []
     in_workers = replay_mod._in_workers
 
-    def counted(folder: str, rows: list[Row], workers: int) -> Any:
+    def counted(folder: str, by_id: Any, rows: list[Row], workers: int) -> Any:
         pools.append(workers)
-        return in_workers(folder, rows, workers)
+        return in_workers(folder, by_id, rows, workers)
 
     monkeypatch.setattr(replay_mod, "_in_workers", counted)
     pooled = list(replay_failed(folder, workers=2))

@@ -16,7 +16,6 @@ trace, and both row and trace must come out identical.
 
 from __future__ import annotations
 
-import functools
 import json
 import os
 from collections.abc import Callable, Iterator
@@ -188,7 +187,7 @@ def replay_failed(
         InputError: no run record, a changed suite, a row the suite no longer has.
     """
     folder = Path(directory).resolve()
-    by_id, rows = _episodes_of_folder(str(folder))
+    by_id, rows = _episodes(folder)
     failed = [r for r in rows if not r.success]
     for r in failed:
         ident = row_id(r.scenario, r.planner, r.seed)
@@ -199,30 +198,37 @@ def replay_failed(
             _run_again(folder, by_id[row_id(r.scenario, r.planner, r.seed)], r) for r in failed
         )
     else:
-        replays = _in_workers(str(folder), failed, workers)
+        replays = _in_workers(str(folder), by_id, failed, workers)
     for i, one in enumerate(replays):
         if progress is not None:
             progress(i, len(failed))
         yield one
 
 
-@functools.cache
-def _episodes_of_folder(folder: str) -> tuple[dict[str, EpisodeSpec], list[Row]]:
-    """:func:`_episodes`, once per process (forked workers inherit the parent's)."""
-    return _episodes(Path(folder))
+_SHARED: dict[str, dict[str, EpisodeSpec]] = {}
+"""The episodes of the folder a pool is replaying, set while the pool runs (forked workers
+inherit it; a spawned worker expands the suite itself, once)."""
 
 
 def _replay_row(folder: str, row: Row) -> Replay:
     """One failed row again, in a worker process."""
-    by_id, _ = _episodes_of_folder(folder)
+    by_id = _SHARED.get(folder)
+    if by_id is None:
+        by_id = _SHARED[folder] = _episodes(Path(folder))[0]
     return _run_again(Path(folder), by_id[row_id(row.scenario, row.planner, row.seed)], row)
 
 
-def _in_workers(folder: str, failed: list[Row], workers: int) -> Iterator[Replay]:
+def _in_workers(
+    folder: str, by_id: dict[str, EpisodeSpec], failed: list[Row], workers: int
+) -> Iterator[Replay]:
     """The replays of ``failed`` from a pool of ``workers`` processes, in order."""
     from concurrent.futures import ProcessPoolExecutor
 
     from homebot.eval.runner import mp_context
 
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp_context()) as pool:
-        yield from pool.map(_replay_row, [folder] * len(failed), failed)
+    _SHARED[folder] = by_id
+    try:
+        with ProcessPoolExecutor(max_workers=workers, mp_context=mp_context()) as pool:
+            yield from pool.map(_replay_row, [folder] * len(failed), failed)
+    finally:
+        _SHARED.pop(folder, None)
