@@ -71,8 +71,10 @@ def test_devset_is_big_enough_and_covers_the_families() -> None:
     families = {r["family"] for r in para}
     assert families == {
         "leading_go", "person_room", "verbs", "relative", "vague", "crowd", "heldout",
+        "heldout6", "heldout6b",
     }  # fmt: skip
     assert sum(r["family"] == "heldout" for r in para) >= 100
+    assert sum(r["family"] == "heldout6" for r in para) >= 150
     assert len(_world("robocup_arena").rooms) == 5
     assert len({o.category for o in _world("robocup_arena").objects}) >= 35
 

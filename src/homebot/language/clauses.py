@@ -30,10 +30,19 @@ from enum import StrEnum
 from homebot.errors import InputError, UnknownNameError
 from homebot.language.lexicon import Entry, EntryKind, Lexicon
 from homebot.language.nlp import Token
-from homebot.language.verbs import COMMON_VERBS, NEEDS_PARTICLE
+from homebot.language.verb_finder import (
+    at_clause_start,
+    find_verbs,
+    idiom_words,
+    no_verb,
+    particles,
+    verb_class,
+    verb_lemma,
+)
 from homebot.language.vocab import (
     BOUNDARY,
     CLAUSE_LEAD,
+    COPULAS,
     GOAL_PREPS,
     IGNORABLE,
     MEASURE_WORDS,
@@ -46,6 +55,7 @@ from homebot.language.vocab import (
     PREPOSITIONS,
     RELATIVE_FILLERS,
     RELATIVE_WORDS,
+    RESTATING_PRONOUNS,
     SOURCE_PREPS,
     SPEAKER_WORDS,
     VERBS,
@@ -147,28 +157,32 @@ def split_clauses(tokens: Sequence[Token], lexicon: Lexicon, where: Where) -> li
         UnknownNameError: an unknown word in an argument slot.
     """
     mentions, measures = _measures(tokens, _find_mentions(tokens, lexicon))
-    relative = _relative_spans(tokens, mentions) | measures
+    relative, restated = _relative_spans(tokens, mentions)
+    relative |= measures
     mentions = [m for m in mentions if m.start not in relative]
     covered = {i for m in mentions for i in range(m.start, m.end)} | relative
-    verbs = _find_verbs(tokens, covered)
+    verbs = find_verbs(tokens, covered)
     if not verbs:
-        raise _no_verb(tokens, where)
-    particles = _particles(tokens, verbs)
+        raise no_verb(tokens, where)
+    marked = particles(tokens, verbs) | idiom_words(tokens, verbs)
     tokens = [
-        replace(t, dep="prt", pos="PART") if t.i in particles or t.i in relative else t
-        for t in tokens
+        replace(t, dep="prt", pos="PART") if t.i in marked or t.i in relative else t for t in tokens
     ]
-    _check_unknown(tokens, covered | set(verbs) | particles, verbs, mentions, lexicon, where)
-    fronted = [m for m in mentions if m.start < verbs[0] and m.entity_kind is not EntryKind.PERSON]
+    _check_unknown(tokens, covered | set(verbs) | marked, verbs, mentions, lexicon, where)
+    fronted = [m for m in mentions if m.start < verbs[0]]  # people: see semantics
     clauses: list[Clause] = []
     for k, vi in enumerate(verbs):
         end = verbs[k + 1] if k + 1 < len(verbs) else len(tokens)
         inside = [m for m in mentions if vi < m.start < end]
-        inside = _attach(tokens, inside, vi, relative)
+        inside = _attach(tokens, inside, vi, relative, lexicon.location_rooms, restated)
         verb = tokens[vi]
-        lemma = _verb_lemma(verb)
-        front = tuple(_attach(tokens, fronted, -1, relative)) if k == 0 else ()
-        clauses.append(Clause(verb, VERBS[lemma], lemma, tuple(inside), front))
+        lemma = verb_lemma(verb)
+        front = (
+            tuple(_attach(tokens, fronted, -1, relative, lexicon.location_rooms, restated))
+            if k == 0
+            else ()
+        )
+        clauses.append(Clause(verb, verb_class(tokens, vi), lemma, tuple(inside), front))
     return clauses
 
 
@@ -207,29 +221,58 @@ def _measures(tokens: Sequence[Token], mentions: list[Mention]) -> tuple[list[Me
     return [m for m in out if m.start not in drop], covered
 
 
-_PARTICIPLES = frozenset({"located", "lying", "sitting", "standing", "placed", "kept", "stored"})
+_PARTICIPLES = frozenset(
+    {"located", "lying", "sitting", "standing", "placed", "kept", "stored", "waiting", "seated"}
+)
 
 
-def _relative_spans(tokens: Sequence[Token], mentions: Sequence[Mention]) -> set[int]:
-    """Tokens of relative clauses and participles between a mention and its place.
+def _relative_spans(
+    tokens: Sequence[Token], mentions: Sequence[Mention]
+) -> tuple[set[int], dict[int, int]]:
+    """Tokens of relative clauses, participles and statements between a mention and its place.
 
     "the apple *that is* on the counter", "jules *who is* in the office",
     "the cola *which you will find* on the bar", "the peach *lying* on the
     table": the words up to the preposition say nothing a role needs, and a
-    verb among them ("find") is no command.
+    verb among them ("find") is no command. A statement reads the same way:
+    "*Alex is* in the bedroom, bring him a beer", "give it to Paris, *she is*
+    in the living room", "bring me the cup, *it's* on the desk" — a copula
+    right after the mention, or a pronoun that restates it (``it`` a thing,
+    ``he``/``she`` the last person named).
+
+    Returns:
+        The tokens, and for a person restated after some other mention ("give
+        alex the orange, *he's* in the bedroom") the place's preposition →
+        the first token of that person's mention.
     """
     n = len(tokens)
     out: set[int] = set()
-    for end in sorted({m.end for m in mentions}):
-        j = end + 1 if end < n and tokens[end].lower == "," else end
-        if j >= n or not (tokens[j].lower in RELATIVE_WORDS or tokens[j].lower in _PARTICIPLES):
+    restated: dict[int, int] = {}
+    person: Mention | None = None  # the last person named so far
+    for m in mentions:
+        if m.kind is MentionKind.ENTITY and m.entity_kind is EntryKind.PERSON:
+            person = m
+        end = m.end
+        j = end + 1 if end < n and tokens[end].lower in (",", ";") else end
+        if j >= n:
             continue
-        k = j + 1
+        word = tokens[j].lower
+        thing = m.entity_kind is not None and m.entity_kind.is_thing
+        of_person = RESTATING_PRONOUNS.get(word, False) and person is not None
+        restates = of_person or (word in RESTATING_PRONOUNS and thing and word in ("it", "they"))
+        if word in COPULAS and j == end and (m is person or thing):
+            k = j
+        elif word in RELATIVE_WORDS or word in _PARTICIPLES or restates:
+            k = j + 1
+        else:
+            continue
         while k < n and tokens[k].lower in RELATIVE_FILLERS:
             k += 1
         if k < n and tokens[k].lower in PLACE_PREPS:
             out.update(range(end, k))
-    return out
+            if of_person and person is not None and person is not m:
+                restated[k] = person.start
+    return out, restated
 
 
 # ---- mentions ---------------------------------------------------------------
@@ -261,7 +304,7 @@ def _find_mentions(tokens: Sequence[Token], lexicon: Lexicon) -> list[Mention]:
 def _is_verb_use(tokens: Sequence[Token], start: int, end: int) -> bool:
     """A one-word name that is a command verb where a clause begins ("place ...")."""
     return (
-        end - start == 1 and _verb_lemma(tokens[start]) in VERBS and _at_clause_start(tokens, start)
+        end - start == 1 and verb_lemma(tokens[start]) in VERBS and at_clause_start(tokens, start)
     )
 
 
@@ -313,83 +356,25 @@ def _determiner(tokens: Sequence[Token], start: int) -> str | None:
     return tokens[i].lower if i >= 0 and tokens[i].pos == "DET" else None
 
 
-# ---- verbs ------------------------------------------------------------------
-def _verb_lemma(t: Token) -> str:
-    """The lexicon lemma of a token: its lemma, or its text when the tagger missed."""
-    if t.lemma in VERBS:
-        return t.lemma
-    return t.lower
-
-
-def _at_clause_start(tokens: Sequence[Token], i: int) -> bool:
-    j = i - 1
-    while j >= 0 and tokens[j].lower in CLAUSE_LEAD:
-        j -= 1
-    return j < 0 or tokens[j].lower in BOUNDARY
-
-
-def _find_verbs(tokens: Sequence[Token], covered: set[int]) -> list[int]:
-    out: list[int] = []
-    for t in tokens:
-        if t.i in covered or _verb_lemma(t) not in VERBS:
-            continue
-        tagged = t.pos in ("VERB", "AUX") and t.dep in (
-            "ROOT", "conj", "dep", "xcomp", "ccomp", "advcl", "parataxis"
-        )  # fmt: skip
-        if tagged or _at_clause_start(tokens, t.i):
-            need = NEEDS_PARTICLE.get(_verb_lemma(t))
-            if need is not None and not any(_followed_by(tokens, t.i, w) for w in need):
-                continue  # "look at ..." is no command
-            out.append(t.i)
-    return out
-
-
-def _followed_by(tokens: Sequence[Token], i: int, word: str) -> bool:
-    return any(t.lower == word for t in tokens[i + 1 : i + 4])
-
-
-def _particles(tokens: Sequence[Token], verbs: Sequence[int]) -> set[int]:
-    """Verb particles ("pick *up*") that are neither prepositions nor unknown words."""
-    out: set[int] = set()
-    for vi in verbs:
-        for t in tokens[vi + 1 : vi + 4]:
-            if t.lower not in PARTICLE_VERBS:
-                continue
-            if t.lower in PREPOSITIONS:
-                # "drop off the cup", "take out the milk" - not "take the cup off the
-                # table" nor "out of the fridge": only right after the verb (or "it")
-                after_it = t.i == vi + 2 and tokens[vi + 1].lower in OBJECT_PRONOUNS
-                nxt = tokens[t.i + 1].lower if t.i + 1 < len(tokens) else ""
-                if (t.i == vi + 1 or after_it) and nxt != "of":
-                    out.add(t.i)
-            elif t.dep == "prt" or t.head == vi or t.i == vi + 1:
-                out.add(t.i)
-    return out
-
-
-def _no_verb(tokens: Sequence[Token], where: Where) -> InputError:
-    known = sorted(VERBS)
-    if not tokens:
-        return InputError(where.at(0), "empty command", "say e.g. 'bring me a coke'")
-    first = next((t for t in tokens if t.lower not in IGNORABLE), tokens[0])
-    if first.lower == "look":
-        return InputError(where.at(first.idx), "'look' needs 'for'", "say 'look for the cup'")
-    hint = UnknownNameError("", "verb", first.lower, known).hint
-    return InputError(
-        where.at(first.idx),
-        "no command verb I know (" + ", ".join(COMMON_VERBS) + ", ...)",
-        hint or "start with a verb such as 'bring', 'put', 'find' or 'go'",
-    )
-
-
 # ---- prepositions and attachment -------------------------------------------
 def _attach(
     tokens: Sequence[Token],
     mentions: list[Mention],
     verb: int,
     relative: AbstractSet[int] = frozenset(),
+    location_rooms: Mapping[str, str] | None = None,
+    restated: Mapping[int, int] | None = None,
 ) -> list[Mention]:
-    """Set each mention's governing preposition and the mention it modifies."""
+    """Set each mention's governing preposition and the mention it modifies.
+
+    ``location_rooms`` (each location's room) lets a room right after a
+    location that stands in it qualify that location: "put the cup on the
+    counter *in the kitchen*" puts it on the kitchen's counter. ``restated``
+    (from :func:`_relative_spans`) ties a place to the person a pronoun
+    restated ("give alex the orange, he's *in the bedroom*").
+    """
+    rooms = location_rooms or {}
+    people = restated or {}
     out: list[Mention] = []
     for m in mentions:
         p = _governing_prep(tokens, m, verb)
@@ -408,9 +393,14 @@ def _attach(
             if other.start <= head < other.end or (
                 _adjacent(other.end, start, relative)
                 and word in PLACE_PREPS
-                and _modifiable(other, m, word, other.end != start)
+                and (
+                    _modifiable(other, m, word, other.end != start)
+                    or (other.end == start and _room_of(other, m, rooms))
+                )
             ):
                 modifies = k
+        if p in people:
+            modifies = next((k for k, o in enumerate(out) if o.start == people[p]), modifies)
         out.append(replace(m, prep=word, modifies=modifies))
     return out
 
@@ -421,6 +411,17 @@ def _after_conjunction(tokens: Sequence[Token], start: int, verb: int) -> bool:
     while i > verb and tokens[i].pos in ("DET", "NUM", "ADJ"):
         i -= 1
     return i > verb and tokens[i].lower in ("and", ",")
+
+
+def _room_of(head: Mention, m: Mention, rooms: Mapping[str, str]) -> bool:
+    """Whether ``m`` is the room the location ``head`` stands in ("the counter in the kitchen")."""
+    return (
+        head.entry is not None
+        and head.entry.kind is EntryKind.LOCATION
+        and m.entry is not None
+        and m.entry.kind is EntryKind.ROOM
+        and all(rooms.get(n) == m.entry.name for n in head.entry.names)
+    )
 
 
 def _adjacent(end: int, start: int, relative: AbstractSet[int]) -> bool:
@@ -482,9 +483,9 @@ def _check_unknown(
     for t in tokens:
         if t.i in known or not _wordlike(t) or t.lower in _FUNCTION_WORDS:
             continue
-        if t.i < verbs[0] and not _at_clause_start(tokens, t.i):
+        if t.i < verbs[0] and not at_clause_start(tokens, t.i):
             continue  # words before the first verb ("hey there, ...")
-        if t.pos in ("VERB", "AUX") and _at_clause_start(tokens, t.i) and t.i not in verbs:
+        if t.pos in ("VERB", "AUX") and at_clause_start(tokens, t.i) and t.i not in verbs:
             raise UnknownNameError(where.at(t.idx), "command verb", t.lower, VERBS)
         if not _in_slot(tokens, t, known, starts):
             continue
@@ -542,7 +543,7 @@ def _prep_before(tokens: Sequence[Token], i: int, known: set[int]) -> str | None
     """The preposition in front of word ``i``'s noun phrase ("from the kitchen *tabel*")."""
     j = i - 1
     while j >= 0 and (tokens[j].pos in ("DET", "NUM", "ADJ", "NOUN") or j in known):
-        if tokens[j].lower in PREPOSITIONS or _verb_lemma(tokens[j]) in VERBS:
+        if tokens[j].lower in PREPOSITIONS or verb_lemma(tokens[j]) in VERBS:
             break
         j -= 1
     return tokens[j].lower if j >= 0 and tokens[j].lower in PREPOSITIONS else None
@@ -554,7 +555,7 @@ def _slot_kinds(
     place = (EntryKind.ROOM, EntryKind.LOCATION)
     thing = (EntryKind.CATEGORY, EntryKind.INSTANCE)
     person = (EntryKind.PERSON,)
-    vclass = VERBS[_verb_lemma(tokens[max(v for v in verbs if v < i)])] if verbs[0] < i else None
+    vclass = verb_class(tokens, max(v for v in verbs if v < i)) if verbs[0] < i else None
     if prep in SOURCE_PREPS or prep in PLACE_PREPS:
         return place, "place"
     if prep in GOAL_PREPS:

@@ -14,8 +14,18 @@ What is mended, and what is not:
   added, dropped, changed, or two swapped; two edits from nine letters on),
   if exactly one is that close. Words under five letters are left alone
   ("bear" is not a typo of "beer"), and so are names of *people*: "alexa"
-  may be someone else, so it stays an unknown name with a "did you mean";
-* a few typos of function words ("fro", "teh", "pls", "u");
+  may be someone else, so it stays an unknown name with a "did you mean".
+  Ties between spellings of one name ("cornflake", "cornflakes") are no
+  ties;
+* a name written as one word ("teddybear", "kitchentable") is split into
+  the home's words;
+* at the start of a clause, an unknown word one edit from exactly one
+  command verb ("brign", "fecth"; four-letter words only by two swapped
+  letters: "tkae") is that verb: a clause starts with its verb, so the
+  place says which vocabulary the word was meant from;
+* a few typos of function words ("fro", "pls", "u"), every swap of two
+  neighbouring letters of the common ones ("teh", "form", "adn", "inot"),
+  and contractions typed without the apostrophe ("thats", "hes");
 * two words whose concatenation is a room or furniture word of the home
   ("bed room") are joined;
 * runs of spaces become one, runs of the same punctuation one mark, a comma
@@ -29,6 +39,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from homebot.language.lexicon import EntryKind, Lexicon
+from homebot.language.verbs import VERBS
 
 __all__ = ["Normalised", "normalise", "FUNCTION_TYPOS", "corrector_words"]
 
@@ -48,6 +59,39 @@ FUNCTION_TYPOS: dict[str, str] = {
     "cud": "could",
 }
 """Typos and chat spellings of the command's function words."""
+
+_SWAPPABLE = ("from", "the", "and", "into", "onto", "with", "then", "that", "this", "there",
+              "please", "where", "which")  # fmt: skip
+"""Function words whose two-swapped-letter spellings ("form", "teh") are mended."""
+
+_APOSTROPHE_DROPPED: dict[str, str] = {
+    "thats": "that's", "theres": "there's", "whats": "what's", "hes": "he's",
+    "shes": "she's", "im": "i'm", "youre": "you're", "dont": "don't", "isnt": "isn't",
+}  # fmt: skip
+"""Contractions typed without their apostrophe."""
+
+
+def _swaps(word: str) -> list[str]:
+    """Every spelling of ``word`` with two neighbouring letters swapped ("from" → "rfom", ...)."""
+    return [word[:k] + word[k + 1] + word[k] + word[k + 2 :] for k in range(len(word) - 1)]
+
+
+def _function_typos() -> dict[str, str]:
+    out = {s: w for w in _SWAPPABLE for s in _swaps(w) if s != w}
+    out.update(_APOSTROPHE_DROPPED)
+    out.update(FUNCTION_TYPOS)  # the listed ones win ("fro" is "from", not "for")
+    return out
+
+
+_TYPOS = _function_typos()
+
+_CLAUSE_START_WORDS = frozenset(
+    {"and", "then", "please", "pls", "plz", "you", "u", "robot", "now", "first", "also",
+     "just", "next", "finally", "afterwards", "kindly", "to", "can", "could", "would"}
+)  # fmt: skip
+"""Words after which a clause's verb may come ("... and *brign* it", "please *fecth*")."""
+
+_VERB_TARGETS = tuple(v for v in VERBS if len(v) >= 4)
 
 _WORD = re.compile(r"[A-Za-z][A-Za-z']*")
 _MIN_LEN = 5  # shorter words are too often other real words ("bear", "bed")
@@ -73,11 +117,13 @@ class Normalised:
 def corrector_words(
     lexicon: Lexicon, closed: Iterable[str]
 ) -> tuple[frozenset[str], dict[str, str]]:
-    """(every known word, the correctable ones → themselves) for a lexicon.
+    """(every known word, the correctable ones → what they spell) for a lexicon.
 
     Known words are the words of every surface form of the world's names
     and the ``closed`` command vocabulary; the correctable ones are the
     words of names of things and places (not people), at least five letters.
+    The correctable words map to what they spell: the name of a one-word
+    form (so "cornflake" and "cornflakes" are one target), else the word.
     """
     known: set[str] = {w.lower() for w in closed}
     targets: dict[str, str] = {}
@@ -88,7 +134,10 @@ def corrector_words(
             continue
         for w in form:
             if len(w) >= 3 and w.isalpha():
-                targets[w] = w  # a target may be short ("coke"): a typo of it is then a tie
+                # a target may be short ("coke"): a typo of it is then a tie
+                group = entry.names[0] if len(form) == 1 and not entry.ambiguous else w
+                if targets.setdefault(w, group) != group:
+                    targets[w] = w
     return frozenset(known), targets
 
 
@@ -101,6 +150,7 @@ def normalise(
     fixes: list[tuple[str, str]] = []
     caps = text.upper() == text and any(c.isalpha() for c in text)
     prev = ""
+    start = True  # at the start of a clause: a verb may come
     i = 0
     n = len(text)
     while i < n:
@@ -119,6 +169,7 @@ def normalise(
             out.append(c)
             cols.append(offset + i)
             prev = c
+            start = start or c in ",.;:!?"
             if c == "," and i + 1 < n and text[i + 1].isalpha():
                 out.append(" ")
                 cols.append(offset + i + 1)
@@ -132,14 +183,18 @@ def normalise(
             _emit(out, cols, joined, offset + i, nxt.end() - i)
             i = nxt.end()
         else:
-            fixed = _fix(word, known, targets)
+            fixed = _fix(word, known, targets, lexicon, start)
             if fixed != word.lower():
                 fixes.append((word, fixed))
                 _emit(out, cols, fixed, offset + i, len(word))
             else:
                 _emit(out, cols, word.lower() if caps else word, offset + i, len(word))
             i = m.end()
+            start = fixed in _CLAUSE_START_WORDS
+            prev = ""
+            continue
         prev = ""
+        start = False
     cols.append(offset + n)
     return Normalised("".join(out), tuple(cols), tuple(fixes))
 
@@ -157,32 +212,75 @@ def _emit(out: list[str], cols: list[int], word: str, col: int, width: int) -> N
         cols.append(col + min(k, width - 1))
 
 
-def _fix(word: str, known: frozenset[str], targets: dict[str, str]) -> str:
+def _fix(
+    word: str,
+    known: frozenset[str],
+    targets: dict[str, str],
+    lexicon: Lexicon,
+    clause_start: bool = False,
+) -> str:
     low = word.lower()
     if low in known:
         return low
-    if low in FUNCTION_TYPOS:
-        return FUNCTION_TYPOS[low]
+    if low in _TYPOS:
+        return _TYPOS[low]
     if low.endswith("'s") and low.replace("'", "") in known:
         return low.replace("'", "")  # "Rubik's cube": the home says "rubiks cube"
-    if len(low) < _MIN_LEN or not low.isalpha():
+    if not low.isalpha():
         return low
+    if clause_start:
+        verb = _verb_typo(low)
+        if verb is not None:
+            return verb
+    if len(low) < _MIN_LEN:
+        return low
+    split = _split_glued(low, lexicon)
+    if split is not None:
+        return split
     from rapidfuzz.distance import OSA  # only for an unknown word (start-up of `homebot parse`)
 
     limit = 2 if len(low) >= _TWO_EDITS_FROM else 1
-    best: list[tuple[int, str]] = []
+    best: list[tuple[int, int, str]] = []
     for t in targets:
         if abs(len(t) - len(low)) > limit:
             continue
         d = OSA.distance(low, t, score_cutoff=limit)
         if d <= limit:
-            best.append((d, t))
+            best.append((d, abs(len(t) - len(low)), t))
     if not best:
         return low
     best.sort()
-    if len(best) > 1 and best[1][0] == best[0][0]:
+    closest = [t for d, _, t in best if d == best[0][0]]
+    if len({targets[t] for t in closest}) > 1:
         return low  # two names as close: leave it to the "did you mean"
-    return targets[best[0][1]]
+    return closest[0]
+
+
+def _verb_typo(low: str) -> str | None:
+    """The one command verb ``low`` is a typo of (one edit; typed in four letters: one swap)."""
+    from rapidfuzz.distance import OSA
+
+    if len(low) < 4:
+        return None
+    hits = set()
+    for v in _VERB_TARGETS:
+        if len(low) == 4:
+            if low in _swaps(v):
+                hits.add(v)
+        elif abs(len(v) - len(low)) <= 1 and OSA.distance(low, v, score_cutoff=1) <= 1:
+            hits.add(v)
+    return hits.pop() if len(hits) == 1 else None
+
+
+def _split_glued(low: str, lexicon: Lexicon) -> str | None:
+    """``teddybear`` → ``teddy bear``: the word is a many-word name of a thing or place, glued."""
+    for k in range(2, len(low) - 1):
+        head, tail = low[:k], low[k:]
+        for parts in [(head, tail)] + [(head, tail[:j], tail[j:]) for j in range(2, len(tail) - 1)]:
+            entry = lexicon.forms.get(parts)
+            if entry is not None and entry.kind is not EntryKind.PERSON:
+                return " ".join(parts)
+    return None
 
 
 def _join(word: str, nxt: str | None, lexicon: Lexicon) -> str | None:

@@ -54,6 +54,7 @@ class _State:
     last_person: str | None = None
     last_room: str | None = None
     go_place: str | None = None  # where a go took the robot: the source of what follows
+    person_rooms: dict[str, str] = field(default_factory=dict)  # "Alex is in the bedroom, ..."
     pending: list[_Thing] = field(default_factory=list)
     frames: list[Frame] = field(default_factory=list)
 
@@ -107,7 +108,9 @@ def _take_fronted(clause: Clause, lexicon: Lexicon, st: _State, where: Where) ->
     """
     if not clause.fronted:
         return clause
-    front = clause.fronted
+    front = tuple(_person_statements(clause.fronted, lexicon, st))
+    if not front:
+        return replace(clause, fronted=())
     things = [m for m in front if _is_object(m)]
     pronoun = any(m.kind is MentionKind.THING_PRONOUN for m in clause.mentions)
     if things and pronoun:
@@ -121,6 +124,45 @@ def _take_fronted(clause: Clause, lexicon: Lexicon, st: _State, where: Where) ->
     shifted = [replace(m, modifies=None if m.modifies is None else m.modifies + n)
                for m in clause.mentions]  # fmt: skip
     return replace(clause, mentions=(*front, *shifted), fronted=())
+
+
+def _person_statements(front: Sequence[Mention], lexicon: Lexicon, st: _State) -> list[Mention]:
+    """Take the people out of the fronted phrases, noting where a statement puts them.
+
+    "Alex is in the bedroom, bring him a beer": the person is who ``him``
+    means, and the room is where the command says they are (the
+    ``person_room`` of a frame that delivers to them). A fronted person
+    takes no role of the clause ("Alex, bring me a coke"), nor does the place
+    said with them. Returns the other fronted mentions, renumbered.
+    """
+    keep: list[Mention] = []
+    for k, m in enumerate(front):
+        if m.entity_kind is EntryKind.PERSON:
+            places = [x for x in front if x.modifies == k and _is_place(x)]
+            if m.kind is MentionKind.ENTITY and m.entry is not None:
+                st.last_person = m.entry.name
+                room = _room_of_place(places[-1], lexicon) if places else None
+                if room is not None:
+                    st.person_rooms[m.entry.name] = room
+            continue
+        if m.modifies is not None and front[m.modifies].entity_kind is EntryKind.PERSON:
+            continue
+        keep.append(m)
+    index = {id(m): k for k, m in enumerate(keep)}
+    return [
+        replace(m, modifies=None if m.modifies is None else index.get(id(front[m.modifies])))
+        for m in keep
+    ]
+
+
+def _room_of_place(m: Mention, lexicon: Lexicon) -> str | None:
+    """The room a place mention is in (every reading of an ambiguous one agreeing), or None."""
+    if m.entry is None:
+        return None
+    if m.entry.kind is EntryKind.ROOM:
+        return m.entry.name
+    rooms = {lexicon.location_rooms.get(n) for n in m.entry.names}
+    return rooms.pop() if len(rooms) == 1 else None
 
 
 def split_coordination(clause: Clause) -> list[Clause]:
@@ -241,7 +283,9 @@ class _Clause:
             )
         name, kind = goal
         action = FrameAction.GET if kind is EntryKind.PERSON else FrameAction.PUT
-        room = self.person_room() if kind is EntryKind.PERSON else None
+        room = None
+        if kind is EntryKind.PERSON:
+            room = self.person_room() or self.st.person_rooms.get(name)
         for t in things:
             self.st.frames.append(Frame(action, t.name, t.source, name, t.number, person_room=room))
         if kind is EntryKind.ROOM:
@@ -275,6 +319,8 @@ class _Clause:
             t = self.resolve_object(m, source)
             if not t.is_person and t.source is None:
                 t = replace(t, source=self.st.go_place)
+            if t.is_person and t.source is None and t.name in self.st.person_rooms:
+                t = replace(t, source=self.st.person_rooms[t.name])  # "Alex is in the bedroom"
             if t.is_person and source is None and self.st.go_place is not None:
                 t = replace(
                     t, source=self.lex.location_rooms.get(self.st.go_place, self.st.go_place)

@@ -8,8 +8,9 @@ verbs belong to that a home command uses — put-9.1 (put, place, set, lay,
 position, deposit, stow), bring-11.3 and carry-11.4 (bring, take, carry,
 transport), give-13.1 and contribute-13.2 (give, hand, pass, offer, serve,
 provide), get-13.5.1 and obtain-13.5.2 (get, fetch, retrieve, obtain,
-acquire), search-35.2 and discover-84 (search, seek, find, locate, spot,
-detect, pinpoint, identify), escape-51.1 and run-51.3.2 (go, walk, head,
+acquire), search-35.2, investigate-35.4 and discover-84 (search, seek, find,
+locate, spot, detect, pinpoint, identify; check, inspect, examine, scan, scour,
+explore: "check the bookshelf for the dice"), escape-51.1 and run-51.3.2 (go, walk, head,
 proceed, travel, enter, return). It is a closed table on purpose: a verb not
 in it is refused with a one-line message and a "did you mean" rather than
 guessed at.
@@ -22,7 +23,9 @@ kitchen") carries when it has an object and goes when it has none.
 Phrasal verbs are a verb and a particle ("pick up", "put away", "drop off",
 "hand over", "take out", "look for", "track down"); the particle carries no
 role (:data:`PARTICLES`) except where it is a preposition with an object of
-its own ("take the milk *out of* the fridge").
+its own ("take the milk *out of* the fridge"). Idioms (:data:`IDIOMS`: "make
+your way to the office", "find your way to ...") are a verb whose next words
+make it another class; those words carry no role either.
 """
 
 from __future__ import annotations
@@ -30,7 +33,15 @@ from __future__ import annotations
 from collections.abc import Mapping
 from enum import StrEnum
 
-__all__ = ["VerbClass", "VERB_CLASSES", "VERBS", "COMMON_VERBS", "PARTICLES", "NEEDS_PARTICLE"]
+__all__ = [
+    "VerbClass",
+    "VERB_CLASSES",
+    "VERBS",
+    "COMMON_VERBS",
+    "PARTICLES",
+    "NEEDS_PARTICLE",
+    "IDIOMS",
+]
 
 
 class VerbClass(StrEnum):
@@ -71,6 +82,8 @@ VERB_CLASSES: Mapping[VerbClass, tuple[str, ...]] = {
         # $vbfind / verb_dict find, meet; search-35.2, discover-84
         "find", "locate", "look", "search", "seek", "spot", "detect", "pinpoint",
         "identify", "discover", "track", "hunt", "meet",
+        # investigate-35.4: "check the bookshelf for the dice"
+        "check", "inspect", "examine", "scan", "scour", "explore",
     ),
     VerbClass.GO: (
         # $vbgopl / $vbgor / verb_dict go; escape-51.1, run-51.3.2
@@ -97,4 +110,12 @@ NEEDS_PARTICLE: Mapping[str, frozenset[str]] = {
     "track": frozenset({"down"}),
     "hunt": frozenset({"for", "down"}),
 }
-"""Verbs that are commands only with one of these words after them ("look *for*")."""
+"""Verbs that are commands only with one of these words later in their clause ("look *for*",
+"look in the pantry *for* the tuna")."""
+
+IDIOMS: Mapping[tuple[str, ...], VerbClass] = {
+    ("make", "your", "way"): VerbClass.GO,  # "make your way to the office"
+    ("find", "your", "way"): VerbClass.GO,  # "find your way to the kitchen"
+    ("pay", "a", "visit"): VerbClass.GO,  # "pay a visit to the bedroom"
+}
+"""Verbs whose next words (lower case, as written) make them another class."""

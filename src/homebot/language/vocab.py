@@ -107,6 +107,12 @@ _WRAPPER = re.compile(
         (?:robot|kejia)\s*[,:]?\s*
       | please\s*,?\s+
       | (?:would|do)\s+you\s+mind\s+
+      | (?:(?:would|could|will)\s+you\s+)?(?:please\s+)?be\s+so\s+kind\s+(?:as\s+)?to\s+
+      | (?:would|will|could)\s+you\s+be\s+able\s+to\s+
+      | (?:are|were)\s+you\s+able\s+to\s+
+      | do\s+you\s+think\s+you\s+(?:could|can)\s+
+      | i\s+(?:was|am)\s+wondering\s+if\s+you\s+(?:could|can|would)\s+
+      | is\s+it\s+possible\s+(?:for\s+you\s+)?to\s+
       | (?:could|can|would|will)\s+you\s+(?:please\s+|kindly\s+)?
       | i(?:\s+want|\s+need|\s+would\s+like|['’]d\s+like|\s+wish)\s+(?:you\s+)?to\s+
       | kindly\s+
@@ -203,9 +209,18 @@ RELATIVE_FILLERS: frozenset[str] = frozenset(
         "located", "lying", "sitting", "standing", "placed", "kept", "stored", "left",
         "found", "put", "set", "you", "will", "can", "could", "may", "might", "find",
         "see", "should", "usually", "probably", "right", "just", "there",
+        # what someone is doing where they are ("Simone is *waiting* in the dining room")
+        "waiting", "seated", "sat", "resting", "staying", "working", "sleeping", "reading",
     }
 )  # fmt: skip
 """Words that may stand inside such a clause before its place ("which you will find on")."""
+
+RESTATING_PRONOUNS: dict[str, bool] = {"he": True, "she": True, "they": True, "it": False}
+"""Subject pronouns that restate a mention in a clause of its own ("give it to Paris, *she*
+is in the living room"): ``True`` for pronouns of people (``they`` fits both)."""
+
+COPULAS: frozenset[str] = frozenset({"is", "are", "'s", "’s", "was", "were"})
+"""The verb of a statement of where someone or something is ("Alex *is* in the bedroom")."""
 
 EXISTENTIAL: frozenset[str] = frozenset({"there", "is", "are", "'s", "’s"})
 """The words of "there is a cup on the desk, ..." (a fronted mention, not a command)."""
@@ -222,6 +237,7 @@ CLOSED_WORDS: frozenset[str] = (
     | SPEAKER_WORDS
     | RELATIVE_WORDS
     | RELATIVE_FILLERS
+    | frozenset(RESTATING_PRONOUNS)
     | MEASURE_WORDS
     | frozenset(VERBS)
     | frozenset(
@@ -229,6 +245,9 @@ CLOSED_WORDS: frozenset[str] = (
             "something", "anything", "eat", "drink", "piece", "bit", "hello", "hi", "hey",
             "want", "need", "like", "wish", "mind", "ahead", "thanks", "where", "here",
             "wait", "stop", "have", "has", "what", "when", "while", "other", "another",
+            # the polite openings' own words (never "thing" for "think")
+            "think", "wondering", "wonder", "possible", "able", "kind", "favour", "favor",
+            "so", "as", "if", "was", "am", "is",
         }
     )
 )  # fmt: skip
