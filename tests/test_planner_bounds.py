@@ -120,3 +120,96 @@ def test_a_renamed_domain_gets_the_same_bounds(kejia_domain: Domain) -> None:
         assert length_bounds(_renamed(), rename_problem(problem, names)) == length_bounds(
             kejia_domain, problem
         )
+
+
+def _counting(monkeypatch: pytest.MonkeyPatch) -> tuple[list[int], list[int]]:
+    """Solves and their conflicts, and the steps each ground call reaches, from here on."""
+    conflicts: list[int] = []
+    grounded: list[int] = []
+    solve_once = clingo_planner._solve_once
+    ground = clingo_planner._Horizons.ground
+
+    def counted(ctl: object, *args: object, **kwargs: object) -> object:
+        out = solve_once(ctl, *args, **kwargs)  # type: ignore[arg-type]
+        stats = ctl.statistics  # type: ignore[attr-defined]
+        conflicts.append(int(stats["solving"]["solvers"]["conflicts"]))
+        return out
+
+    def ground_counted(self: object, upto: int) -> None:
+        grounded.append(upto)
+        ground(self, upto)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(clingo_planner, "_solve_once", counted)
+    monkeypatch.setattr(clingo_planner._Horizons, "ground", ground_counted)
+    return conflicts, grounded
+
+
+def test_a_closed_door_on_the_cheapest_tour_is_opened_by_the_hints(
+    kejia_domain: Domain, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # 7 rooms, two beers, a closed door on the way: the cheapest tour opens it (20 steps,
+    # 21 without opening). Its plan has 16 solver steps, the solver bound is 14: the
+    # search tries the hinted plan's horizon first and the hints (with the open step)
+    # lead clingo to it. Before: no hints, 3 solves, ~5000 conflicts.
+    problem = make_case(7, "closed").problem
+    bounds = length_bounds(kejia_domain, problem)
+    assert bounds is not None and (bounds.real, bounds.solver) == (20, 14)
+    assert any("open(" in h for h in bounds.hints)
+    assert bounds.hint_horizon == 16
+    assert [bounds.real_at(h) for h in (14, 15, 16)] == [21, 20, 20]
+    conflicts, grounded = _counting(monkeypatch)
+    plan = ClingoPlanner().plan(kejia_domain, problem, Limits(max_conflicts=3000))
+    assert isinstance(plan, Plan) and len(plan.steps) == 20
+    assert len(conflicts) == 1 and conflicts[0] <= 100
+    assert grounded == [16]
+
+
+def test_a_jump_past_lower_horizons_still_finds_the_shortest_plan(
+    kejia_domain: Domain, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # a hinted horizon two steps too high holds no plan of the bound: the search then
+    # goes back to the lower horizons, whose later steps must be empty again
+    problem = make_case(7, "deliver2").problem
+    bounds = length_bounds(kejia_domain, problem)
+    assert bounds is not None and bounds.hint_horizon is not None
+    wrong = LengthBounds(bounds.real, bounds.solver, bounds.hints, bounds.hint_horizon + 2)
+    monkeypatch.setattr(clingo_planner, "length_bounds", lambda domain, problem: wrong)
+    conflicts, grounded = _counting(monkeypatch)
+    plan = ClingoPlanner().plan(kejia_domain, problem, Limits(max_conflicts=20000))
+    assert isinstance(plan, Plan) and len(plan.steps) == bounds.real
+    assert grounded[0] == bounds.hint_horizon + 2 and len(conflicts) >= 2
+
+
+@pytest.mark.parametrize(
+    ("kind", "solver", "lengths"),
+    [
+        ("closed", (14, 15), (21, 20)),
+        ("deliver2", (14, 15), (19, 20)),
+        ("detour", (7, 8), (10, 11)),
+    ],
+)
+def test_each_kind_of_plan_keeps_its_bounds(
+    kejia_domain: Domain, kind: str, solver: tuple[int, int], lengths: tuple[int, int]
+) -> None:
+    # (no door opened but the goal's, another door opened): solver and real bounds each
+    bounds = length_bounds(kejia_domain, make_case(7, kind).problem)
+    assert bounds is not None
+    assert bounds.modes == tuple(zip(solver, lengths, strict=True))
+    assert bounds.real == min(lengths) and bounds.solver == min(solver)
+
+
+def test_the_demo_grounds_only_up_to_the_bound(
+    kejia_domain: Domain, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # Table 3: the bound's 7 solver steps hold the plan; grounding 10 (the old first
+    # chunk) cost the demo a third of its grounding and solving
+    from homebot.knowledge.policies import make_beliefs
+    from homebot.world.io import load_world
+
+    beliefs = make_beliefs(load_world("kejia_home"), "map_and_people")
+    beliefs = beliefs.assume("o_a3_1", "beer", "kitchen_table")
+    problem = beliefs.problem([Atom("isHeld", ("o_a3_1", "jamie"))])
+    conflicts, grounded = _counting(monkeypatch)
+    plan = ClingoPlanner().plan(kejia_domain, problem)
+    assert isinstance(plan, Plan) and len(plan.steps) == 11
+    assert grounded == [7] and len(conflicts) == 1

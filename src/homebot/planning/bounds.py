@@ -81,12 +81,21 @@ never at ``H``), so it is longer than that tour as well.
 **Closed doors.** A plan opens no door but the goal's ``open(D)`` ones (it
 moves only through doors open now and the goal's: distances in that
 graph), or it opens another door (one more action, distances in the graph
-of every passable door). The bound is the smaller of the two.
+of every passable door). The bound is the smaller of the two. Each kind
+keeps its own pair of bounds (:attr:`LengthBounds.modes`): a plan of
+exactly ``h`` solver steps is of a kind whose solver bound is at most
+``h``, so it has at least that kind's real bound
+(:meth:`LengthBounds.real_at`); the planner skips every horizon whose bound
+is no better than a plan it holds.
 
-**Hints.** The real bound's cheapest sequence, when it opens no door but
-the goal's and parks nothing, is also written as ``#heuristic`` lines
-(:attr:`LengthBounds.hints`): its ``moveTo``, ``findObj``, ``pickup``,
-``give``/``putdown`` and ``open`` at the solver steps they would take.
+**Hints.** The real bound's cheapest sequence, when it parks nothing, is
+also written as ``#heuristic`` lines (:attr:`LengthBounds.hints`): its
+``moveTo``, ``findObj``, ``pickup``, ``give``/``putdown`` and ``open`` at
+the solver steps they would take. When the cheapest sequence opens another
+door (its distances go through a door closed now), the ``open`` of the one
+closed door on its ways is placed too, in the room on the near side
+(:meth:`_Facts.hints`); :attr:`LengthBounds.hint_horizon` is the number of
+solver steps of the hinted plan, the horizon the planner tries first.
 The planner passes them (with ``--heuristic=Domain``) for goals of several
 atoms. A domain heuristic only orders clingo's decisions; the search stays
 complete and its constraints unchanged, so no plan is cut. When the
@@ -129,6 +138,22 @@ class LengthBounds:
     #: ``#heuristic`` lines that steer clingo to a plan of the cheapest event
     #: sequence (guidance only: they change which model is tried first).
     hints: tuple[str, ...] = field(default=(), compare=False, repr=False)
+    #: the solver steps of the hinted plan: the horizon at which it can be found
+    hint_horizon: int | None = field(default=None, compare=False, repr=False)
+    #: ``(solver, real)`` per kind of plan (opens no door but the goal's, opens
+    #: another): a plan of that kind has at least ``solver`` solver and
+    #: ``real`` real steps (:meth:`real_at`)
+    modes: tuple[tuple[int, int], ...] = field(default=(), compare=False, repr=False)
+
+    def real_at(self, horizon: int) -> int:
+        """No plan of exactly ``horizon`` solver steps has fewer real steps than this.
+
+        A plan is of one of the kinds of :attr:`modes`, and has at least as
+        many real steps as solver steps; with no kinds known, :attr:`real`.
+        """
+        if not self.modes:
+            return max(horizon, self.real)
+        return max(horizon, min((r for s, r in self.modes if s <= horizon), default=_INF))
 
 
 @dataclass(frozen=True)
@@ -193,19 +218,30 @@ def length_bounds(domain: Domain, problem: Problem) -> LengthBounds | None:
     passable = facts.passable_doors()
     closed_only = facts.open_doors | goal_doors
     out: list[int] = []
+    modes: list[tuple[int, int]] = []  # (no door opened, another door opened): real, solver
     for solver in (False, True):
         park = solver or not facts.one_delivery(variants)
         a, items, path = facts.tour(variants, facts.distances(closed_only), solver, park)
-        b = facts.tour(variants, facts.distances(passable), solver, park)[0]
-        best = min(a, b + 1 if b < _INF else _INF)
+        b, b_items, b_path = facts.tour(variants, facts.distances(passable), solver, park)
+        b = b + 1 if b < _INF else _INF
+        best = min(a, b)
         if not solver:
-            # a cheapest sequence that opens no door but the goal's: a hint for the solver
-            witness = (items, path) if a == best else ((), ())
+            # a cheapest sequence, a hint for the solver: doors are opened on its way if needed
+            witness = (items, path, False) if a == best else (b_items, b_path, True)
+            modes = [(a, a), (b, b)]
+        else:
+            modes = [(a, modes[0][0]), (b, modes[1][0])]
         if best >= _INF:
             return None  # unreachable even relaxed: the solver says so itself
         out.append(best)
-    hints = facts.hints(*witness, domain) if witness[1] else ()
-    return LengthBounds(out[0], out[1], hints)
+    hints: tuple[str, ...] = ()
+    horizon = None
+    if witness[1]:
+        found = facts.hints(witness[0], witness[1], domain, opens=witness[2])
+        if found is not None:
+            hints, horizon = found
+    kinds = tuple(m for m in modes if m[0] < _INF and m[1] < _INF)
+    return LengthBounds(out[0], out[1], hints, horizon, kinds)
 
 
 class _Facts:
@@ -339,20 +375,28 @@ class _Facts:
         return all(len(alts) == 1 and alts[0].kind == "transport" for alts in variants)
 
     def hints(
-        self, items: Sequence[_Item], path: Sequence[_Step], domain: Domain
-    ) -> tuple[str, ...]:
+        self, items: Sequence[_Item], path: Sequence[_Step], domain: Domain, *, opens: bool = False
+    ) -> tuple[tuple[str, ...], int] | None:
         """``#heuristic`` lines (``step(t)`` program) for the route encoding's plan of ``path``.
 
         Each event's ``moveTo`` and actions at the solver step they would take
-        (a route step first when the room changes); none when the sequence
-        parks or releases an object (no single action to name).
+        (a route step first when the room changes), and the number of solver
+        steps of that plan; ``None`` when the sequence parks or releases an
+        object (no single action to name). With ``opens`` the sequence's
+        distances were taken through doors closed now: each way then follows
+        a shortest path with the fewest closed doors, and before the first
+        closed door of a way the plan goes to the room on this side (a route
+        step) and opens it; ``None`` unless exactly one door is opened so
+        (then the plan has the bound's length: one ``open`` more).
         """
         acts = kejia_actions(domain)
         if acts is None:
-            return ()
+            return None
         t = 0
         pos = self.start
         out: list[str] = []
+        opened: set[str] = set()
+        usable = self.passable_doors() if opens else self.open_doors | self.goal_doors
 
         def at(action: str, args: tuple[str, ...]) -> None:
             nonlocal t
@@ -365,7 +409,16 @@ class _Facts:
         for k, what, opt in path:
             item = items[k]
             if opt is None:
-                return ()
+                return None
+            if opens and opt.room != pos[1]:
+                for door, side in self._closed_on_way(pos[1], opt.room, usable, opened):
+                    if door in self.goal_doors:
+                        return None  # its own visit opens it: no single order to name
+                    if side != pos[1]:
+                        t += 1  # the route step to this side of the door
+                        pos = (None, side)
+                    at("open", (door,))
+                    opened.add(door)
             if opt.room != pos[1]:
                 t += 1  # the route step: the solver picks its variant
             if opt.place is not None and (opt.place, opt.room) != pos:
@@ -373,6 +426,7 @@ class _Facts:
             pos = (opt.place if opt.place is not None else pos[0], opt.room)
             if opt.place is None and what == "visit":
                 at("open", (item.obj,))
+                opened.add(item.obj)
             elif what == "visit" or (what == "first" and opt.actions == 2):
                 at("findObj", (item.obj, str(opt.place)))
             if what == "first":
@@ -380,7 +434,50 @@ class _Facts:
             elif what == "last":
                 verb = "give" if item.goal == "isHeld" else "putdown"
                 at(verb, (item.obj, str(opt.place), "G"))
-        return tuple(out)
+        if opens and len(opened - self.goal_doors) != 1:
+            return None
+        return tuple(out), t
+
+    def _closed_on_way(
+        self, src: str, dst: str, doors: set[str], opened: set[str]
+    ) -> list[tuple[str, str]]:
+        """The doors closed now (and not in ``opened``) on a shortest way from ``src`` to ``dst``.
+
+        Each with the room on the near side. Of the shortest ways through
+        ``doors`` the one passing the fewest such doors (Dijkstra on
+        (length, closed doors), ties by name).
+        """
+        adj: dict[str, list[tuple[str, str]]] = {}
+        for d in sorted(doors):
+            a, b = self.doors[d]
+            adj.setdefault(a, []).append((b, d))
+            adj.setdefault(b, []).append((a, d))
+        seen: dict[str, tuple[int, int]] = {src: (0, 0)}
+        back: dict[str, tuple[str, str]] = {}
+        heap: list[tuple[int, int, str]] = [(0, 0, src)]
+        while heap:
+            n, c, room = heapq.heappop(heap)
+            if seen.get(room, (_INF, _INF)) < (n, c):
+                continue
+            if room == dst:
+                break
+            for nxt, d in adj.get(room, ()):
+                shut = d not in self.open_doors and d not in opened
+                key = (n + 1, c + (1 if shut else 0))
+                if key < seen.get(nxt, (_INF, _INF)):
+                    seen[nxt] = key
+                    back[nxt] = (room, d)
+                    heapq.heappush(heap, (key[0], key[1], nxt))
+        if dst not in back and dst != src:
+            return []
+        way: list[tuple[str, str]] = []
+        room = dst
+        while room != src:
+            prev, d = back[room]
+            if d not in self.open_doors and d not in opened:
+                way.append((d, prev))
+            room = prev
+        return list(reversed(way))
 
     def _at(self, place: str, actions: int) -> tuple[_Option, ...]:
         return tuple(_Option(place, r, actions) for r in sorted(self.location_rooms(place)))

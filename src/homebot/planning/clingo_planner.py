@@ -363,11 +363,44 @@ def _search(
     best: tuple[int, tuple[GroundAction, ...]] | None = None
     floor = 0 if bounds is None else bounds.real
     h = 0 if bounds is None else bounds.solver
+
+    def attempt(h: int) -> NoPlan | tuple[GroundAction, ...] | None:
+        """Solve at horizon ``h``: a limit's ``NoPlan``, a first plan (no costs), or ``None``."""
+        nonlocal best
+        horizons.select(h)
+        if costly:
+            # real length = h + the cost; ask only for plans shorter than the best
+            bound = "" if best is None else f",{best[0] - 1 - h}"
+            ctl.configuration.solve.opt_mode = f"opt{bound}"  # type: ignore[union-attr]
+        found = _solve_once(ctl, deadline, floor - h if costly else None)
+        if isinstance(found, NoPlanReason):
+            return _stopped(found, limits, best, h)
+        sat, atoms = found
+        if sat:
+            steps = decode_answer(atoms, routes)
+            if not costly:
+                return steps
+            best = (len(steps), steps)
+        return None
+
+    tried = -1
+    jump = _first_horizon(bounds, h, cap) if costly else None
+    if jump is not None:
+        # the hinted plan's horizon first: a plan of the real bound there ends the search
+        horizons.ground(jump)
+        if horizons.goal_at(jump):
+            out = attempt(jump)
+            if out is not None:
+                return out
+            tried = jump
     while h <= cap and (best is None or (h < best[0] and best[0] > floor)):
         if h > horizons.grounded:
             if not horizons.goal_at(horizons.grounded) and horizons.saturated():
                 break  # the goal is out of reach even of the delete relaxation
-            upto = horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK)
+            if horizons.grounded == 0 and bounds is not None:
+                upto = h  # up to the bound, where a plan is likely: later steps cost grounding
+            else:
+                upto = horizons.grounded + (FIRST_CHUNK if horizons.grounded == 0 else CHUNK)
             upto = max(upto, h)  # one ground call up to the bound
             # past a plan of ``best`` real steps only horizons below it are looked at
             horizons.ground(min(cap, upto, cap if best is None else best[0] - 1))
@@ -377,33 +410,12 @@ def _search(
             continue
         if best is not None and h >= best[0]:
             break
-        horizons.select(h)
-        if costly:
-            # real length = h + the cost; ask only for plans shorter than the best
-            bound = "" if best is None else f",{best[0] - 1 - h}"
-            ctl.configuration.solve.opt_mode = f"opt{bound}"  # type: ignore[union-attr]
-        found = _solve_once(ctl, deadline, floor - h if costly else None)
-        if isinstance(found, NoPlanReason):
-            what = (
-                f"the wall-clock limit of {limits.timeout:g} s"
-                if found is NoPlanReason.TIMEOUT and limits.timeout is not None
-                else f"the search budget of {limits.max_conflicts} conflicts"
-            )
-            if best is not None:
-                return NoPlan(
-                    found,
-                    f"a plan of {best[0]} steps was found, but no proof that none is shorter "
-                    f"within {what} (horizon {h})",
-                    "asp",
-                    0.0,
-                )
-            return NoPlan(found, f"planning stopped at horizon {h}: {what} was spent", "asp", 0.0)
-        sat, atoms = found
-        if sat:
-            steps = decode_answer(atoms, routes)
-            if not costly:
-                return steps
-            best = (len(steps), steps)
+        if h == tried or (best is not None and bounds is not None and bounds.real_at(h) >= best[0]):
+            h += 1  # solved already, or no plan of h solver steps can be shorter than the best
+            continue
+        out = attempt(h)
+        if out is not None:
+            return out
         h += 1
     if best is not None:
         if max_horizon is not None and best[0] > max_horizon:
@@ -427,6 +439,39 @@ def _search(
         "asp",
         0.0,
     )
+
+
+def _first_horizon(bounds: LengthBounds | None, start: int, cap: int) -> int | None:
+    """The hinted plan's horizon when it lies past ``start`` and can hold a plan of the bound."""
+    if bounds is None or bounds.hint_horizon is None or not bounds.hints:
+        return None
+    h = bounds.hint_horizon
+    if not start < h <= cap or bounds.real_at(h) != bounds.real:
+        return None
+    return h
+
+
+def _stopped(
+    found: NoPlanReason,
+    limits: Limits,
+    best: tuple[int, tuple[GroundAction, ...]] | None,
+    h: int,
+) -> NoPlan:
+    """The ``NoPlan`` of a solve a limit stopped at horizon ``h``."""
+    what = (
+        f"the wall-clock limit of {limits.timeout:g} s"
+        if found is NoPlanReason.TIMEOUT and limits.timeout is not None
+        else f"the search budget of {limits.max_conflicts} conflicts"
+    )
+    if best is not None:
+        return NoPlan(
+            found,
+            f"a plan of {best[0]} steps was found, but no proof that none is shorter "
+            f"within {what} (horizon {h})",
+            "asp",
+            0.0,
+        )
+    return NoPlan(found, f"planning stopped at horizon {h}: {what} was spent", "asp", 0.0)
 
 
 class _Horizons:
@@ -482,6 +527,8 @@ class _Horizons:
             ctl.assign_external(clingo.Function("query", [clingo.Number(self.horizon)]), False)
         for t in range(old + 1, h + 1):
             ctl.assign_external(clingo.Function("active", [clingo.Number(t)]), True)
+        for t in range(h + 1, old + 1):  # back to a lower horizon: its later steps are empty
+            ctl.assign_external(clingo.Function("active", [clingo.Number(t)]), False)
         ctl.assign_external(clingo.Function("query", [clingo.Number(h)]), True)
         self.horizon = h
 
