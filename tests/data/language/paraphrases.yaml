@@ -1567,6 +1567,8 @@
 # Family heldout6b: 37 commands written after the fixes (by the same developer, having read
 # the parser) to check that the fixes hold for other words of the same families: 35 of 37
 # at first sight; the two misses ("is waiting in", "grabe") were fixed in their families.
+# Then 25 other everyday forms (kind `other`: trailing "please", "this cup", "a glass of
+# milk", "both forks", "it should be in ..."): 25 of 25 at first sight (appended last).
 - world: robocup_arena
   family: heldout6
   kind: leading_go
@@ -2976,3 +2978,158 @@
   text: grabe the sponge and put it in the sink
   frames:
   - action(robot, put, sponge, none, sink), number(1, sponge)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Bring me the cup from the kitchen, please
+  frames:
+  - action(robot, get, cup, kitchen, jane), number(1, cup)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Get the cola off the bar for Simone
+  frames:
+  - action(robot, get, cola, bar, simone), number(1, cola)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Hey, can you take this cup to the kitchen?
+  frames:
+  - action(robot, put, cup, none, kitchen), number(1, cup)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Take the cup from the table in the kitchen to the sink
+  frames:
+  - action(robot, put, cup, kitchen_table, sink), number(1, cup)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Go and put the spoon in the dishwasher
+  frames:
+  - action(robot, put, spoon, none, dishwasher), number(1, spoon)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Fetch me two apples from the dining table
+  frames:
+  - action(robot, get, apple, dining_table, jane), number(2, apple)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Could you find the mug for me?
+  frames:
+  - action(robot, find, mug, none, none), number(1, mug)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Bring Jules the mug and then bring me the cup
+  frames:
+  - action(robot, get, mug, none, jules), number(1, mug)
+  - action(robot, get, cup, none, jane), number(1, cup)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: I need you to go to the kitchen
+  frames:
+  - action(robot, go, none, none, kitchen)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Bring the cup over here
+  frames:
+  - action(robot, get, cup, none, jane), number(1, cup)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Grab a cola from the bar and hand it to me please
+  frames:
+  - action(robot, get, cola, bar, jane), number(1, cola)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Could you please go to the bedroom and bring me the teddy bear from the bed?
+  frames:
+  - action(robot, go, none, none, bedroom)
+  - action(robot, get, teddy_bear, bed, jane), number(1, teddy_bear)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Take the cup to Jules and the plate to the kitchen
+  frames:
+  - action(robot, get, cup, none, jules), number(1, cup)
+  - action(robot, put, plate, none, kitchen), number(1, plate)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Bring me a glass of milk
+  frames:
+  - action(robot, get, milk, none, jane), number(1, milk)
+- world: kejia_home
+  family: heldout6b
+  kind: other
+  text: Take the cup out of the cupboard
+  frames:
+  - action(robot, get, cup, cupboard, none), number(1, cup)
+- world: kejia_home
+  family: heldout6b
+  kind: other
+  text: Bring a bottle of water to Alex
+  frames:
+  - action(robot, get, water, none, alex), number(1, water)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Please bring the red wine from the sideboard to Angel in the dining room
+  frames:
+  - action(robot, get, red_wine, sideboard, angel), number(1, red_wine), person_room(angel, dining_room)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Put the banana on the bedside table in the bedroom
+  frames:
+  - action(robot, put, banana, none, bedside_table), number(1, banana)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Look for the tennis ball in the living room and then put it on the bed
+  frames:
+  - action(robot, find, tennis_ball, living_room, none), number(1, tennis_ball)
+  - action(robot, put, tennis_ball, living_room, bed), number(1, tennis_ball)
+- world: kejia_home
+  family: heldout6b
+  kind: other
+  text: Go to the kitchen and get me a beer from the fridge
+  frames:
+  - action(robot, go, none, none, kitchen)
+  - action(robot, get, beer, refrigerator, jamie), number(1, beer)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Move the dice from the bookshelf to the coffee table
+  frames:
+  - action(robot, put, dice, bookshelf, coffee_table), number(1, dice)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Robot, please fetch Paris a peach from the coffee table
+  frames:
+  - action(robot, get, peach, coffee_table, paris), number(1, peach)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Find the milk, it should be in the refrigerator
+  frames:
+  - action(robot, find, milk, refrigerator, none), number(1, milk)
+- world: kejia_home
+  family: heldout6b
+  kind: other
+  text: alex is in the study, give him the water
+  frames:
+  - action(robot, get, water, none, alex), number(1, water), person_room(alex, study)
+- world: robocup_arena
+  family: heldout6b
+  kind: other
+  text: Bring me both forks
+  frames:
+  - action(robot, get, fork, none, jane), number(2, fork)
