@@ -20,7 +20,9 @@ completed f-layer) or asp's own admissible bound
 ``bound`` column); ``?`` when asp's length exceeds both.
 ``--out`` appends every row as JSON as it is measured and skips rows
 already there (a long run can resume). The issue's targets are printed
-after the table (figures, never asserts).
+after the table (figures, never asserts), with two commands whose goals
+put several interchangeable objects into a room (``inRoom``), planned
+through the parser and the task layer.
 """
 
 from __future__ import annotations
@@ -69,6 +71,37 @@ def demo_ms(repeat: int = 21) -> dict[str, float]:
             planner.plan(domain, problem)
             cpu.append((time.process_time() - c) * 1000.0)
         out[name] = round(statistics.median(cpu), 2)
+    return out
+
+
+#: Commands over bundled worlds whose goals are ``inRoom`` of several interchangeable objects.
+ROOM_COMMANDS = (
+    ("robocup_arena", "Bring three drinks to the living room"),
+    ("robocup_arena", "Bring four drinks to the living room"),
+)
+
+
+def room_commands() -> list[str]:
+    """asp on :data:`ROOM_COMMANDS` through the parser and the task layer: CPU, length, bound."""
+    from homebot.language import parse_command
+    from homebot.tasks.goals import make_task
+
+    domain = load_domain("kejia")
+    out = []
+    for world_name, text in ROOM_COMMANDS:
+        world = load_world(world_name)
+        task, beliefs = make_task(parse_command(text, world), make_beliefs(world, "map_and_people"))
+        sub = task.subgoals[0]
+        problem = beliefs.problem(sorted(sub.goal), sorted(sub.goal_not))
+        c = time.process_time()
+        res = ClingoPlanner().plan(domain, problem)
+        cpu = time.process_time() - c
+        bound = length_bounds(domain, problem)
+        steps = f"{len(res.steps)} steps" if isinstance(res, Plan) else res.message
+        out.append(
+            f'"{text}" ({world_name}): asp {cpu:.2f} s CPU, {steps}, '
+            f"bound {'—' if bound is None else bound.real}"
+        )
     return out
 
 
@@ -197,6 +230,8 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"\npaper demo (CPU median of 21): Table 3 {demo['table3']} ms, Table 4 {demo['table4']} ms"
     )
+    for line in room_commands():
+        print(line)
     big = [r for r in rows if r["rooms"] == max(args.rooms)]
     small_ok = all(float(r["asp_cpu"]) <= 1.0 for r in big if int(r["objects"]) <= 2)  # type: ignore[arg-type]
     large_ok = all(float(r["asp_cpu"]) <= 5.0 for r in big if int(r["objects"]) > 2)  # type: ignore[arg-type]

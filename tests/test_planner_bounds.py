@@ -213,3 +213,75 @@ def test_the_demo_grounds_only_up_to_the_bound(
     plan = ClingoPlanner().plan(kejia_domain, problem)
     assert isinstance(plan, Plan) and len(plan.steps) == 11
     assert grounded == [7] and len(conflicts) == 1
+
+
+def _command_problem(world_name: str, text: str, policy: str = "map_and_people") -> Problem:
+    """The first sub-goal's problem of a command, through the parser and the task layer."""
+    from homebot.knowledge.policies import make_beliefs
+    from homebot.language import parse_command
+    from homebot.tasks.goals import make_task
+    from homebot.world.io import load_world
+
+    world = load_world(world_name)
+    task, beliefs = make_task(parse_command(text, world), make_beliefs(world, policy))
+    sub = task.subgoals[0]
+    return beliefs.problem(sorted(sub.goal), sorted(sub.goal_not))
+
+
+def test_three_drinks_into_a_room_are_proved_by_the_bound(
+    kejia_domain: Domain, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # "Bring three drinks to the living room": three hypothetical drinks, goals inRoom
+    # (and not inHand). Without a bound for inRoom one horizon took minutes; the bound
+    # (one room, one gripper: no parking) is the optimum and the hints find its plan.
+    problem = _command_problem("robocup_arena", "Bring three drinks to the living room")
+    assert {g.pred for g in problem.goal} == {"inRoom"} and len(problem.goal) == 3
+    bounds = length_bounds(kejia_domain, problem)
+    assert bounds is not None and bounds.real == 26 and bounds.hints
+    conflicts, _ = _counting(monkeypatch)
+    plan = ClingoPlanner().plan(kejia_domain, problem, Limits(max_conflicts=3000))
+    assert isinstance(plan, Plan) and len(plan.steps) == 26
+    assert len(conflicts) == 1
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "policy"),
+    [
+        ("kejia_home", "put a beer in the living room", "map_and_people"),
+        pytest.param(
+            "kejia_home", "put two beers in the bedroom", "omniscient", marks=pytest.mark.slow
+        ),
+        pytest.param(
+            "robocup_arena",
+            "Bring two drinks to the living room",
+            "map_and_people",
+            marks=pytest.mark.slow,
+        ),
+    ],
+)
+def test_room_goals_get_bounds_that_never_exceed_the_optimum(
+    kejia_domain: Domain, world: str, text: str, policy: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    problem = _command_problem(world, text, policy)
+    bounds = length_bounds(kejia_domain, problem)
+    assert bounds is not None
+    _without_bounds(monkeypatch)
+    best = ClingoPlanner().plan(kejia_domain, problem, _LIMITS)
+    assert isinstance(best, Plan) and bounds.real <= len(best.steps)
+    monkeypatch.undo()
+    bounded = ClingoPlanner().plan(kejia_domain, problem, _LIMITS)
+    assert isinstance(bounded, Plan) and len(bounded.steps) == len(best.steps)
+
+
+def test_parking_is_ruled_out_for_transports_into_one_room(kejia_domain: Domain) -> None:
+    from homebot.planning.bounds import _Facts
+
+    into = _command_problem("robocup_arena", "Bring three drinks to the living room")
+    # the drinks are assumed on the kitchen counter: bringing them to the kitchen needs
+    # only findObj there, so the premise (every first pickup outside the room) fails
+    home = _command_problem("robocup_arena", "Bring three drinks to the kitchen")
+    for problem, expected in ((into, True), (home, False)):
+        facts = _Facts(problem)
+        variants = facts.items()
+        assert variants is not None
+        assert facts.one_delivery(variants) is expected

@@ -25,6 +25,12 @@ the search earlier, so the plan returned is still a shortest one.
 * ``goal_not isPlaced(O, L)`` with ``O`` placed at ``L`` now: a ``pickup``
   at ``L`` (the only action that deletes ``isPlaced``).
 * ``open(D)``: an ``open(D)`` in a room beside ``D`` (no place needed).
+* ``inRoom(O, R)`` (``O`` graspable): only ``putdown`` and ``findObj`` add
+  an object's ``inRoom``, in the robot's room, and ``pickup`` deletes it.
+  So either a ``findObj`` at a place of ``R`` where ``O`` is assumed, or a
+  transport: the first ``pickup`` of ``O`` as above, and the last
+  ``putdown`` of ``O``, on a placement of ``R``. A ``goal_not`` that is
+  false now (``inHand(O, G)`` of the same command) forces no event.
 
 Objects of different goal atoms must differ (else there is no bound).
 
@@ -77,6 +83,29 @@ actions, and its ``moveTo`` steps are at least ``2k − 1`` (in the
 alternating sequence of pickups and releases every hand-over at ``H``
 differs in place from the pickup before it and from the pickup after it,
 never at ``H``), so it is longer than that tour as well.
+
+**Transports into one room need no parking either.** The same holds when
+every goal atom is ``inRoom(O, R)`` for one room ``R``, each object's first
+``pickup`` can only be outside ``R`` (else the goal held already, or a
+``findObj`` alone would do, which the premise excludes), and every
+``goal_not`` is false now. The moves: ``Φ`` as above over every goal
+object (``d`` its room's distance to ``R``) changes by at most one per
+``moveIn`` and ends at ``−d(robot) ≤ 0``, since the last ``putdown`` of
+each object is in ``R``; so again at least ``dist(start, L_j) + 2·Σ d(L_o)
+− d(L_j)``. The ``moveTo`` steps: in the order of a plan's first pickups
+(F) and last putdowns (D), consecutive events at different places have a
+``moveTo`` between them, as does the first event unless the robot starts
+near it. F and D never share a place (F is outside ``R``). Two consecutive
+F at one place need a release of the first object in between, which is
+not its last (its D comes later); two consecutive D at one place (of
+``a`` then ``b``) need a ``pickup`` of ``b`` in between that is not its
+first, so an earlier release of ``b`` that is not its last. Charge each
+such pair to that release: a release is charged at most once as an F pair
+(its object's F is the pair's first event) and once as a D pair (the
+pair's second event is its object's D). Each such release and the
+``pickup`` after it are two gripper actions beyond the tour's ``2k``, so
+the plan's ``moveTo`` steps fall short of ``2k − [start near L_j]`` by at
+most its extra gripper actions, and it is no shorter than the tour.
 
 **Closed doors.** A plan opens no door but the goal's ``open(D)`` ones (it
 moves only through doors open now and the goal's: distances in that
@@ -326,6 +355,13 @@ class _Facts:
                 opts = tuple(_Option(None, r, 1) for r in sorted(set(sides)))
                 out.append([_Item("visit", opts, obj=door, goal="open")])
                 continue
+            if len(g.args) == 2 and g.pred == "inRoom" and str(g.args[0]) in self.graspable:
+                into = self._into_room(str(g.args[0]), str(g.args[1]))
+                if not into:
+                    return None
+                objects.append(str(g.args[0]))
+                out.append(into)
+                continue
             if len(g.args) != 2 or g.pred not in ("isHeld", "isPlaced"):
                 return None
             obj, where = str(g.args[0]), str(g.args[1])
@@ -349,7 +385,7 @@ class _Facts:
             out.append(alts)
         for g in sorted(p.goal_not, key=str):
             if g not in p.init:
-                continue
+                continue  # false now: a plan keeps it false (checked by the solver), no event
             if g.pred != "isPlaced" or len(g.args) != 2:
                 return None
             obj, where = str(g.args[0]), str(g.args[1])
@@ -363,16 +399,29 @@ class _Facts:
         return out
 
     def one_delivery(self, variants: Sequence[Sequence[_Item]]) -> bool:
-        """Only hand-overs to one human in one room, no object in hand, one empty gripper."""
+        """Only transports to one destination room, no object in hand, one empty gripper.
+
+        The destination is one human known in one room (``isHeld``) or one
+        room (``inRoom``, every first pickup outside it); a ``goal_not`` must
+        be false now (it forces no event). The premise of the real bound
+        without parking (module docstring).
+        """
         if len(self.grippers) != 1 or self.in_hand or not self.empty >= self.grippers:
             return False
-        goal = self.problem.goal
-        if self.problem.goal_not or any(g.pred != "isHeld" for g in goal):
+        goal, init = self.problem.goal, self.problem.init
+        if any(g in init for g in self.problem.goal_not):
+            return False
+        if not all(len(alts) == 1 and alts[0].kind == "transport" for alts in variants):
+            return False
+        if all(g.pred == "inRoom" for g in goal):
+            rooms = {str(g.args[1]) for g in goal}
+            return len(rooms) == 1 and all(
+                o.room not in rooms for alts in variants for o in alts[0].first
+            )
+        if any(g.pred != "isHeld" for g in goal):
             return False
         humans = {str(g.args[1]) for g in goal}
-        if len(humans) != 1 or len(self.human_rooms.get(next(iter(humans)), set())) != 1:
-            return False
-        return all(len(alts) == 1 and alts[0].kind == "transport" for alts in variants)
+        return len(humans) == 1 and len(self.human_rooms.get(next(iter(humans)), set())) == 1
 
     def hints(
         self, items: Sequence[_Item], path: Sequence[_Step], domain: Domain, *, opens: bool = False
@@ -478,6 +527,30 @@ class _Facts:
                 way.append((d, prev))
             room = prev
         return list(reversed(way))
+
+    def _into_room(self, obj: str, room: str) -> list[_Item]:
+        """The alternatives of ``inRoom(obj, room)`` (false now) for a graspable object.
+
+        Only ``putdown`` and ``findObj`` add ``inRoom`` of an object, in the
+        robot's room: a ``findObj`` at a place of ``room`` where ``obj`` is
+        assumed, or the object carried there (its first ``pickup``, then a
+        ``putdown`` on a placement of ``room``: the last one, as a ``pickup``
+        deletes ``inRoom``).
+        """
+        alts: list[_Item] = []
+        found = [o for L in sorted(self.assumed.get(obj, set())) for o in self._at(L, 1)]
+        found = [o for o in found if o.room == room]
+        if found:
+            alts.append(_Item("visit", tuple(found), obj=obj, goal="find"))
+        last = tuple(
+            _Option(L, room, 1)
+            for L in sorted(self.placements)
+            if room in self.room_of.get(L, set())
+        )
+        first = () if obj in self.in_hand else self._firsts(obj)
+        if last and (first or obj in self.in_hand):
+            alts.append(_Item("transport", first, last, obj in self.in_hand, obj, "inRoom"))
+        return alts
 
     def _at(self, place: str, actions: int) -> tuple[_Option, ...]:
         return tuple(_Option(place, r, actions) for r in sorted(self.location_rooms(place)))
