@@ -8,7 +8,7 @@ import homebot.planning.clingo_planner as clingo_planner
 from homebot.eval.planning_cases import make_case, small_case
 from homebot.planning.atoms import Atom
 from homebot.planning.bounds import LengthBounds, length_bounds
-from homebot.planning.clingo_planner import ClingoPlanner
+from homebot.planning.clingo_planner import ClingoPlanner, relevant_problem
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import NoPlan, Plan
 from homebot.planning.planner import Limits
@@ -285,3 +285,33 @@ def test_parking_is_ruled_out_for_transports_into_one_room(kejia_domain: Domain)
         variants = facts.items()
         assert variants is not None
         assert facts.one_delivery(variants) is expected
+
+
+def test_objects_put_into_a_room_get_room_pruning(kejia_domain: Domain) -> None:
+    # the task layer's goal_not inHand(O, gripper) is implied by inRoom(O, R) when O starts
+    # at one place: the room argument holds, and 30 rooms shrink to the few the goal needs
+    from homebot.planning.relevance import relevant_rooms
+
+    problem = relevant_problem(kejia_domain, make_case(30, "into_room").problem)
+    rooms = relevant_rooms(kejia_domain, problem)
+    assert rooms is not None and len(rooms) <= 6
+    obj = sorted(str(g.args[0]) for g in problem.goal)[0]
+    # assumed at a second place too: two findObj could put it in two rooms, no pruning
+    other = next(
+        str(a.args[0]) for a in problem.statics if a.pred == "isPlacement" and a.args[1] == "true"
+    )
+    twice = problem.with_init(problem.init | {Atom("assume", (Atom("isPlaced", (obj, other)),))})
+    assert relevant_rooms(kejia_domain, twice) is None
+
+
+@pytest.mark.parametrize("rooms", [7, 30])
+def test_objects_put_into_a_room_are_proved_at_the_bound(
+    kejia_domain: Domain, rooms: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    problem = make_case(rooms, "into_room").problem
+    bounds = length_bounds(kejia_domain, problem)
+    assert bounds is not None
+    conflicts, _ = _counting(monkeypatch)
+    plan = ClingoPlanner().plan(kejia_domain, problem, Limits(max_conflicts=3000))
+    assert isinstance(plan, Plan) and len(plan.steps) == bounds.real
+    assert len(conflicts) == 1

@@ -4,7 +4,9 @@ Small generated homes (4–6 rooms) with doors drawn open, closed and locked
 and six kinds of goal (:func:`homebot.eval.planning_cases.small_case`).
 The default run checks 36 problems against Fast Downward (A* with h^max,
 optimal for unit costs) and 12 against the plain encoding; the slow run
-checks 420 against both.
+checks 420 against both. Three beers put into a room (``into_room``, the
+task layer's goal for "bring three drinks to the living room"): 2 problems
+against Fast Downward by default, 60 more in the slow run.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from __future__ import annotations
 import pytest
 
 from homebot.eval.fd_reference import fd_optimal
-from homebot.eval.planning_cases import small_case
+from homebot.eval.planning_cases import SMALL_KINDS, small_case
 from homebot.planning.clingo_planner import ClingoPlanner
 from homebot.planning.lang.ast import Domain
 from homebot.planning.plan import NoPlan, NoPlanReason, Plan
@@ -23,8 +25,8 @@ from homebot.planning.planner import Limits
 _LIMITS = Limits(timeout=120.0, max_horizon=40)
 
 
-def _check_fd(domain: Domain, index: int) -> None:
-    case = small_case(index)
+def _check_fd(domain: Domain, index: int, kinds: tuple[str, ...] = SMALL_KINDS) -> None:
+    case = small_case(index, kinds)
     asp = ClingoPlanner().plan(domain, case.problem, _LIMITS)
     fd = fd_optimal(domain, case.problem, 60.0)
     if fd.status == "unsolvable":
@@ -72,6 +74,22 @@ def test_as_short_as_fast_downward_many(kejia_domain: Domain, index: int) -> Non
 @pytest.mark.parametrize("index", range(36, 456))
 def test_as_short_as_the_plain_encoding_many(kejia_domain: Domain, index: int) -> None:
     _check_plain(kejia_domain, index)
+
+
+@pytest.mark.parametrize("index", [3, 4])
+def test_objects_put_into_a_room_as_short_as_fast_downward(
+    kejia_domain: Domain, index: int
+) -> None:
+    # three beers put into a room (inRoom, none left in hand): the bounds and room pruning
+    _check_fd(kejia_domain, index, ("into_room",))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("index", range(5, 65))
+def test_objects_put_into_a_room_as_short_as_fast_downward_many(
+    kejia_domain: Domain, index: int
+) -> None:
+    _check_fd(kejia_domain, index, ("into_room",))
 
 
 def test_a_closed_door_is_opened_when_that_is_shorter(kejia_domain: Domain) -> None:

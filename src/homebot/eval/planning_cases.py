@@ -19,6 +19,9 @@ one kind:
   goes round;
 * ``locked``: one beer, a locked door on the way (known locked) with a way round;
 * ``door_goal``: one beer and a far closed door that must end open.
+* ``into_room``: three beers put into the speaker's room (``inRoom``, and
+  none left in the gripper: the goal "bring three drinks to the living
+  room" gets from the task layer).
 
 Doors are changed in the problem's facts only (``open``/``locked``), so
 the same generated home serves every case. Everything is seeded.
@@ -59,6 +62,7 @@ CASES = (
     "detour",
     "locked",
     "door_goal",
+    "into_room",
 )
 
 #: Objects the goal names (real or hypothetical) per case, the benchmark's "objects".
@@ -74,6 +78,7 @@ GOAL_OBJECTS = {
     "detour": 1,
     "locked": 1,
     "door_goal": 1,
+    "into_room": 3,
 }
 
 
@@ -149,7 +154,9 @@ def make_case(rooms: int, kind: str, seed: int = 1, objects: int | None = None) 
     dist, parent = _bfs(adj, start)
     room_of = {loc.name: loc.room for loc in world.locations}
     beliefs: Beliefs = make_beliefs(world, "omniscient")
-    n_beers = {"deliver2": 2, "deliver3": 3, "deliver4": 4, "closed": 2}.get(kind, 1)
+    n_beers = {"deliver2": 2, "deliver3": 3, "deliver4": 4, "closed": 2, "into_room": 3}.get(
+        kind, 1
+    )
     spots = _far_placements(world, dist, n_beers, set())
     goal: list[Atom] = []
     goal_not: list[Atom] = []
@@ -184,6 +191,16 @@ def make_case(rooms: int, kind: str, seed: int = 1, objects: int | None = None) 
         if kind == "locked":
             init.add(Atom("locked", (door,)))
         note = f"{door} {'locked' if kind == 'locked' else 'closed'}"
+    elif kind == "into_room":
+        dest = room_of.get(world.speaker) or next(
+            str(a.args[1])
+            for a in problem.init
+            if a.pred == "inRoom" and a.args[0] == world.speaker
+        )
+        grip = next(str(a.args[0]) for a in problem.statics if a.pred == "gripper")
+        goal = [Atom("inRoom", (str(g.args[0]), dest)) for g in goal]
+        goal_not.extend(Atom("inHand", (str(g.args[0]), grip)) for g in goal)
+        note = f"into {dest}"
     elif kind == "door_goal":
         door = _far_door(world, dist, way)
         init.discard(Atom("open", (door,)))
@@ -236,18 +253,19 @@ def _far_door(world: World, dist: dict[str, int], way: list[str]) -> str:
 SMALL_KINDS = ("deliver1", "deliver2", "mix", "held", "goal_not", "door_goal")
 
 
-def small_case(index: int) -> PlanningCase:
+def small_case(index: int, kinds: tuple[str, ...] = SMALL_KINDS) -> PlanningCase:
     """Small problem number ``index``: 4–6 rooms, doors drawn open, closed or locked.
 
     The home is ``generate_home(4 + index % 3, 6, index)``, the goal kind
-    ``SMALL_KINDS[index % 6]``; then every door is closed with probability
-    0.3 and locked with probability 0.1 (known locked: ``locked(D)``), drawn
-    from a generator seeded with ``index``. Some problems have no plan (the
+    ``kinds[index % len(kinds)]`` (:data:`SMALL_KINDS` by default); then
+    every door is closed with probability 0.3 and locked with probability
+    0.1 (known locked: ``locked(D)``), drawn from a generator seeded with
+    ``index``. Some problems have no plan (the
     locked doors cut the goal off): both planners must agree on that too.
     """
     import numpy as np
 
-    kind = SMALL_KINDS[index % len(SMALL_KINDS)]
+    kind = kinds[index % len(kinds)]
     case = make_case(4 + index % 3, kind, seed=index, objects=6)
     rng = np.random.default_rng(index)
     init = set(case.problem.init)

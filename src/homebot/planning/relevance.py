@@ -51,6 +51,11 @@ too, which the planner minimises. Three more kinds of goal keep it:
   placement, parking there is no longer than parking in any other room on
   the way, and no other room is needed; else there is no pruning.
 
+A ``goal_not inHand(O, G)`` of an object the goal puts into a room (the
+task layer's "put ... in the living room") is implied by the goal when
+``O`` starts at one place and not in hand (:func:`_implied_by_the_goal`),
+so it changes no plan and no room.
+
 When the premises fail (not exactly one gripper, another goal or
 ``goal_not`` predicate, no spare placement, a domain that is not Kejia's
 up to renaming after backward relevance) there is no pruning. A route
@@ -197,6 +202,8 @@ def relevant_rooms(domain: Domain, problem: Problem) -> frozenset[str] | None:
             continue
         return None
     for g in problem.goal_not:
+        if _implied_by_the_goal(problem, g):
+            continue
         # the object must leave the place: a spare placement in its room parks it at no extra cost
         if not (g.pred == "isPlaced" and len(g.args) == 2):
             return None
@@ -220,6 +227,35 @@ def relevant_rooms(domain: Domain, problem: Problem) -> frozenset[str] | None:
         out |= where.get(n, set())
     out.add(start_room)
     return frozenset(out & rooms)
+
+
+def _implied_by_the_goal(problem: Problem, g: Atom) -> bool:
+    """``goal_not inHand(O, G)`` that every state reaching ``inRoom(O, R)`` of the goal keeps.
+
+    With ``O`` not in hand now and at one place (placed or assumed there,
+    not both), ``O`` is in a gripper or in one room, never both: ``pickup``
+    deletes its room, ``putdown`` and the one ``findObj`` add one. So the
+    goal's ``inRoom(O, R)`` already makes ``inHand(O, G)`` false, and the
+    plans are those of the goal alone: the room argument holds unchanged.
+    """
+    if g.pred != "inHand" or len(g.args) != 2 or g in problem.init:
+        return False
+    obj = g.args[0]
+    if not any(x.pred == "inRoom" and x.args[0] == obj for x in problem.goal):
+        return False
+    places = {
+        a.args[1]
+        for a in problem.init
+        if a.pred == "isPlaced" and len(a.args) == 2 and a.args[0] == obj
+    }
+    assumed = [
+        a.args[0]
+        for a in problem.init
+        if a.pred == "assume" and a.args and isinstance(a.args[0], Atom)
+        if a.args[0].pred == "isPlaced" and a.args[0].args[0] == obj
+    ]
+    in_hand = any(a.pred == "inHand" and a.args[0] == obj for a in problem.init)
+    return not in_hand and len(places) + len(assumed) == 1
 
 
 def _door_rooms(problem: Problem, door: str) -> set[str]:
