@@ -975,19 +975,48 @@ def _fail(line: str) -> int:
     return 2
 
 
-def _command() -> Any:
+def _command(argv: list[str] | None = None) -> Any:
     """The click command typer builds from :data:`app`, with pydantic-free coercion of plain values.
 
     What ``app(...)`` runs, plus :func:`homebot.cli_coerce.install` (start-up: no
-    pydantic import for ``str``/``Path``/number parameters).
+    pydantic import for ``str``/``Path``/number parameters). When the first
+    argument names one of the commands (or command groups) exactly, the group
+    holds only that one (:func:`_lean_app`): typer builds every command by
+    reading its signature and evaluating its annotations, ~0.1 s CPU of the
+    start-up of any command for commands that will not run. Anything else (no
+    argument, an option such as ``--help``, a misspelt command that needs the
+    list for its suggestion) gets the whole group.
     """
     import typer.main
 
     from homebot.cli_coerce import install
 
-    command = typer.main.get_command(app)
+    args = sys.argv[1:] if argv is None else argv
+    lean = _lean_app(args[0]) if args else None
+    command = typer.main.get_group(lean) if lean is not None else typer.main.get_command(app)
     install(command)
     return command
+
+
+def _lean_app(name: str) -> typer.Typer | None:
+    """A copy of :data:`app` with only the command or group called ``name`` (None: no such one)."""
+    import copy
+
+    commands = [c for c in app.registered_commands if _command_name(c) == name]
+    groups = [g for g in app.registered_groups if g.name == name]
+    if not commands and not groups:
+        return None
+    lean = copy.copy(app)
+    lean.registered_commands = commands
+    lean.registered_groups = groups
+    return lean
+
+
+def _command_name(info: Any) -> str:
+    """The name typer gives a registered command (its own, or the function's with dashes)."""
+    if info.name:
+        return str(info.name)
+    return str(info.callback.__name__).lower().replace("_", "-")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -998,7 +1027,7 @@ def main(argv: list[str] | None = None) -> int:
     """
     click_errors = click_exception_types()
     try:
-        rv = _command()(args=argv, standalone_mode=False, prog_name="homebot")
+        rv = _command(argv)(args=argv, standalone_mode=False, prog_name="homebot")
     except _Exit as e:
         return e.code
     except HomebotError as e:
