@@ -1056,5 +1056,21 @@ if __name__ == "__main__":  # pragma: no cover
 
 
 def entry() -> None:
-    """Console-script entry point."""
+    """Console-script entry point.
+
+    For ``homebot parse``, spaCy's pipeline starts loading in a helper process
+    first (:mod:`homebot.preload`), while this one reads the command line and
+    loads the world.
+    """
+    if sys.argv[1:2] == ["parse"] and not {"--help", "-h"} & set(sys.argv[2:]):
+        from homebot import preload
+
+        preload.start(_analysis_server)
     sys.exit(main())
+
+
+def _analysis_server() -> Any:
+    """In the start-up helper: the function that analyses a text (imports the language package)."""
+    from homebot.language.nlp import analysis_fields
+
+    return analysis_fields
