@@ -4,7 +4,10 @@ Targets (wall time, on a quiet machine):
 
 * ``homebot --help`` and non-language commands (``run --help``,
   ``world check kejia_home``, ``schema world``): ≤ 0.5 s (#19);
-* ``homebot parse "..."``: ≤ 2 s (#13), spaCy included.
+* ``homebot parse "..."``: ≤ 2 s (#13), spaCy included. spaCy loads in a
+  forked helper meanwhile (:mod:`homebot.preload`), so its wall time can be
+  below its CPU time (both processes counted) when a second core is free;
+  the ``(no helper)`` row runs it with ``HOMEBOT_PRELOAD=0``.
 
 Every command is run ``--runs`` times, each in a fresh process, and the
 median (and the minimum) of its wall time and of its CPU time (user + system
@@ -75,21 +78,23 @@ def import_cpu() -> float:
     return float(r.stdout.strip())
 
 
-def timed(cmd: list[str]) -> tuple[float, float]:
-    """(wall, cpu) seconds of one fresh process running ``cmd``."""
+def timed(cmd: list[str], env: dict[str, str] | None = None) -> tuple[float, float]:
+    """(wall, cpu) seconds of one fresh process running ``cmd`` (its reaped helpers included)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False, env=env)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return wall, cpu
 
 
-def row(label: str, cmd: list[str], target: float, runs: int) -> None:
+def row(
+    label: str, cmd: list[str], target: float, runs: int, env: dict[str, str] | None = None
+) -> None:
     """Time ``cmd`` ``runs`` times and print one line."""
-    timed(cmd)  # warm the file cache; not counted
-    walls, cpus = zip(*(timed(cmd) for _ in range(runs)), strict=True)
+    timed(cmd, env)  # warm the file cache; not counted
+    walls, cpus = zip(*(timed(cmd, env) for _ in range(runs)), strict=True)
     wall, cpu = statistics.median(walls), statistics.median(cpus)
     verdict = f"cpu {'ok' if cpu <= target else 'OVER'}, wall {'ok' if wall <= target else 'OVER'}"
     print(
@@ -117,9 +122,18 @@ def main() -> None:
     for argv, target in COMMANDS:
         shown = " ".join(argv) if argv[0] != "parse" else 'parse "go to the kitchen, ..."'
         row(shown, [sys.executable, "-c", ENTRY, *argv], target, args.runs)
+    serial = dict(os.environ, HOMEBOT_PRELOAD="0")
+    row(
+        'parse "..."  (no helper)',
+        [sys.executable, "-c", ENTRY, "parse", PARSE_COMMAND],
+        2.0,
+        args.runs,
+        serial,
+    )
     script = shutil.which("homebot", path=os.path.dirname(sys.executable))
     if script:
         row("--help  (console script)", [script, "--help"], 0.5, args.runs)
+        row('parse "..."  (console script)', [script, "parse", PARSE_COMMAND], 2.0, args.runs)
         print(f"    console script = {script}")
     print(
         f"\nload average {load0:.1f} before, {os.getloadavg()[0]:.1f} after, "
