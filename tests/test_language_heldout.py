@@ -4,7 +4,7 @@ Written blind (docs/language.md only) before the parser saw them, 216 commands
 over ``robocup_arena`` (speaker jane), ``kejia_home`` (speaker jamie) and a
 generated home; these tables hold the families that failed at first sight and
 forms of the same families the fixes must also cover. Each row fails on the
-parser before the fix, except the rows marked as controls. Frames are written
+parser before the fix, except the rows marked as controls or guards. Frames are written
 as the paper prints them.
 """
 
@@ -105,7 +105,7 @@ ROOM_QUALIFIERS = [
         "Place the dice on the bookshelf in the living room",
         [put("dice", "none", "bookshelf")],
     ),
-    # a location elsewhere: the room is still the goal
+    # a guard (parsed so before): a location elsewhere keeps the room as the goal
     (
         "arena",
         "Put the cup on the dining table in the kitchen",
@@ -119,7 +119,7 @@ SEARCH_PLACE_FOR = [
     ("arena", "look inside the dresser for the soap", [find("soap", "dresser")]),
     ("arena", "Check the bookshelf for the dice", [find("dice", "bookshelf")]),
     ("kejia", "Inspect the kitchen for a bottle", [find("bottle", "kitchen")]),
-    ("arena", "Look at the bookshelf", None),  # no "for": no command
+    ("arena", "Look at the bookshelf", None),  # a guard: no "for", no command
 ]
 
 # idioms that make a verb another class
