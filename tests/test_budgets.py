@@ -2,7 +2,8 @@
 
 A planning call's outcome is a function of the problem and its budget in
 machine-independent units (horizon, clingo conflicts, Fast Downward memory);
-wall time is measured and decides nothing unless a wall limit is asked for.
+wall time is measured and decides nothing; the limits a user may ask for
+(a planning time limit, the hang guard) count CPU time (issue 12b).
 """
 
 from __future__ import annotations
@@ -74,16 +75,18 @@ def test_rows_beside_a_cpu_hog_are_identical(
 def test_a_clock_a_thousand_times_slower_changes_no_row(
     sample: list[EpisodeSpec], alone: Outcomes, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    # every reading of the clock says 30 s passed: any wall-clock limit (the old 10 s
-    # planning timeout) would end planning; the machine-independent budget does not
-    real = time.perf_counter
-    ticks = [0]
+    # every reading of a wall clock says 30 s passed: any wall-clock limit (the old 10 s
+    # planning timeout, the old wall-clock hang guard of 60 s, issue 12b) would end the
+    # episode; the machine-independent budgets and the CPU-time guard do not
+    for name in ("perf_counter", "monotonic", "time"):
+        real = getattr(time, name)
+        ticks = [0]
 
-    def slow() -> float:
-        ticks[0] += 1
-        return real() + 30.0 * ticks[0]
+        def slow(real=real, ticks=ticks) -> float:  # type: ignore[no-untyped-def]
+            ticks[0] += 1
+            return float(real()) + 30.0 * ticks[0]
 
-    monkeypatch.setattr(time, "perf_counter", slow)
+        monkeypatch.setattr(time, name, slow)
     assert _outcomes(sample) == alone
 
 
@@ -120,10 +123,10 @@ def test_the_conflict_budget_ends_a_search_the_same_way_every_time(
     assert Limits().timeout is None  # no wall-clock limit unless asked for
 
 
-def test_a_wall_limit_applies_only_when_asked_for() -> None:
+def test_a_cpu_limit_applies_only_when_asked_for() -> None:
     domain, problem = _two_goal_problem()
     r = get_planner("asp").plan(domain, problem, Limits(timeout=0.0))
-    assert isinstance(r, NoPlan) and r.reason is NoPlanReason.TIMEOUT and "wall-clock" in r.message
+    assert isinstance(r, NoPlan) and r.reason is NoPlanReason.TIMEOUT and "CPU-time" in r.message
 
 
 def test_a_scenario_declares_its_search_budget() -> None:

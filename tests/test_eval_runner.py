@@ -46,27 +46,67 @@ class _Crash(Planner):
         raise RuntimeError("the planner fell over")
 
 
+def _burn(seconds: float) -> None:
+    """Use ``seconds`` of this thread's CPU time."""
+    end = time.thread_time() + seconds
+    while time.thread_time() < end:
+        pass
+
+
 class _Slow(Planner):
-    """A slow planner that keeps to its wall limit (where the episode's hang guard reaches it)."""
+    """A planner that works until its CPU limit is spent (where the episode's guard reaches it)."""
 
     name = "slow"
 
     def _plan(self, domain, problem, limits):  # type: ignore[no-untyped-def]
-        assert limits.timeout is not None and limits.timeout <= 0.5  # the guard's time left
-        time.sleep(limits.timeout)
+        assert limits.timeout is not None and limits.timeout <= 0.5  # the guard's CPU time left
+        _burn(limits.timeout)
         return NoPlan(NoPlanReason.TIMEOUT, "out of time", self.name, 0.0)
 
 
 class _Deaf(Planner):
+    """Works for ever, ignoring its limit: only the pool's CPU watchdog can end it."""
+
     name = "deaf"
 
     def _plan(self, domain, problem, limits):  # type: ignore[no-untyped-def]
-        time.sleep(30)  # ignores its wall limit: only the pool can end it
+        while True:
+            _burn(1.0)
+
+
+class _Waits(Planner):
+    """Waits (no CPU) far past its episode's guard plus the pool's grace, then plans."""
+
+    name = "asp"  # the same row as the ASP planner's: the wait must change nothing
+
+    def _plan(self, domain, problem, limits):  # type: ignore[no-untyped-def]
+        time.sleep(WAIT)
+        return get_planner("asp")._plan(domain, problem, limits)
+
+
+class _Stuck(Planner):
+    """Blocks without using CPU for longer than the wall-clock backstop (a deadlock)."""
+
+    name = "stuck"
+
+    def _plan(self, domain, problem, limits):  # type: ignore[no-untyped-def]
+        time.sleep(600)
         raise AssertionError("not reached")
 
 
-def _fake_planners(monkeypatch: pytest.MonkeyPatch) -> None:
-    fakes = {"crash": _Crash, "slow": _Slow, "deaf": _Deaf}
+WAIT = 2.5
+"""Wall seconds ``_Waits`` waits: more than the 0.5 s guard + 1 s grace below."""
+
+
+def _fake_planners(monkeypatch: pytest.MonkeyPatch, waits: bool = False) -> None:
+    fakes: dict[str, type[Planner]] = {
+        "crash": _Crash,
+        "slow": _Slow,
+        "deaf": _Deaf,
+        "stuck": _Stuck,
+    }
+    if waits:
+        fakes["asp"] = _Waits
     monkeypatch.setattr(
         pipeline_mod,  # the one episode path makes every episode's planner
         "get_planner",
@@ -74,8 +114,8 @@ def _fake_planners(monkeypatch: pytest.MonkeyPatch) -> None:
     )
 
 
-def _with(spec: EpisodeSpec, planner: str, wall: float = 60.0) -> EpisodeSpec:
-    s = replace(spec.scenario, limits=replace(spec.scenario.limits, wall_time=wall))
+def _with(spec: EpisodeSpec, planner: str, cpu: float = 60.0) -> EpisodeSpec:
+    s = replace(spec.scenario, limits=replace(spec.scenario.limits, cpu_time=cpu))
     return EpisodeSpec(s, planner, spec.seed)
 
 
@@ -85,22 +125,53 @@ def test_a_crash_or_a_hang_is_that_episodes_failure(
     _fake_planners(monkeypatch)
     crash = run_one(_with(sample[0], "crash"))
     assert crash.status == "crashed" and "the planner fell over" in crash.reason
-    slow = run_one(_with(sample[0], "slow", wall=0.5))
-    assert slow.status == "hang" and slow.wall_time < 5.0
+    slow = run_one(_with(sample[0], "slow", cpu=0.5))
+    assert slow.status == "hang" and slow.reason == "CPU-time guard of 0.5 s hit"
 
 
 def test_the_pool_goes_on_past_crashes_and_hangs(
     sample: list[EpisodeSpec], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     _fake_planners(monkeypatch)
-    eps = [_with(sample[0], "deaf", wall=0.5), _with(sample[1], "crash")] + sample[2:6]
+    eps = [_with(sample[0], "deaf", cpu=0.5), _with(sample[1], "crash")] + sample[2:6]
     rows = run_local(eps, workers=2, grace=1.0)
     by = {(r.scenario, r.planner): r for r in rows}
     assert len(rows) == 6
-    assert by[(sample[0].scenario.name, "deaf")].status == "hang"
+    deaf = by[(sample[0].scenario.name, "deaf")]
+    # the pool read the worker's CPU time: 0.5 s guard + 1 s grace
+    assert (
+        deaf.status == "hang" and deaf.reason == "no result within 1.5 s of the worker's CPU time"
+    )
     assert by[(sample[1].scenario.name, "crash")].status == "crashed"
     normal = [by[(e.scenario.name, e.planner)] for e in sample[2:6]]
     assert _comparable(normal) == _comparable([run_one(e) for e in sample[2:6]])
+
+
+def test_a_worker_that_waits_past_its_limit_is_not_hung(
+    sample: list[EpisodeSpec], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # a smoke episode needs well under 0.5 s of CPU in a warm worker; it waits 2.5 s in
+    # its first planning call: a wall-clock watchdog (0.5 + 1 s) would have killed it
+    reference = run_one(_with(sample[2], "asp", cpu=0.5))
+    assert reference.status != "hang"
+    _fake_planners(monkeypatch, waits=True)
+    rows = run_local([_with(sample[2], "asp", cpu=0.5), _with(sample[3], "crash")], 2, grace=1.0)
+    waited = next(r for r in rows if r.planner == "asp")
+    assert waited.wall_time > WAIT
+    assert waited.comparable() == reference.comparable()
+
+
+@pytest.mark.slow  # waits for the wall-clock backstop: 10 x (0.3 s + 0.7 s) = 10 s
+def test_a_worker_stuck_without_cpu_is_stalled_not_hung(
+    sample: list[EpisodeSpec], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    _fake_planners(monkeypatch)
+    rows = run_local([_with(sample[0], "stuck", cpu=0.3), sample[1]], workers=2, grace=0.7)
+    stuck = next(r for r in rows if r.planner == "stuck")
+    assert stuck.status == "stalled" and stuck.reason.startswith("infrastructure:")
+    assert "wall-clock backstop of 10 s" in stuck.reason
+    other = next(r for r in rows if r.planner != "stuck")
+    assert other.comparable() == run_one(sample[1]).comparable()
 
 
 def test_bench_writes_rows_summary_and_report(tmp_path: Path) -> None:

@@ -272,3 +272,24 @@ def test_the_planner_process_keeps_out_of_the_working_directory(
     plan = get_planner(name).plan(kejia_domain, omniscient)
     assert isinstance(plan, Plan) and len(plan) == 10
     assert sorted(p.name for p in tmp_path.iterdir()) == ["output.sas"]
+
+
+def test_fast_downward_gets_a_cpu_limit_and_a_far_wall_backstop() -> None:
+    from homebot.cpu_clock import BACKSTOP_FACTOR
+    from homebot.planning.up_planner import _backstop, _cpu_limit_args, _private_sas_file
+
+    # the limit is CPU time, Fast Downward's own (whole seconds, rounded up)
+    assert _cpu_limit_args(Limits()) == [] and _backstop(Limits()) is None
+    assert _cpu_limit_args(Limits(timeout=0.3)) == ["--overall-time-limit", "1s"]
+    assert _cpu_limit_args(Limits(timeout=12.5)) == ["--overall-time-limit", "13s"]
+    assert _backstop(Limits(timeout=12.5)) == 13 * BACKSTOP_FACTOR
+    # unified-planning's Fast Downward engines get it through their driver command
+
+    class _Engine:
+        def _base_cmd(self, plan_filename: str) -> list[str]:
+            return ["fd", "--plan-file", plan_filename]
+
+    engine = _Engine()
+    _private_sas_file(engine, _cpu_limit_args(Limits(timeout=2.0)))
+    cmd = engine._base_cmd("/tmp/x/plan")
+    assert cmd[-2:] == ["--overall-time-limit", "2s"] and "--sas-file" in cmd

@@ -166,7 +166,7 @@ def run_agent(env: HomebotEnv, agent: Agent, seed: int | None = None) -> dict[st
     obs, info = env.reset(seed=seed)
     agent.reset(seed)
     while not env.status:
-        check_hang_guard()  # the episode's wall-clock guard, at a safe point (between actions)
+        check_hang_guard()  # the episode's CPU-time guard, at a safe point (between actions)
         action = agent.act(obs, info)
         if action is None:
             env.give_up(getattr(agent, "reason", "") or f"agent {agent.name} has no action")

@@ -821,7 +821,13 @@ def _replay_all(directory: Path, as_json: bool, workers: int = 1) -> None:
 
     total = same = missing = 0
     differ: list[dict[str, Any]] = []
+    rerun: list[dict[str, Any]] = []  # infrastructure failures: run again, not compared
     for r in replay_failed(directory, workers=workers):
+        if r.rerun:
+            rerun.append({"id": r.id, "status": r.row.status, "reason": r.row.reason})
+            if not as_json:
+                out.print(f"{r.id}: recorded stalled (infrastructure), run again: {r.row.status}")
+            continue
         total += 1
         if r.same_trace is None:
             missing += 1
@@ -833,12 +839,19 @@ def _replay_all(directory: Path, as_json: bool, workers: int = 1) -> None:
         if not as_json:
             out.print(f"{r.id}: " + "; ".join(why))
     if as_json:
-        doc = {"failed_rows": total, "identical": same, "no_trace": missing, "differ": differ}
+        doc = {
+            "failed_rows": total,
+            "identical": same,
+            "no_trace": missing,
+            "differ": differ,
+            "rerun": rerun,
+        }
         sys.stdout.write(json.dumps(doc, indent=2) + "\n")
     else:
         out.print(
             f"{same} of {total} failed rows replayed identically (row and kept trace); "
             f"{missing} without a kept trace"
+            + (f"; {len(rerun)} infrastructure failures run again" if rerun else "")
         )
     if same != total:
         raise _Exit(1)

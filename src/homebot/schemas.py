@@ -143,6 +143,7 @@ def _budget() -> dict[str, Any]:
         "max_horizon": {"type": "integer", "minimum": 1},
         "max_conflicts": {"oneOf": [{"type": "integer", "minimum": 1}, {"type": "null"}]},
         "planning_timeout": {"type": "number", "minimum": 0.01},
+        "cpu_time": {"type": "number", "minimum": 0.1},
         "wall_time": {"type": "number", "minimum": 0.1},
     }
     return _obj((), {k: kinds[k] for k in BUDGET_KEYS})

@@ -2,10 +2,13 @@
 
 :func:`run_one` never raises for what happens inside the episode: bad input
 in the command becomes status ``rejected``, an exception anywhere becomes
-``crashed`` with the exception's message, a wall-clock overrun (the
+``crashed`` with the exception's message, a CPU-time overrun (the
 cooperative guard of :mod:`homebot.hang_guard`, checked between actions and
 planning calls and stopping a running solve, never a signal) becomes
-``hang``, and a sim-time overrun is a ``timeout``. Success is checked
+``hang``, a planner process ended by a wall-clock backstop because it was
+stuck without using CPU (:class:`homebot.cpu_clock.Stalled`) becomes
+``stalled`` (an infrastructure failure, not a verdict), and a sim-time
+overrun is a ``timeout``. Success is checked
 against the scenario's expected goal in the backend's *truth* at the end;
 an executive that reports success while the truth disagrees (a false
 detection handed over the wrong thing) gives ``goal_not_met``.
@@ -36,6 +39,7 @@ from typing import Any
 
 import numpy as np
 
+from homebot.cpu_clock import Stalled
 from homebot.errors import InputError
 from homebot.eval.expect import check_expects
 from homebot.eval.scenario import HomeSpec, Scenario, _world_cached, world_of
@@ -272,16 +276,18 @@ def run_scenario(spec: EpisodeSpec) -> tuple[Row, Trace]:
 
     The trace is the executive's, with ``metrics`` naming the row
     (``scenario``, ``planner``, ``seed``) and, when the row's status is not
-    the executive's (``rejected``, ``crashed``, ``hang``, ``timeout``,
+    the executive's (``rejected``, ``crashed``, ``hang``, ``stalled``, ``timeout``,
     ``goal_not_met``), ``outcome`` ``row_status`` and ``row_reason``.
     """
     t0 = time.perf_counter()
     trace = Trace(command=spec.scenario.command or "")
     try:
-        with hang_guard(spec.scenario.limits.wall_time) as guard:
+        with hang_guard(spec.scenario.limits.cpu_time) as guard:
             row = _run(spec, trace, guard)
     except HangGuardHit as hit:  # a safe point outside the executive (an agent's loop)
         row = _row(spec, "hang", str(hit))
+    except Stalled as stuck:  # a wall-clock backstop: the machine's failure, not the episode's
+        row = _row(spec, "stalled", f"infrastructure: {stuck}")
     except Exception as exc:  # noqa: BLE001 - isolation: any crash is this episode's failure
         row = _row(spec, "crashed", f"{type(exc).__name__}: {exc}")
     wall = round(time.perf_counter() - t0, 6)

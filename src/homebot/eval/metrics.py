@@ -16,8 +16,11 @@ from homebot.eval.episode import Row
 
 __all__ = ["Summary", "summarise", "group", "by_planner", "by_level", "FAILURE_STATUSES"]
 
-FAILURE_STATUSES = ("crashed", "hang")
-"""Statuses that mean the harness, not the robot, failed (the robustness run wants none)."""
+FAILURE_STATUSES = ("crashed", "hang", "stalled")
+"""Statuses that mean the harness, not the robot, failed (the robustness run wants none).
+
+``stalled`` is an infrastructure failure (a worker stuck past the wall-clock
+backstop without using CPU, :mod:`homebot.eval.watchdog`), not a verdict."""
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,10 @@ trace file, both without wall-clock figures.
 :func:`replay_failed` (``homebot replay DIR --all``) does that for every
 failed row of the folder, in this process or in ``workers`` worker
 processes (the suite expanded once per process): each must have its kept
-trace, and both row and trace must come out identical.
+trace, and both row and trace must come out identical. A row recorded as
+an infrastructure failure (``stalled``: a worker stuck past the wall-clock
+backstop, :mod:`homebot.eval.watchdog`) is no verdict: it is run again and
+its new row reported (:attr:`Replay.rerun`), not compared.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from homebot.errors import InputError, UnknownNameError
 from homebot.eval.episode import EpisodeSpec, Row, row_id, run_scenario, trace_file, trace_json
 from homebot.eval.folder import TRACES_DIR, read_run, suite_ref
 from homebot.eval.results import read_rows
+from homebot.eval.watchdog import INFRASTRUCTURE_STATUSES
 from homebot.executive.trace import comparable
 
 __all__ = ["Replay", "replay", "replay_failed", "find_episode", "read_trace"]
@@ -51,16 +55,24 @@ class Replay:
     recorded_trace: dict[str, Any] | None
 
     @property
+    def rerun(self) -> bool:
+        """The recorded row is an infrastructure failure (``stalled``): run again, not compared."""
+        return self.recorded_row is not None and self.recorded_row.status in INFRASTRUCTURE_STATUSES
+
+    @property
     def same_row(self) -> bool | None:
-        """The new row equals the recorded one without wall-clock figures (``None``: none)."""
-        if self.recorded_row is None:
+        """The new row equals the recorded one without wall-clock figures (``None``: none).
+
+        ``None`` for a :attr:`rerun` row too: its recorded row is no verdict to reproduce.
+        """
+        if self.recorded_row is None or self.rerun:
             return None
         return self.row.comparable() == self.recorded_row.comparable()
 
     @property
     def same_trace(self) -> bool | None:
         """The new trace equals the kept one without wall-clock figures (``None``: none kept)."""
-        if self.recorded_trace is None:
+        if self.recorded_trace is None or self.rerun:
             return None
         return comparable(self.trace) == comparable(self.recorded_trace)
 
@@ -72,7 +84,7 @@ class Replay:
     def differences(self) -> list[str]:
         """What differs, one line each (row columns; the first differing trace part)."""
         out: list[str] = []
-        if self.recorded_row is not None:
+        if self.recorded_row is not None and not self.rerun:
             new, old = self.row.comparable(), self.recorded_row.comparable()
             out += [
                 f"row {k}: recorded {old[k]!r}, now {new[k]!r}" for k in new if new[k] != old[k]

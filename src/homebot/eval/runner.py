@@ -6,9 +6,13 @@ process and one pipe per worker) rather than ``concurrent.futures``, because
 its failures must stay with the episode that caused them:
 
 * at most ``workers`` episodes are in flight, each sent when a worker is
-  free, so its sending time is its start time; an episode that has not come
-  back within its wall-clock limit plus a grace period is recorded as
-  ``hang`` and *its* worker is killed and replaced; the others run on;
+  free, so its sending time is its start time; an episode whose worker has
+  used more CPU time on it than its guard plus a grace period is recorded
+  as ``hang``, one whose worker is stuck without using CPU past a
+  wall-clock backstop ten times that as ``stalled``
+  (:mod:`homebot.eval.watchdog`; the CPU time is read from
+  ``/proc/PID/stat``), and *its* worker is killed and replaced; the others
+  run on;
 * a worker process that dies (a segfault in a C library, the OOM killer,
   ``kill -9``) costs only the episode it was running: that episode runs once
   more in a fresh worker, and is recorded ``crashed`` only if its worker dies
@@ -33,7 +37,9 @@ from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
+from homebot.cpu_clock import process_cpu
 from homebot.eval.episode import EpisodeSpec, Row, _row, run_one
+from homebot.eval.watchdog import Verdict, Watch
 
 __all__ = ["run_local", "Progress", "warm_up", "GRACE", "ATTEMPTS"]
 
@@ -44,7 +50,7 @@ Progress = Callable[[Row], None]
 """Called once per finished episode (in the parent), e.g. to advance a progress bar."""
 
 GRACE = 30.0
-"""Seconds past an episode's own wall-clock guard before the pool declares it hung."""
+"""CPU seconds past an episode's own guard before the pool declares it hung."""
 
 
 def warm_up() -> None:
@@ -115,11 +121,17 @@ class _Worker:
         self.proc.start()
         child.close()
         self.spec: EpisodeSpec | None = None
-        self.t0 = 0.0
+        self.watch: Watch | None = None
 
-    def send(self, spec: EpisodeSpec) -> None:
-        self.spec, self.t0 = spec, time.monotonic()
+    def send(self, spec: EpisodeSpec, grace: float) -> None:
+        limit = spec.scenario.limits.cpu_time + grace
+        self.spec = spec
+        self.watch = Watch(limit, self.cpu(), time.monotonic())
         self.conn.send(spec)
+
+    def cpu(self) -> float | None:
+        """The worker's CPU seconds so far (its own and its reaped children's)."""
+        return None if self.proc.pid is None else process_cpu(self.proc.pid)
 
     def kill(self) -> None:
         if self.proc.is_alive():
@@ -134,6 +146,10 @@ class _Worker:
             pass
         self.proc.join(timeout=10)
         self.kill()
+
+
+def _verdict(w: _Worker, now: float) -> Verdict | None:
+    return None if w.watch is None else w.watch.verdict(w.cpu(), now)
 
 
 def mp_context() -> multiprocessing.context.BaseContext:
@@ -158,7 +174,7 @@ def run_local(
         episodes: what to run.
         workers: worker processes; ``0`` or less means ``os.cpu_count()``.
         progress: called with each row as it finishes.
-        grace: seconds past an episode's wall-clock limit before it counts as hung.
+        grace: CPU seconds past an episode's guard (``cpu_time``) before it counts as hung.
 
     Returns:
         One row per episode, sorted by (scenario, planner, seed).
@@ -186,7 +202,7 @@ def run_local(
         while queue or any(w.spec is not None for w in pool):
             for w in pool:
                 if w.spec is None and queue:
-                    w.send(queue.pop())
+                    w.send(queue.pop(), grace)
             busy = [w for w in pool if w.spec is not None]
             wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout=1.0)
             now = time.monotonic()
@@ -208,7 +224,6 @@ def run_local(
                     w.spec = None
                     done(row)
                     continue
-                limit = spec.scenario.limits.wall_time
                 if died or not w.proc.is_alive():
                     deaths[spec.key] = deaths.get(spec.key, 0) + 1
                     if deaths[spec.key] >= ATTEMPTS:
@@ -216,8 +231,8 @@ def run_local(
                         done(_row(spec, "crashed", f"the worker process died ({times} times)"))
                     else:
                         queue.append(spec)  # next in line, in a fresh worker
-                elif now - w.t0 > limit + grace:
-                    done(_row(spec, "hang", f"no result within {limit + grace:g} s wall clock"))
+                elif (v := _verdict(w, now)) is not None:
+                    done(_row(spec, v.status, v.reason))
                 else:
                     continue
                 w.spec = None

@@ -14,7 +14,7 @@ the world, and any problem is an :class:`~homebot.errors.InputError` naming
     seed: 0
     level: medium                     # a label for reports (uncertainty level)
     kind: bring                       # a label for reports (command kind)
-    budget: {max_sim_time: 900, max_replans: 8, max_conflicts: 200000, wall_time: 60}
+    budget: {max_sim_time: 900, max_replans: 8, max_conflicts: 200000, cpu_time: 60}
     uncertainty:
       misplaced: [{object: beer1, locations: {kitchen_table: 0.5}}]
       stale: 0.1
@@ -74,7 +74,7 @@ UNCERTAINTY_KEYS = (
     "people_move", "window", "action_failure", "miss", "false_detection",
 )  # fmt: skip
 BUDGET_KEYS = ("max_sim_time", "max_replans", "max_consecutive_failures", "max_horizon",
-               "max_conflicts", "planning_timeout", "wall_time")  # fmt: skip
+               "max_conflicts", "planning_timeout", "cpu_time", "wall_time")  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -96,9 +96,12 @@ class Limits:
     Every budget that decides an outcome is in units that do not depend on
     the machine: sim time, replans, consecutive failures, the planner's
     horizon and search budget (:class:`homebot.planning.planner.Limits`).
-    Two are wall-clock and apply only as asked: ``planning_timeout`` (none
-    unless a scenario sets it) and ``wall_time``, the guard against a hung
-    episode (a bug), whose rows say ``hang``.
+    Two count CPU time (:mod:`homebot.cpu_clock`), which load does not
+    change: ``planning_timeout`` (CPU seconds a planning call may use; none
+    unless a scenario sets it) and ``cpu_time``, the guard against a hung
+    episode (a bug), whose rows say ``hang``. In a scenario file
+    ``wall_time`` is the older spelling of ``cpu_time`` (it always guarded
+    against a hang; since session 6 it counts CPU seconds, not wall seconds).
     """
 
     max_sim_time: float = 1800.0
@@ -107,7 +110,7 @@ class Limits:
     max_horizon: int | None = PlanLimits.max_horizon
     max_conflicts: int | None = PlanLimits.max_conflicts
     planning_timeout: float | None = None
-    wall_time: float = 120.0
+    cpu_time: float = 120.0
 
     def budget(self) -> Budget:
         """The executive's base budget (search rounds are added by the episode path)."""
@@ -305,8 +308,20 @@ def limits_from_fields(f: Fields, base: Limits) -> Limits:
         max_horizon=horizon,
         max_conflicts=conflicts,
         planning_timeout=timeout,
-        wall_time=b.number("wall_time", base.wall_time, low=0.1),
+        cpu_time=_cpu_time(b, base.cpu_time),
     )
+
+
+def _cpu_time(b: Fields, default: float) -> float:
+    """The ``cpu_time`` guard, or its older spelling ``wall_time`` (not both)."""
+    if b.has("cpu_time") and b.has("wall_time"):
+        raise InputError(
+            b.where("wall_time"),
+            "give cpu_time or wall_time, not both",
+            "wall_time is the older spelling of cpu_time (CPU seconds): keep cpu_time",
+        )
+    key = "wall_time" if b.has("wall_time") else "cpu_time"
+    return b.number(key, default, low=0.1)
 
 
 def scenario_from_fields(f: Fields, *, default_name: str = "scenario") -> Scenario:

@@ -8,7 +8,7 @@ into the beliefs. When an assumption fails (findObj sees no beer) it drops
 it, remembers the location as searched, makes the next assumption by the
 priors and replans; a hypothetical object is bound to the real one when it
 is seen. Replans and consecutive failures are bounded, and the task ends
-with a named failure rather than a loop. The episode's wall-clock hang
+with a named failure rather than a loop. The episode's CPU-time hang
 guard (:mod:`homebot.hang_guard`) is checked before every planning call
 and every action and after every planning call; once it has passed, the
 run ends ``cancelled`` with the guard's reason.

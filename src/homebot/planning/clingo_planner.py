@@ -14,8 +14,9 @@ finds none (``HORIZON_CAP`` is a safety net). The budget does not depend
 on the machine: a solve of one horizon may use ``Limits.max_conflicts``
 conflicts (clingo's ``--solve-limit``; past it ``NoPlan`` ``search_limit``),
 so one problem gets one answer however busy the machine is. Only when a
-caller asks for a wall-clock ``Limits.timeout`` does a timer interrupt the
-solve at the deadline (``NoPlan`` ``timeout``). Goals of several atoms are
+caller asks for a ``Limits.timeout`` (CPU seconds; the episode's hang guard
+hands over its time left) does a watchdog interrupt the solve once the
+solving thread's CPU time passes it (``NoPlan`` ``timeout``). Goals of several atoms are
 solved with SAT preprocessing (``MULTI_GOAL_OPTIONS``).
 
 Route compression (the default). A chain of ``moveIn`` steps is one solver
@@ -77,14 +78,13 @@ always runs (:meth:`Planner.plan <homebot.planning.planner.Planner.plan>`).
 
 from __future__ import annotations
 
-import os
-import threading
-import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 import clingo
 import clingo.ast
 
+from homebot.cpu_clock import CpuDeadline
+from homebot.cpu_watchdog import TIMER
 from homebot.planning.asp import AspProgram, facts_to_asp, route_term, translate_domain
 from homebot.planning.atoms import Atom, parse_atom
 from homebot.planning.bounds import LengthBounds, length_bounds
@@ -222,7 +222,7 @@ class ClingoPlanner(Planner):
     def _plan(
         self, domain: Domain, problem: Problem, limits: Limits
     ) -> tuple[GroundAction, ...] | NoPlan:
-        deadline = None if limits.timeout is None else time.monotonic() + limits.timeout
+        deadline = None if limits.timeout is None else CpuDeadline.after(limits.timeout)
         # the routes read doors only; the whole problem's model is the one the replay shares
         model = model_for(domain, problem.statics)
         if self.prune:
@@ -295,7 +295,7 @@ def _solve(
     domain: Domain,
     problem: Problem,
     limits: Limits,
-    deadline: float | None,
+    deadline: CpuDeadline | None,
     routes: dict[str, RouteTable] | None,
     bounds: LengthBounds | None = None,
 ) -> tuple[GroundAction, ...] | NoPlan:
@@ -334,7 +334,7 @@ def _search(
     ctl: clingo.Control,
     problem: Problem,
     limits: Limits,
-    deadline: float | None,
+    deadline: CpuDeadline | None,
     routes: dict[str, RouteTable] | None,
     costly: bool,
     bounds: LengthBounds | None = None,
@@ -385,7 +385,7 @@ def _search(
         found = _solve_once(ctl, deadline, floor - h if costly else None)
         if isinstance(found, NoPlanReason):
             what = (
-                f"the wall-clock limit of {limits.timeout:g} s"
+                f"the CPU-time limit of {limits.timeout:g} s"
                 if found is NoPlanReason.TIMEOUT and limits.timeout is not None
                 else f"the search budget of {limits.max_conflicts} conflicts"
             )
@@ -487,7 +487,7 @@ class _Horizons:
 
 
 def _solve_once(
-    ctl: clingo.Control, deadline: float | None, enough: int | None = None
+    ctl: clingo.Control, deadline: CpuDeadline | None, enough: int | None = None
 ) -> tuple[bool, Sequence[clingo.Symbol]] | NoPlanReason:
     """(satisfiable, the best model's shown atoms), or the limit that stopped it.
 
@@ -495,12 +495,12 @@ def _solve_once(
     is optimal: no plan is shorter than the admissible bound).
 
     ``SEARCH_LIMIT`` when the solve spent its conflict budget before it knew;
-    ``TIMEOUT`` only under a wall-clock deadline. Solving runs in this thread
+    ``TIMEOUT`` only under a CPU-time deadline. Solving runs in this thread
     (an asynchronous solve hands over to a solver thread and back at every
     call, which on a loaded machine waits for the scheduler);
-    :class:`_Watchdog` interrupts it at the deadline.
+    :class:`_Watchdog` interrupts it once this thread's CPU time passes the deadline.
     """
-    if deadline is not None and deadline - time.monotonic() <= 0:
+    if deadline is not None and deadline.left() <= 0:
         return NoPlanReason.TIMEOUT
     best: list[clingo.Symbol] = []
 
@@ -524,7 +524,7 @@ def _solve_once(
 
 
 class _Watchdog:
-    """Calls ``ctl.interrupt()`` at the deadline, from the one timer thread of :data:`_TIMER`.
+    """Calls ``ctl.interrupt()`` once ``deadline`` (CPU time) passes, from :data:`TIMER`'s thread.
 
     An interrupt between solves interrupts the next one, so a deadline that
     passes while grounding still ends planning. The timer holds the control
@@ -532,60 +532,9 @@ class _Watchdog:
     :meth:`cancel` returns it is never interrupted by this watchdog.
     """
 
-    def __init__(self, ctl: clingo.Control, deadline: float) -> None:
-        self._key = _TIMER.add(deadline, ctl.interrupt)
+    def __init__(self, ctl: clingo.Control, deadline: CpuDeadline) -> None:
+        self._key = TIMER.add(deadline, ctl.interrupt)
 
     def cancel(self) -> None:
         """Stop the timer (a no-op once it fired)."""
-        _TIMER.remove(self._key)
-
-
-class _SharedTimer:
-    """Calls functions at their ``time.monotonic()`` deadlines from one daemon thread.
-
-    One thread for every solve instead of one new timer thread per solve
-    (starting a thread cost a planning call about 0.2 ms of CPU). Functions
-    run with the lock held, so :meth:`remove` returns only when the function
-    has run or never will. A forked child starts its own thread.
-    """
-
-    def __init__(self) -> None:
-        self._reset()
-        if hasattr(os, "register_at_fork"):
-            os.register_at_fork(after_in_child=self._reset)
-
-    def _reset(self) -> None:
-        self._cond = threading.Condition()
-        self._due: dict[int, tuple[float, Callable[[], object]]] = {}
-        self._count = 0
-        self._thread: threading.Thread | None = None
-
-    def add(self, when: float, fn: Callable[[], object]) -> int:
-        """Call ``fn`` at ``when`` (at once if it has passed); returns a key for :meth:`remove`."""
-        with self._cond:
-            if self._thread is None or not self._thread.is_alive():
-                self._thread = threading.Thread(
-                    target=self._run, args=(self._cond,), name="clingo-watchdog", daemon=True
-                )
-                self._thread.start()
-            self._count += 1
-            self._due[self._count] = (when, fn)
-            self._cond.notify()
-            return self._count
-
-    def remove(self, key: int) -> None:
-        """Do not call the function of ``key`` (nothing when it has run)."""
-        with self._cond:
-            self._due.pop(key, None)
-
-    def _run(self, cond: threading.Condition) -> None:
-        with cond:
-            while cond is self._cond:
-                now = time.monotonic()
-                for key in [k for k, (when, _) in self._due.items() if when <= now]:
-                    self._due.pop(key)[1]()
-                nxt = min((when for when, _ in self._due.values()), default=None)
-                cond.wait(None if nxt is None else max(0.0, nxt - now))
-
-
-_TIMER = _SharedTimer()
+        TIMER.remove(self._key)

@@ -65,9 +65,10 @@ class Limits:
         max_conflicts: the ASP planner's budget: clingo conflicts a solve of one
             horizon may use (``--solve-limit``); ``None`` for no limit.
         max_memory_mb: Fast Downward's memory limit (translator and search), MiB.
-        timeout: a wall-clock limit in seconds, only when a user asks for one
-            (``None``, the default, means none). With it, the outcome depends on
-            the machine's speed and load.
+        timeout: a CPU-time limit in seconds (of the thread or process that
+            plans), only when a user asks for one or the episode's hang guard
+            hands over its time left (``None``, the default, means none). Load
+            does not change it; a slower CPU can (:mod:`homebot.cpu_clock`).
     """
 
     max_horizon: int | None = None
@@ -77,10 +78,10 @@ class Limits:
 
 
 def _guarded(limits: Limits) -> Limits:
-    """``limits`` with the episode's hang guard (:mod:`homebot.hang_guard`) as its wall limit.
+    """``limits`` with the episode's hang guard (:mod:`homebot.hang_guard`) as its CPU limit.
 
-    The guard's time left becomes ``timeout`` (the smaller one when the
-    caller asked for a wall limit too), so every planner stops at it in its
+    The guard's CPU time left becomes ``timeout`` (the smaller one when the
+    caller asked for a limit too), so every planner stops at it in its
     own safe way; without a guard the limits are unchanged.
     """
     left = remaining()

@@ -33,8 +33,13 @@ Budgets that do not depend on the machine: ``fd`` runs the translator and
 the search under ``Limits.max_memory_mb`` (Fast Downward's own memory
 limits; running out gives ``search_limit``), and the search space is finite,
 so every call ends with the same answer on every machine. Only when the
-caller sets a wall-clock ``Limits.timeout`` is the planner process killed
-at it (``timeout``); by default there is none.
+caller sets a ``Limits.timeout`` (CPU seconds; the episode's hang guard
+hands over its time left) does Fast Downward run under its own CPU-time
+limit (``--overall-time-limit``, whole seconds, counted over the driver and
+its components; ``timeout``). A wall-clock backstop ten times that limit
+(:func:`homebot.cpu_clock.wall_backstop`) kills a process stuck without
+using CPU and raises :class:`~homebot.cpu_clock.Stalled` (an infrastructure
+failure, not a verdict).
 
 Open-world goals need nothing special: ``assume_*`` predicates are
 ordinary PDDL predicates, and :meth:`~homebot.planning.planner.Planner.plan`
@@ -44,6 +49,7 @@ replays every plan through homebot's semantics.
 from __future__ import annotations
 
 import importlib.util
+import math
 import os
 import signal
 import subprocess
@@ -52,7 +58,7 @@ import tempfile
 import threading
 import time
 import warnings
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from importlib import resources
 from pathlib import Path
@@ -60,6 +66,7 @@ from typing import Any
 
 import unified_planning  # noqa: F401 - without the library these planners do not register
 
+from homebot.cpu_clock import Stalled, wall_backstop
 from homebot.errors import HomebotError, InputError, UnknownNameError
 from homebot.planning.lang.ast import Domain
 from homebot.planning.pddl import PlanDecoder, domain_to_pddl, problem_to_pddl, write_pddl
@@ -146,6 +153,13 @@ class FastDownwardPlanner(Planner):
     def _plan(
         self, domain: Domain, problem: Problem, limits: Limits
     ) -> tuple[GroundAction, ...] | NoPlan:
+        if _spent(limits):
+            return NoPlan(
+                NoPlanReason.TIMEOUT,
+                _message(NoPlanReason.TIMEOUT, limits, "Fast Downward"),
+                self.name,
+                0.0,
+            )
         problem = _prune(domain, problem, self.prune)
         decoder = PlanDecoder(domain, problem)
         self.calls += 1
@@ -165,18 +179,19 @@ class FastDownwardPlanner(Planner):
                 f"{limits.max_memory_mb}M",
                 "--search-memory-limit",
                 f"{limits.max_memory_mb}M",
+                *_cpu_limit_args(limits),
                 str(dom),
                 str(prob),
                 "--search",
                 _bounded(self.search, limits),
             ]
-            code, log = _run(cmd, tmp, limits.timeout)
+            backstop = _backstop(limits)
+            code, log = _run(cmd, tmp, backstop)
             if code is None:
-                return NoPlan(
-                    NoPlanReason.TIMEOUT,
-                    f"Fast Downward ran out of time ({limits.timeout or 0:g} s)",
-                    self.name,
-                    0.0,
+                raise Stalled(
+                    f"Fast Downward gave no answer within the wall-clock backstop of "
+                    f"{backstop:g} s (its CPU-time limit is {limits.timeout or 0:g} s): "
+                    "stuck, not out of time"
                 )
             if code == 0 and plan_file.exists():
                 steps = decoder.lines(plan_file.read_text(encoding="utf-8"))
@@ -202,11 +217,34 @@ def _folder(keep: str | Path | None, call: int) -> Iterator[str]:
     yield str(folder)
 
 
+def _spent(limits: Limits) -> bool:
+    """No CPU time is left (Fast Downward's limit is whole seconds: it would get one)."""
+    return limits.timeout is not None and limits.timeout <= 0
+
+
+def _fd_seconds(limits: Limits) -> int | None:
+    """Fast Downward's CPU-time limit for ``limits`` (whole seconds, at least 1), if any."""
+    return None if limits.timeout is None else max(1, math.ceil(limits.timeout))
+
+
+def _cpu_limit_args(limits: Limits) -> list[str]:
+    """The driver's options for the CPU-time limit of ``limits`` (none without one)."""
+    seconds = _fd_seconds(limits)
+    return [] if seconds is None else ["--overall-time-limit", f"{seconds}s"]
+
+
+def _backstop(limits: Limits) -> float | None:
+    """Wall seconds after which a Fast Downward process counts as stuck (``None``: no limit)."""
+    seconds = _fd_seconds(limits)
+    return None if seconds is None else wall_backstop(seconds)
+
+
 def _run(cmd: list[str], cwd: str, timeout: float | None) -> tuple[int | None, str]:
     """Run ``cmd`` in its own process group; ``(None, log)`` when it was killed at ``timeout``.
 
-    ``timeout=None`` waits for the process however long it takes (its own
-    memory limits and the finite search space end it).
+    ``timeout`` is the wall-clock backstop (the CPU-time limit is the
+    process's own). ``None`` waits for the process however long it takes
+    (its own memory limits and the finite search space end it).
     """
     proc = subprocess.Popen(
         cmd,
@@ -249,7 +287,7 @@ def _message(reason: NoPlanReason, limits: Limits, who: str) -> str:
     if reason is NoPlanReason.HORIZON:
         return f"{who}: no plan of at most {limits.max_horizon} steps"
     if reason is NoPlanReason.TIMEOUT:
-        return f"{who} ran out of time ({limits.timeout or 0:g} s)"
+        return f"{who} ran out of CPU time ({limits.timeout or 0:g} s)"
     if reason is NoPlanReason.SEARCH_LIMIT:
         return f"{who} ran out of memory ({limits.max_memory_mb} MiB)"
     return f"{who}: the goal cannot be reached from the beliefs"
@@ -314,7 +352,11 @@ class UnifiedPlanner(Planner):
         from unified_planning.io import PDDLReader
         from unified_planning.shortcuts import OneshotPlanner
 
-        deadline = None if limits.timeout is None else time.monotonic() + limits.timeout
+        if _spent(limits):
+            who = f"unified-planning/{self.engine}"
+            return NoPlan(
+                NoPlanReason.TIMEOUT, _message(NoPlanReason.TIMEOUT, limits, who), self.name, 0.0
+            )
         problem = _prune(domain, problem, self.prune)
         self.calls += 1
         if self.pddl_dir is not None:
@@ -329,19 +371,28 @@ class UnifiedPlanner(Planner):
                     "--planner up", "unified-planning engine", self.engine, _engine_names()
                 )
             with OneshotPlanner(name=self.engine, params=params) as engine:
-                _private_sas_file(engine)
+                _private_sas_file(engine, _cpu_limit_args(limits))
                 if not engine.supports(up_problem.kind):
                     raise InputError(
                         f"--planner up (engine {self.engine!r})",
                         f"the engine cannot handle this domain ({_kind_gap(engine, up_problem)})",
                         "use the default engine fast-downward",
                     )
-                left = None if deadline is None else max(deadline - time.monotonic(), 0.01)
+                # unified-planning's timeout is wall-clock: only the backstop; Fast Downward's
+                # engines get the CPU-time limit as a driver option (_private_sas_file)
+                backstop = _backstop(limits)
+                t0 = time.monotonic()
                 with warnings.catch_warnings():
                     # pyperplan ignores timeouts and says so on every call
                     warnings.filterwarnings("ignore", "(?i).*does not support timeout")
                     with _private_cwd(engine):
-                        result = engine.solve(up_problem, timeout=left)
+                        result = engine.solve(up_problem, timeout=backstop)
+                waited = time.monotonic() - t0
+        if backstop is not None and result.status is Status.TIMEOUT and waited >= backstop:
+            raise Stalled(
+                f"unified-planning/{self.engine} gave no answer within the wall-clock backstop "
+                f"of {backstop:g} s (its CPU-time limit is {limits.timeout or 0:g} s)"
+            )
         bounded = "{bound}" in "".join(self.params.values())
         status = result.status
         who = f"unified-planning/{self.engine}"
@@ -373,8 +424,10 @@ _SAS_FILE = "--sas-file"
 _CWD_LOCK = threading.Lock()
 
 
-def _private_sas_file(engine: Any) -> None:
+def _private_sas_file(engine: Any, extra: Sequence[str] = ()) -> None:
     """Make a Fast Downward engine write its SAS file next to its own plan file.
+
+    ``extra`` driver options go with it (the CPU-time limit, :func:`_cpu_limit_args`).
 
     unified-planning runs the driver in a fresh temporary folder for each
     call but without a working directory, and names only the plan file in
@@ -389,7 +442,7 @@ def _private_sas_file(engine: Any) -> None:
 
     def with_sas_file(plan_filename: str) -> list[Any]:
         cmd = list(base(plan_filename))
-        return [*cmd, _SAS_FILE, str(Path(plan_filename).parent / "output.sas")]
+        return [*cmd, _SAS_FILE, str(Path(plan_filename).parent / "output.sas"), *extra]
 
     with_sas_file._homebot_sas = True  # type: ignore[attr-defined]
     engine._base_cmd = with_sas_file

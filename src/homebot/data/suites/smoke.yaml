@@ -34,4 +34,4 @@ generate:
   commands: {per_home: 6}
   levels: [none, medium]
   beliefs: map_and_people
-  budget: {max_sim_time: 1800, max_replans: 10, wall_time: 60}
+  budget: {max_sim_time: 1800, max_replans: 10, cpu_time: 60}

@@ -49,4 +49,4 @@ generate:
   commands: {per_home: 5}
   levels: [none, low, medium, high]
   beliefs: map_and_people
-  budget: {max_sim_time: 2400, max_replans: 12, wall_time: 600}
+  budget: {max_sim_time: 2400, max_replans: 12, cpu_time: 600}
