@@ -29,9 +29,10 @@ from typing import Any
 
 import numpy as np
 
+from homebot.cpu_clock import wall_backstop
 from homebot.eval.bench import bench, episodes_of
 from homebot.eval.metrics import by_planner
-from homebot.eval.runner import run_local
+from homebot.eval.runner import GRACE, run_local
 from homebot.eval.suites import load_suite
 from homebot.planning.planner import planner_names
 
@@ -64,7 +65,12 @@ def robustness(args: argparse.Namespace) -> dict[str, Any]:
     )  # fmt: skip
     limits = {s.name: s.limits for s in suite.scenarios}
     over_sim = [row for row in r.rows if row.sim_time > limits[row.scenario].max_sim_time + 1e-6]
-    over_wall = [row for row in r.rows if row.wall_time > limits[row.scenario].wall_time]
+    # the guard counts CPU time; wall time decides only at the backstop (a stuck worker)
+    over_wall = [
+        row
+        for row in r.rows
+        if row.wall_time > wall_backstop(limits[row.scenario].cpu_time + GRACE)
+    ]
     named = all(row.success or row.reason for row in r.rows)
     return {
         "mode": "robustness",
@@ -76,7 +82,7 @@ def robustness(args: argparse.Namespace) -> dict[str, Any]:
         "crashed": r.summary["total"]["crashed"],
         "hangs": r.summary["total"]["hangs"],
         "past_sim_budget": len(over_sim),
-        "past_wall_budget": len(over_wall),
+        "past_wall_backstop": len(over_wall),
         "every_failure_named": named,
         "max_wall_time_s": max(row.wall_time for row in r.rows),
         "max_sim_time_s": max(row.sim_time for row in r.rows),

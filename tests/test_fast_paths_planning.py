@@ -333,16 +333,21 @@ def test_shared_watchdog_fires_once_and_not_after_cancel() -> None:
     import threading
     import time
 
-    from homebot.planning.clingo_planner import _TIMER
+    from homebot.cpu_clock import CpuDeadline
+    from homebot.cpu_watchdog import TIMER as _TIMER
+
+    def at(seconds: float) -> CpuDeadline:  # the timer takes any clock; a wall clock here
+        return CpuDeadline.after(seconds, time.perf_counter)
 
     fired: list[int] = []
     done = threading.Event()
-    now = time.perf_counter()
-    late = _TIMER.add(now + 3600.0, lambda: fired.append(0))
-    _TIMER.add(now + 0.01, lambda: (fired.append(1), done.set()))
-    gone = _TIMER.add(now + 60.0, lambda: fired.append(2))
+    late = _TIMER.add(at(3600.0), lambda: fired.append(0))
+    _TIMER.add(at(0.01), lambda: (fired.append(1), done.set()))
+    gone = _TIMER.add(at(60.0), lambda: fired.append(2))
     _TIMER.remove(gone)
-    _TIMER.add(now - 1.0, lambda: fired.append(3))  # already due: at once
+    _TIMER.add(
+        CpuDeadline(time.perf_counter, time.perf_counter() - 1.0, 0.0), lambda: fired.append(3)
+    )  # already due: at once
     assert done.wait(10.0)
     deadline = time.perf_counter() + 10.0
     while 3 not in fired and time.perf_counter() < deadline:
