@@ -219,3 +219,39 @@ def test_wall_time_is_the_older_spelling_of_the_cpu_guard() -> None:
     both = _kitchen_scenario(7.0).replace("}", ", wall_time: 8}")
     with pytest.raises(InputError, match="not both"):
         loads_scenario(both)
+
+
+def test_an_agent_that_waits_past_the_guard_gives_the_same_row(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from homebot import agents
+
+    spec = EpisodeSpec(loads_scenario(_kitchen_scenario(0.8)), "agent:asp_replan", 0)
+    run_scenario(EpisodeSpec(loads_scenario(_kitchen_scenario(600.0)), "agent:asp_replan", 0))
+    ref_row, ref_trace = run_scenario(spec)  # warm: about 0.15 s of CPU, 13 actions
+    assert ref_row.status == "success" and ref_row.actions >= 8
+
+    class _Waits(agents.ASPReplanAgent):  # type: ignore[misc, name-defined]
+        def act(self, observation: dict[str, str], info: dict[str, object]) -> str | None:
+            time.sleep(0.1)  # 0.1 s of wall time before every action, no CPU
+            return super().act(observation, info)  # type: ignore[no-any-return]
+
+    monkeypatch.setitem(agents.AGENTS, "asp_replan", _Waits)
+    row, trace = run_scenario(spec)
+    assert row.wall_time > 0.8  # past the guard in wall time: a wall-clock guard said hang
+    assert row.comparable() == ref_row.comparable()
+    assert trace.comparable() == ref_trace.comparable()
+
+
+def test_an_agent_that_works_past_the_guard_is_a_hang(monkeypatch: pytest.MonkeyPatch) -> None:
+    from homebot import agents
+
+    class _Works(agents.ASPReplanAgent):  # type: ignore[misc, name-defined]
+        def act(self, observation: dict[str, str], info: dict[str, object]) -> str | None:
+            _burn(0.3)
+            return super().act(observation, info)  # type: ignore[no-any-return]
+
+    monkeypatch.setitem(agents.AGENTS, "asp_replan", _Works)
+    s = loads_scenario(_kitchen_scenario(0.5))
+    row, _ = run_scenario(EpisodeSpec(s, "agent:asp_replan", 0))
+    assert row.status == "hang" and row.reason == "CPU-time guard of 0.5 s hit"

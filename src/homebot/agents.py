@@ -174,6 +174,8 @@ def run_agent(env: HomebotEnv, agent: Agent, seed: int | None = None) -> dict[st
         obs, _reward, terminated, truncated, info = env.step(action)
         if terminated or truncated:
             break
+    # an agent that gave up because its planner ran out of the guard's time gave no verdict
+    check_hang_guard()
     info = dict(info)
     info["status"] = env.status
     info["reason"] = env.reason
