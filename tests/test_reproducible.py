@@ -333,3 +333,29 @@ def test_the_cli_names_a_generated_home_and_refuses_mixed_options(
     assert main(["run", "--scenario", str(scen), "--world", "kejia_home"]) == 2
     assert "--world" in capsys.readouterr().err
     assert main(["run"]) == 2
+
+
+def test_replay_runs_an_infrastructure_failure_again_instead_of_comparing(
+    smoke12: tuple[Path, BenchResult], capsys: pytest.CaptureFixture[str]
+) -> None:
+    from homebot.eval.results import read_rows, write_rows
+
+    folder, result = smoke12
+    csv = folder / "results.csv"
+    saved = csv.read_text()
+    rows = read_rows(folder)
+    k = next(i for i, r in enumerate(rows) if r.success)
+    stuck = replace(rows[k], status="stalled", success=False, reason="infrastructure: stuck")
+    try:
+        write_rows([*rows[:k], stuck, *rows[k + 1 :]], csv)
+        code, out = _json_of(capsys, ["replay", str(folder), "--all", "--json"])
+        # the stalled row was no verdict: run again (now a success), not counted as differing
+        assert out["rerun"] == [{"id": row_id(stuck.scenario, stuck.planner, stuck.seed),
+                                 "status": "success", "reason": ""}]  # fmt: skip
+        assert code == 0 and out["identical"] == out["failed_rows"] == len(
+            [r for r in rows if not r.success]
+        )
+        assert main(["replay", str(folder), "--all"]) == 0
+        assert "1 infrastructure failures run again" in capsys.readouterr().out
+    finally:
+        csv.write_text(saved)

@@ -115,11 +115,13 @@ def _plots(rows: Sequence[Row], folder: Path) -> list[tuple[str, str]]:
 def render_markdown(rows: Sequence[Row], images: Sequence[tuple[str, str]] = ()) -> str:
     """The report's Markdown for ``rows`` (with links to ``images``: (title, file))."""
     total = summarise(rows)
+    stalled = total.statuses.get("stalled", 0)  # infrastructure failures, shown when there are any
     lines = [
         "# Evaluation report",
         "",
         f"{total.episodes} episodes, {total.successes} successes "
-        f"({100 * total.success_rate:.1f} %), {total.crashed} crashed, {total.hangs} hung.",
+        f"({100 * total.success_rate:.1f} %), {total.crashed} crashed, {total.hangs} hung"
+        + (f", {stalled} stalled (infrastructure: run them again)." if stalled else "."),
         "",
         "## Per planner",
         "",
