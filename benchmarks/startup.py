@@ -18,7 +18,7 @@ other processes stretch wall time, not the CPU a command needs. Also printed:
 after. It asserts nothing: speed is reported, never tested (the tests check
 *what* is imported, :file:`tests/test_startup_lazy.py`).
 
-Each command runs as ``python -c "from homebot.cli import entry; entry()"``,
+Each command runs as ``python -c "from homebot.console import entry; entry()"``,
 which is what the installed ``homebot`` script does; the last row times that
 script itself (the one beside this Python). Typed in a shell through a pyenv
 shim (``~/.pyenv/shims/homebot``, a bash script that runs ``pyenv exec``), a
@@ -39,7 +39,7 @@ import subprocess
 import sys
 import time
 
-ENTRY = "from homebot.cli import entry; entry()"
+ENTRY = "from homebot.console import entry; entry()"
 PARSE_COMMAND = "go to the kitchen, take the cup from the kitchen table and bring it to jamie"
 COMMANDS: tuple[tuple[list[str], float], ...] = (
     (["--help"], 0.5),

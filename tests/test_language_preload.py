@@ -8,6 +8,7 @@ is reaped.
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -23,10 +24,10 @@ COMMAND = "go to the kitchen, take the cup from the kitchen table and bring it t
 
 PROBE = (
     "import sys\n"
-    "from homebot import cli, preload\n"
+    "from homebot import console\n"
     "sys.argv = ['homebot', 'parse', *sys.argv[1:]]\n"
     "try:\n"
-    "    cli.entry()\n"
+    "    console.entry()\n"
     "except SystemExit as e:\n"
     "    code = e.code\n"
     "sys.stdout.write('SPACY %s EXIT %s\\n' % ('spacy' in sys.modules, code))\n"
@@ -109,3 +110,22 @@ def test_analyse_falls_back_to_the_in_process_pipeline(how: str) -> None:
     assert [(t.text, t.lemma, t.pos, t.tag, t.dep, t.head, t.idx) for t in tokens] == list(
         analysis_fields(COMMAND)
     )
+
+
+def _fresh_modules(code: str) -> set[str]:
+    probe = code + "\nimport sys, json\nprint('MODULES ' + json.dumps(sorted(sys.modules)))\n"
+    r = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    return set(json.loads(r.stdout.split("MODULES ", 1)[1]))
+
+
+def test_what_the_fork_and_the_helper_import_first_is_small() -> None:
+    # before the fork: the console entry and the preload module, not typer or the CLI
+    before_fork = _fresh_modules("import homebot.console, homebot.preload")
+    assert not {m for m in before_fork if m.split(".")[0] in ("typer", "click", "spacy")}
+    assert "homebot.cli" not in before_fork
+    # in the helper: spaCy's boundary without the parser, the lexicon or the world model
+    helper = _fresh_modules("import homebot.language.nlp")
+    assert "homebot.language.nlp" in helper
+    assert not {m for m in helper if m.startswith(("homebot.language.", "homebot.world"))} - {
+        "homebot.language.nlp"
+    }

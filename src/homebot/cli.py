@@ -1056,21 +1056,7 @@ if __name__ == "__main__":  # pragma: no cover
 
 
 def entry() -> None:
-    """Console-script entry point.
+    """Console-script entry point (the installed script runs :func:`homebot.console.entry`)."""
+    from homebot.console import entry as console_entry
 
-    For ``homebot parse``, spaCy's pipeline starts loading in a helper process
-    first (:mod:`homebot.preload`), while this one reads the command line and
-    loads the world.
-    """
-    if sys.argv[1:2] == ["parse"] and not {"--help", "-h"} & set(sys.argv[2:]):
-        from homebot import preload
-
-        preload.start(_analysis_server)
-    sys.exit(main())
-
-
-def _analysis_server() -> Any:
-    """In the start-up helper: the function that analyses a text (imports the language package)."""
-    from homebot.language.nlp import analysis_fields
-
-    return analysis_fields
+    console_entry()
