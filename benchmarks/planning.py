@@ -1,6 +1,7 @@
 """The planner at scale: asp against Fast Downward's optimal plans on generated homes.
 
-Prints one markdown table, measured in one run, and the paper's demo latency::
+Prints one markdown table, measured in one run, and the paper's demo latency
+(measured first, before any row)::
 
     python benchmarks/planning.py                    # 7 … 100 rooms, every case
     python benchmarks/planning.py --rooms 7 15 --limit 10 --out rows.jsonl
@@ -193,6 +194,10 @@ def main(argv: list[str] | None = None) -> int:
         help="take Fast Downward's figures from the rows of an earlier --out (same problems)",
     )
     args = ap.parse_args(argv)
+    # the demo first, in a fresh process as a user starts it: measured after the rows of a
+    # full run it was 2-3x higher once (session 6; the cause, the long run's state or the
+    # machine's load then, was not found: a fresh process and short runs gave ~9 ms)
+    demo = demo_ms()
     earlier: dict[tuple[int, str], dict[str, object]] = {}
     if args.fd_from is not None:
         for line in args.fd_from.read_text(encoding="utf-8").splitlines():
@@ -226,7 +231,6 @@ def main(argv: list[str] | None = None) -> int:
     print("|---:|---|---:|---:|---:|---:|---:|---:|---|---|---|")
     for r in rows:
         print(_row(r))
-    demo = demo_ms()
     print(
         f"\npaper demo (CPU median of 21): Table 3 {demo['table3']} ms, Table 4 {demo['table4']} ms"
     )
