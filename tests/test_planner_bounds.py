@@ -315,3 +315,20 @@ def test_objects_put_into_a_room_are_proved_at_the_bound(
     plan = ClingoPlanner().plan(kejia_domain, problem, Limits(max_conflicts=3000))
     assert isinstance(plan, Plan) and len(plan.steps) == bounds.real
     assert len(conflicts) == 1
+
+
+def test_a_tour_that_must_open_two_doors_counts_both(
+    kejia_domain: Domain, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # three beers into the kitchen of a small home: two closed doors cut three of the
+    # rooms the plan must visit from the others (one more door locked), so any plan opens
+    # two doors; counting one left the bound at 27 against the optimum 28 (Fast Downward's)
+    # and the proofs of horizons 22-27 over 120 s
+    case = small_case(20, ("into_room",))
+    bounds = length_bounds(kejia_domain, case.problem)
+    assert bounds is not None and bounds.real == 28
+    assert sum("open(" in h for h in bounds.hints) == 2
+    conflicts, _ = _counting(monkeypatch)
+    plan = ClingoPlanner().plan(kejia_domain, case.problem, Limits(max_conflicts=3000))
+    assert isinstance(plan, Plan) and len(plan.steps) == 28
+    assert len(conflicts) == 1

@@ -248,11 +248,12 @@ def length_bounds(domain: Domain, problem: Problem) -> LengthBounds | None:
     closed_only = facts.open_doors | goal_doors
     out: list[int] = []
     modes: list[tuple[int, int]] = []  # (no door opened, another door opened): real, solver
+    opens = facts.doors_to_open(variants, closed_only)
     for solver in (False, True):
         park = solver or not facts.one_delivery(variants)
         a, items, path = facts.tour(variants, facts.distances(closed_only), solver, park)
         b, b_items, b_path = facts.tour(variants, facts.distances(passable), solver, park)
-        b = b + 1 if b < _INF else _INF
+        b = b + opens if b < _INF else _INF
         best = min(a, b)
         if not solver:
             # a cheapest sequence, a hint for the solver: doors are opened on its way if needed
@@ -266,7 +267,7 @@ def length_bounds(domain: Domain, problem: Problem) -> LengthBounds | None:
     hints: tuple[str, ...] = ()
     horizon = None
     if witness[1]:
-        found = facts.hints(witness[0], witness[1], domain, opens=witness[2])
+        found = facts.hints(witness[0], witness[1], domain, opens=opens if witness[2] else 0)
         if found is not None:
             hints, horizon = found
     kinds = tuple(m for m in modes if m[0] < _INF and m[1] < _INF)
@@ -423,20 +424,59 @@ class _Facts:
         humans = {str(g.args[1]) for g in goal}
         return len(humans) == 1 and len(self.human_rooms.get(next(iter(humans)), set())) == 1
 
+    def doors_to_open(self, variants: Sequence[Sequence[_Item]], doors: set[str]) -> int:
+        """The fewest doors beyond ``doors`` a plan that opens one must open (at least 1).
+
+        Rooms joined through ``doors`` form components. The start's, and for a
+        goal atom with one alternative each component holding every option
+        of one of its events, are visited by any plan; its walk joins them through the
+        doors it opens, each joining at most two components: ``k`` of them
+        need ``k − 1`` doors.
+        """
+        comp: dict[str, int] = {}
+        adj: dict[str, list[str]] = {}
+        for d in doors:
+            a, b = self.doors[d]
+            adj.setdefault(a, []).append(b)
+            adj.setdefault(b, []).append(a)
+
+        def component(room: str) -> int:
+            if room not in comp:
+                mark = len(set(comp.values())) + 1
+                stack = [room]
+                comp[room] = mark
+                while stack:
+                    for nxt in adj.get(stack.pop(), ()):
+                        if nxt not in comp:
+                            comp[nxt] = mark
+                            stack.append(nxt)
+            return comp[room]
+
+        forced = {component(self.start[1])}
+        for alts in variants:
+            if len(alts) != 1:
+                continue  # several ways to reach this goal atom: none is forced
+            for opts in (alts[0].first, alts[0].last):
+                rooms = {component(o.room) for o in opts}
+                if len(rooms) == 1:
+                    forced |= rooms
+        return max(1, len(forced) - 1)
+
     def hints(
-        self, items: Sequence[_Item], path: Sequence[_Step], domain: Domain, *, opens: bool = False
+        self, items: Sequence[_Item], path: Sequence[_Step], domain: Domain, *, opens: int = 0
     ) -> tuple[tuple[str, ...], int] | None:
         """``#heuristic`` lines (``step(t)`` program) for the route encoding's plan of ``path``.
 
         Each event's ``moveTo`` and actions at the solver step they would take
         (a route step first when the room changes), and the number of solver
         steps of that plan; ``None`` when the sequence parks or releases an
-        object (no single action to name). With ``opens`` the sequence's
+        object (no single action to name). With ``opens`` (the doors the bound
+        counts, :meth:`doors_to_open`) the sequence's
         distances were taken through doors closed now: each way then follows
         a shortest path with the fewest closed doors, and before the first
         closed door of a way the plan goes to the room on this side (a route
-        step) and opens it; ``None`` unless exactly one door is opened so
-        (then the plan has the bound's length: one ``open`` more).
+        step) and opens it; ``None`` unless exactly ``opens`` doors are opened so
+        (then the plan has the bound's length: ``opens`` ``open`` steps more).
         """
         acts = kejia_actions(domain)
         if acts is None:
@@ -483,7 +523,7 @@ class _Facts:
             elif what == "last":
                 verb = "give" if item.goal == "isHeld" else "putdown"
                 at(verb, (item.obj, str(opt.place), "G"))
-        if opens and len(opened - self.goal_doors) != 1:
+        if opens and len(opened - self.goal_doors) != opens:
             return None
         return tuple(out), t
 
