@@ -821,7 +821,13 @@ def _replay_all(directory: Path, as_json: bool, workers: int = 1) -> None:
 
     total = same = missing = 0
     differ: list[dict[str, Any]] = []
+    rerun: list[dict[str, Any]] = []  # infrastructure failures: run again, not compared
     for r in replay_failed(directory, workers=workers):
+        if r.rerun:
+            rerun.append({"id": r.id, "status": r.row.status, "reason": r.row.reason})
+            if not as_json:
+                out.print(f"{r.id}: recorded stalled (infrastructure), run again: {r.row.status}")
+            continue
         total += 1
         if r.same_trace is None:
             missing += 1
@@ -833,12 +839,19 @@ def _replay_all(directory: Path, as_json: bool, workers: int = 1) -> None:
         if not as_json:
             out.print(f"{r.id}: " + "; ".join(why))
     if as_json:
-        doc = {"failed_rows": total, "identical": same, "no_trace": missing, "differ": differ}
+        doc = {
+            "failed_rows": total,
+            "identical": same,
+            "no_trace": missing,
+            "differ": differ,
+            "rerun": rerun,
+        }
         sys.stdout.write(json.dumps(doc, indent=2) + "\n")
     else:
         out.print(
             f"{same} of {total} failed rows replayed identically (row and kept trace); "
             f"{missing} without a kept trace"
+            + (f"; {len(rerun)} infrastructure failures run again" if rerun else "")
         )
     if same != total:
         raise _Exit(1)
@@ -1056,21 +1069,7 @@ if __name__ == "__main__":  # pragma: no cover
 
 
 def entry() -> None:
-    """Console-script entry point.
+    """Console-script entry point (the installed script runs :func:`homebot.console.entry`)."""
+    from homebot.console import entry as console_entry
 
-    For ``homebot parse``, spaCy's pipeline starts loading in a helper process
-    first (:mod:`homebot.preload`), while this one reads the command line and
-    loads the world.
-    """
-    if sys.argv[1:2] == ["parse"] and not {"--help", "-h"} & set(sys.argv[2:]):
-        from homebot import preload
-
-        preload.start(_analysis_server)
-    sys.exit(main())
-
-
-def _analysis_server() -> Any:
-    """In the start-up helper: the function that analyses a text (imports the language package)."""
-    from homebot.language.nlp import analysis_fields
-
-    return analysis_fields
+    console_entry()
