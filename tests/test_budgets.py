@@ -146,3 +146,26 @@ def test_a_scenario_declares_its_search_budget() -> None:
     again, _ = run_scenario(EpisodeSpec(replace(s), "asp", 0))
     assert row.comparable() == again.comparable()
     assert row.status == "unreachable" and "search budget of 1 conflicts" in row.reason
+
+
+@pytest.mark.parametrize("name", ["asp", "fd"])
+def test_a_planning_cpu_limit_is_not_reached_by_wall_time(
+    name: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # each reading of a wall clock jumps 1000 s: a wall-clock deadline of 60 s would have
+    # passed at the first look; a CPU-time limit (the watchdog reads the solving thread's
+    # CPU clock, Fast Downward its own) plans as without a limit
+    domain, problem = _two_goal_problem()
+    free = get_planner(name).plan(domain, problem, Limits())
+    for clock in ("perf_counter", "monotonic", "time"):
+        real = getattr(time, clock)
+        ticks = [0]
+
+        def jumps(real=real, ticks=ticks) -> float:  # type: ignore[no-untyped-def]
+            ticks[0] += 1
+            return float(real()) + 1000.0 * ticks[0]
+
+        monkeypatch.setattr(time, clock, jumps)
+    limited = get_planner(name).plan(domain, problem, Limits(timeout=60.0))
+    assert isinstance(free, Plan) and isinstance(limited, Plan)
+    assert limited.steps == free.steps
