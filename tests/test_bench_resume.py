@@ -230,3 +230,17 @@ def test_a_killed_worker_costs_its_own_episode_one_retry(
     else:  # died twice: recorded crashed, not retried a third time
         assert kills == 2
         assert row.status == "crashed" and "died (2 times)" in row.reason
+
+
+def test_resume_runs_a_stalled_row_again(tmp_path: Path, reference: list[Row]) -> None:
+    bench("smoke", limit=N, out=tmp_path)
+    k = next(i for i, r in enumerate(reference) if r.success)
+    stuck = replace(reference[k], status="stalled", success=False, reason="infrastructure: stuck")
+    rows = [*reference[:k], stuck, *reference[k + 1 :]]
+    (tmp_path / RESULTS_FILE).write_text(rows_to_csv(rows))
+    ran: list[Row] = []
+    result = bench("smoke", limit=N, out=tmp_path, resume=True, progress=ran.append)
+    # an infrastructure failure is no verdict: only that row runs again, and its new row stands
+    assert _keys(ran) == _keys([stuck])
+    assert _comparable(list(result.rows)) == _comparable(reference)
+    assert _comparable(read_rows(tmp_path)) == _comparable(reference)

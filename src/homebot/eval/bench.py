@@ -29,6 +29,7 @@ from homebot.eval.metrics import by_level, by_planner, summarise
 from homebot.eval.results import write_rows
 from homebot.eval.runner import Progress, run_local
 from homebot.eval.suites import Suite, expand, load_suite
+from homebot.eval.watchdog import INFRASTRUCTURE_STATUSES
 from homebot.world.io import atomic_write_text
 
 __all__ = ["BenchResult", "bench", "episodes_of", "SUMMARY_FILE"]
@@ -189,7 +190,8 @@ def bench(
             (``traces/<row>.mcap``, :mod:`homebot.viz.mcap_record`).
 
         resume: continue the interrupted run in ``out``: its finished rows are kept
-            and their episodes skipped (see :mod:`homebot.eval.journal`). Without
+            and their episodes skipped (see :mod:`homebot.eval.journal`), except
+            ``stalled`` rows (infrastructure failures), which run again. Without
             it, an ``out`` that holds results is refused.
 
     Returns:
@@ -207,6 +209,8 @@ def bench(
     # before the folder is touched: a previous run there needs --resume
     journal = Journal.open(out, s.name, eps, resume=resume) if out is not None else None
     done = dict(journal.done) if journal is not None else {}
+    # a stalled row (a worker stuck past the wall-clock backstop) is no verdict: run it again
+    done = {k: r for k, r in done.items() if r.status not in INFRASTRUCTURE_STATUSES}
     out_dir: Path | None = None
     if out is not None:
         out_dir = Path(out)
