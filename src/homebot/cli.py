@@ -698,14 +698,20 @@ def bench(
         bool, typer.Option("--record", help="with --out, also write kept traces as .mcap")
     ] = False,
     resume: Annotated[
-        bool, typer.Option(help="finish the interrupted run in --out (its rows are kept)")
+        bool,
+        typer.Option(
+            help="finish the interrupted run in --out (its rows are kept; stalled ones rerun)"
+        ),
     ] = False,
 ) -> None:
     """Run every scenario × planner × seed of a suite and summarise.
 
     With --out DIR the folder gets results.csv, summary.json, run.json, the
     traces of failed episodes (traces/) and every generated home (worlds/);
-    'homebot replay DIR ROW' runs any row again.
+    'homebot replay DIR ROW' runs any row again. An episode's guard (budget
+    cpu_time) counts CPU time, so load decides no row: past it the row is
+    'hang'; a worker stuck without using CPU for 10x as long in wall time is
+    'stalled' (an infrastructure failure: --resume and replay run it again).
     """
     from homebot.api import bench as run_bench
 
