@@ -2,7 +2,8 @@
 
 The bounds: consecutive failed plan executions (``max_consecutive_failures``,
 reset by a search that finds nothing or a conflict), replans
-(``max_replans``) and sim time (``max_sim_time``, checked before each plan).
+(``max_replans``; a search that moves on to the next place is not counted)
+and sim time (``max_sim_time``, checked before each plan).
 """
 
 from __future__ import annotations
@@ -93,13 +94,36 @@ def test_a_search_that_finds_nothing_resets_the_failure_count() -> None:
 
 @pytest.mark.parametrize("bound", [0, 1, 2, 3])
 def test_the_replan_bound_is_exact(bound: int) -> None:
-    # a blind camera: every search finds nothing, each one makes a new plan
-    budget = Budget(max_replans=bound, search_rounds=5)
-    result = _run(budget, {}, Faults(miss_prob=1.0))
+    # every moveTo fails: each failure makes a new plan, none of them a search moving on
+    budget = Budget(max_replans=bound, max_consecutive_failures=50)
+    result = _run(budget, {"moveTo": [F] * 20})
     assert result.status is Status.EXECUTION_FAILED
     assert result.reason == f"gave up after {bound} replans"
     assert len(result.trace.plans) == bound + 1
-    assert _failed_actions(result, "findObj") == bound + 1
+    assert _failed_actions(result, "moveTo") == bound + 1
+
+
+@pytest.mark.parametrize("bound", [0, 3])
+def test_a_search_moving_on_is_not_a_replan_against_the_bound(bound: int) -> None:
+    # a blind camera: every search finds nothing and the next place is assumed; the
+    # search ends by itself, when every plausible place was searched search_rounds times
+    budget = Budget(max_replans=bound, search_rounds=2)
+    result = _run(budget, {}, Faults(miss_prob=1.0))
+    assert result.status is Status.NOT_FOUND, result.reason
+    assert result.reason.startswith("no beer found in kitchen after searching ")
+    searches = _failed_actions(result, "findObj")
+    assert searches > bound + 1 and len(result.trace.plans) == searches
+    assert result.trace.metrics["replans"] == searches - 1  # still reported, all of them
+
+
+def test_an_object_with_no_place_is_searched_past_the_replan_bound() -> None:
+    # robocup_arena: the mug (no place given) is on the 14th placement the search tries,
+    # more than Budget.max_replans (12) searches away
+    from homebot.api import run
+
+    result = run("bring me the mug", world="robocup_arena")
+    assert result.status == "success", result.reason
+    assert result.trace.metrics["replans"] > Budget().max_replans
 
 
 def test_the_sim_time_bound_is_checked_before_each_plan() -> None:

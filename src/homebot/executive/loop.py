@@ -37,7 +37,15 @@ __all__ = ["Budget", "Executive", "RunResult"]
 
 @dataclass(frozen=True)
 class Budget:
-    """Bounds of one task."""
+    """Bounds of one task.
+
+    ``max_replans`` bounds the replans after a failed action or a conflict. A
+    replan after a search that found nothing and moved on to the next place
+    is not counted: it is progress (each rules out a place), and a search ends
+    by itself, with the object found or every plausible place searched
+    ``search_rounds`` times (#13: an object with no known place is searched,
+    not given up on). The trace's ``replans`` counts every replan.
+    """
 
     max_replans: int = 12
     max_consecutive_failures: int = 4
@@ -80,6 +88,11 @@ class Executive:
         wall0 = time.perf_counter()
         self._planning_times: list[float] = []
         self._replans = 0
+        # replans counted against Budget.max_replans: all but those after a failed
+        # search that made the next assumption (each such search rules out a place, so
+        # a search ends by itself: found, or every plausible place searched)
+        self._retries = 0
+        self._searched_on = False
         self._bindings: dict[str, str] = {}
         self._rounds: dict[str, int] = {}
         self._kinds = {h.name: h.category for h in task.hypotheses}
@@ -129,11 +142,14 @@ class Executive:
                 )
             if not first:
                 self._replans += 1
-                if self._replans > self.budget.max_replans:
+                if not self._searched_on:  # a search that moved on is progress, not a retry
+                    self._retries += 1
+                if self._retries > self.budget.max_replans:
                     raise _Fail(
                         Status.EXECUTION_FAILED, f"gave up after {self.budget.max_replans} replans"
                     )
             first = False
+            self._searched_on = False
             hang_guard.check()
             plan = self._plan(beliefs, sub, trace)
             beliefs, ok, failed = self._execute(task, sub, plan, beliefs, model, trace)
@@ -305,6 +321,7 @@ class Executive:
                 f"no {hyp.category} found{where} after searching " + ", ".join(searched),
             )
         beliefs = beliefs.assume(hyp.name, hyp.category, loc, self.backend.time)
+        self._searched_on = True
         trace.add(
             self.backend.time,
             "assumption",
